@@ -1,0 +1,75 @@
+//! The trait a model implements to become an FMU. The model sees values and
+//! time; it never sees C pointers, the state machine or the master.
+
+use crate::snapshot::{SnapshotError, StateReader, StateWriter};
+use crate::values::Values;
+use crate::variables::Variable;
+
+/// The static description of a model, from which modelDescription.xml and
+/// the GUID are generated.
+#[derive(Debug)]
+pub struct ModelInfo {
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub author: &'static str,
+    pub variables: &'static [Variable],
+    /// DefaultExperiment: start, stop, communication step.
+    pub default_start_time: f64,
+    pub default_stop_time: f64,
+    pub default_step_size: f64,
+    /// Whether the model uses the input derivatives of
+    /// fmi2SetRealInputDerivatives (capability canInterpolateInputs).
+    pub can_interpolate_inputs: bool,
+    /// Whether outputs react to inputs set at the same communication point
+    /// (direct feedthrough). Written as the `dependencies` of the Outputs in
+    /// ModelStructure.
+    pub outputs_depend_on_inputs: bool,
+}
+
+/// Why a model call failed. The message names the variable, its value and
+/// the violated limit where there is one.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModelError {
+    /// The step could not be completed; the master may retry with a smaller
+    /// step or restore a saved state (fmi2Discard, state stepFailed).
+    Discard(String),
+    /// Invalid parameters or another unrecoverable condition (fmi2Error).
+    Error(String),
+}
+
+impl ModelError {
+    /// Standard message for a parameter outside its physical range.
+    pub fn parameter(name: &str, value: f64, limit: &str) -> ModelError {
+        ModelError::Error(format!("parameter `{name}` = {value} is invalid: {limit}"))
+    }
+}
+
+pub trait Model: Sized + Send + 'static {
+    const INFO: ModelInfo;
+
+    /// A fresh model, as after fmi2Instantiate or fmi2Reset.
+    fn new() -> Self;
+
+    /// Checks the parameter values as a whole (relations between parameters,
+    /// physical feasibility). Called when initialization ends and after
+    /// tunable parameters change; a failure rejects the change.
+    fn validate(&self, values: &Values) -> Result<(), ModelError>;
+
+    /// Updates calculated values during initialization mode so that the
+    /// master can read consistent outputs before initialization ends.
+    fn update_initial(&mut self, values: &mut Values, time: f64);
+
+    /// fmi2ExitInitializationMode: set internal states from parameters and
+    /// inputs and compute the outputs at `time`.
+    fn initialize(&mut self, values: &mut Values, time: f64) -> Result<(), ModelError>;
+
+    /// Advance from `time` to `time + h`; update the outputs. The layer has
+    /// checked the communication point and `h > 0`. Must not allocate.
+    fn do_step(&mut self, values: &mut Values, time: f64, h: f64) -> Result<(), ModelError>;
+
+    /// Writes the internal state (everything not in `Values`) for FMU-state
+    /// snapshots.
+    fn save(&self, w: &mut StateWriter<'_>);
+    /// Restores what `save` wrote.
+    fn restore(&mut self, r: &mut StateReader<'_>) -> Result<(), SnapshotError>;
+}

@@ -1,0 +1,247 @@
+//! The portable, versioned byte format of FMU states.
+//!
+//! An FMU state (fmi2GetFMUstate) is kept in memory in exactly the form that
+//! fmi2SerializeFMUstate hands out, so there is one format and one decoder:
+//!
+//! ```text
+//! magic "FMI2SNAP" | format version u16 | GUID length u16 | GUID bytes
+//! | payload length u32 | payload | CRC-32 of everything before it (u32)
+//! ```
+//! All numbers are little-endian, floats as IEEE-754 bit patterns, so a state
+//! saved on one machine restores bit for bit on another. The payload is
+//! written by the layer (machine state, time, variable values) followed by
+//! the model's own state. Hand-written instead of a serde format crate: the
+//! content is a few dozen numbers, and the header must be checked before any
+//! of the payload is trusted.
+
+use std::fmt;
+
+pub const MAGIC: &[u8; 8] = b"FMI2SNAP";
+pub const FORMAT_VERSION: u16 = 1;
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum SnapshotError {
+    TooShort { len: usize },
+    BadMagic,
+    UnsupportedVersion(u16),
+    WrongGuid { found: String, expected: String },
+    LengthMismatch { declared: usize, actual: usize },
+    Checksum { stored: u32, computed: u32 },
+    Truncated,
+    TrailingBytes(usize),
+    Invalid(&'static str),
+}
+
+impl fmt::Display for SnapshotError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SnapshotError::TooShort { len } => write!(f, "buffer of {len} bytes is too short for an FMU state"),
+            SnapshotError::BadMagic => write!(f, "buffer does not start with the FMU-state magic \"FMI2SNAP\""),
+            SnapshotError::UnsupportedVersion(v) => {
+                write!(f, "FMU-state format version {v} is not supported (this FMU writes {FORMAT_VERSION})")
+            }
+            SnapshotError::WrongGuid { found, expected } => {
+                write!(f, "FMU state belongs to GUID {found}, this FMU is {expected}")
+            }
+            SnapshotError::LengthMismatch { declared, actual } => {
+                write!(f, "FMU state declares {declared} bytes of payload but holds {actual}")
+            }
+            SnapshotError::Checksum { stored, computed } => {
+                write!(f, "FMU state is corrupted: checksum {stored:#010x} != {computed:#010x}")
+            }
+            SnapshotError::Truncated => write!(f, "FMU state payload ends early"),
+            SnapshotError::TrailingBytes(n) => write!(f, "FMU state payload has {n} unexpected trailing bytes"),
+            SnapshotError::Invalid(what) => write!(f, "FMU state holds an invalid {what}"),
+        }
+    }
+}
+
+/// Appends little-endian values to a byte buffer.
+pub struct StateWriter<'a> {
+    buf: &'a mut Vec<u8>,
+}
+
+impl<'a> StateWriter<'a> {
+    pub fn new(buf: &'a mut Vec<u8>) -> Self {
+        StateWriter { buf }
+    }
+    pub fn u8(&mut self, v: u8) {
+        self.buf.push(v);
+    }
+    pub fn bool(&mut self, v: bool) {
+        self.buf.push(v as u8);
+    }
+    pub fn u16(&mut self, v: u16) {
+        self.buf.extend_from_slice(&v.to_le_bytes());
+    }
+    pub fn u32(&mut self, v: u32) {
+        self.buf.extend_from_slice(&v.to_le_bytes());
+    }
+    pub fn u64(&mut self, v: u64) {
+        self.buf.extend_from_slice(&v.to_le_bytes());
+    }
+    pub fn i32(&mut self, v: i32) {
+        self.buf.extend_from_slice(&v.to_le_bytes());
+    }
+    pub fn f64(&mut self, v: f64) {
+        self.buf.extend_from_slice(&v.to_bits().to_le_bytes());
+    }
+    pub fn bytes(&mut self, b: &[u8]) {
+        self.buf.extend_from_slice(b);
+    }
+}
+
+/// Reads what [`StateWriter`] wrote; every read is bounds-checked.
+pub struct StateReader<'a> {
+    data: &'a [u8],
+}
+
+impl<'a> StateReader<'a> {
+    pub fn new(data: &'a [u8]) -> Self {
+        StateReader { data }
+    }
+    fn take<const N: usize>(&mut self) -> Result<[u8; N], SnapshotError> {
+        if self.data.len() < N {
+            return Err(SnapshotError::Truncated);
+        }
+        let (head, rest) = self.data.split_at(N);
+        self.data = rest;
+        Ok(head.try_into().expect("split_at gave N bytes"))
+    }
+    pub fn u8(&mut self) -> Result<u8, SnapshotError> {
+        Ok(self.take::<1>()?[0])
+    }
+    pub fn bool(&mut self) -> Result<bool, SnapshotError> {
+        match self.u8()? {
+            0 => Ok(false),
+            1 => Ok(true),
+            _ => Err(SnapshotError::Invalid("boolean")),
+        }
+    }
+    pub fn u16(&mut self) -> Result<u16, SnapshotError> {
+        Ok(u16::from_le_bytes(self.take()?))
+    }
+    pub fn u32(&mut self) -> Result<u32, SnapshotError> {
+        Ok(u32::from_le_bytes(self.take()?))
+    }
+    pub fn u64(&mut self) -> Result<u64, SnapshotError> {
+        Ok(u64::from_le_bytes(self.take()?))
+    }
+    pub fn i32(&mut self) -> Result<i32, SnapshotError> {
+        Ok(i32::from_le_bytes(self.take()?))
+    }
+    pub fn f64(&mut self) -> Result<f64, SnapshotError> {
+        Ok(f64::from_bits(u64::from_le_bytes(self.take()?)))
+    }
+    pub fn bytes(&mut self, n: usize) -> Result<&'a [u8], SnapshotError> {
+        if self.data.len() < n {
+            return Err(SnapshotError::Truncated);
+        }
+        let (head, rest) = self.data.split_at(n);
+        self.data = rest;
+        Ok(head)
+    }
+    pub fn finish(self) -> Result<(), SnapshotError> {
+        match self.data.len() {
+            0 => Ok(()),
+            n => Err(SnapshotError::TrailingBytes(n)),
+        }
+    }
+}
+
+/// Wraps `payload` in the header and checksum, replacing the content of `out`
+/// (its allocation is reused).
+pub fn seal(guid: &str, payload: &[u8], out: &mut Vec<u8>) {
+    out.clear();
+    let mut w = StateWriter::new(out);
+    w.bytes(MAGIC);
+    w.u16(FORMAT_VERSION);
+    w.u16(guid.len() as u16);
+    w.bytes(guid.as_bytes());
+    w.u32(payload.len() as u32);
+    w.bytes(payload);
+    let crc = crc32fast::hash(out);
+    out.extend_from_slice(&crc.to_le_bytes());
+}
+
+/// Checks header, GUID, length and checksum; returns the payload.
+pub fn open<'a>(guid: &str, data: &'a [u8]) -> Result<&'a [u8], SnapshotError> {
+    let min = MAGIC.len() + 2 + 2 + 4 + 4;
+    if data.len() < min {
+        return Err(SnapshotError::TooShort { len: data.len() });
+    }
+    let (body, crc) = data.split_at(data.len() - 4);
+    let stored = u32::from_le_bytes(crc.try_into().expect("4 bytes"));
+    if &body[..MAGIC.len()] != MAGIC {
+        return Err(SnapshotError::BadMagic);
+    }
+    let mut r = StateReader::new(&body[MAGIC.len()..]);
+    let version = r.u16()?;
+    if version != FORMAT_VERSION {
+        return Err(SnapshotError::UnsupportedVersion(version));
+    }
+    let computed = crc32fast::hash(body);
+    if stored != computed {
+        return Err(SnapshotError::Checksum { stored, computed });
+    }
+    let glen = r.u16()? as usize;
+    let found = r.bytes(glen)?;
+    if found != guid.as_bytes() {
+        return Err(SnapshotError::WrongGuid {
+            found: String::from_utf8_lossy(found).into_owned(),
+            expected: guid.to_owned(),
+        });
+    }
+    let declared = r.u32()? as usize;
+    let payload = r.bytes(r.data.len())?;
+    if payload.len() != declared {
+        return Err(SnapshotError::LengthMismatch { declared, actual: payload.len() });
+    }
+    Ok(payload)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sealed() -> Vec<u8> {
+        let mut payload = Vec::new();
+        let mut w = StateWriter::new(&mut payload);
+        w.f64(1.5);
+        w.u32(7);
+        let mut out = Vec::new();
+        seal("{guid}", &payload, &mut out);
+        out
+    }
+
+    #[test]
+    fn round_trip() {
+        let s = sealed();
+        let mut r = StateReader::new(open("{guid}", &s).unwrap());
+        assert_eq!(r.f64().unwrap(), 1.5);
+        assert_eq!(r.u32().unwrap(), 7);
+        r.finish().unwrap();
+    }
+
+    #[test]
+    fn every_single_bit_flip_is_detected() {
+        let s = sealed();
+        for i in 0..s.len() * 8 {
+            let mut t = s.clone();
+            t[i / 8] ^= 1 << (i % 8);
+            assert!(open("{guid}", &t).is_err(), "flip of bit {i} not detected");
+        }
+    }
+
+    #[test]
+    fn wrong_guid_truncation_and_version() {
+        let s = sealed();
+        assert!(matches!(open("{other}", &s), Err(SnapshotError::WrongGuid { .. })));
+        for n in 0..s.len() {
+            assert!(open("{guid}", &s[..n]).is_err());
+        }
+        let mut v = s.clone();
+        v[8] = 9;
+        assert_eq!(open("{guid}", &v), Err(SnapshotError::UnsupportedVersion(9)));
+    }
+}
