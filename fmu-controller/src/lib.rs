@@ -1,1 +1,14 @@
+//! MuscleArmController: the control laws of Meller 2018 as an FMI 2.0
+//! co-simulation FMU. `variables` is the interface, `laws` the control laws,
+//! `model` the sampled-data wiring; the FMI layer is `fmi2-slave`.
 
+pub mod laws;
+pub mod model;
+pub mod variables;
+
+pub use model::Controller;
+
+/// Equations and semantics for documentation/index.html.
+pub const DOCUMENTATION: &str = include_str!("documentation.html");
+
+fmi2_slave::export_fmu!(crate::Controller);

@@ -1,0 +1,188 @@
+//! MuscleArmController as an FMI model: a sampled-data controller.
+//!
+//! Timing: samples are taken at t_k = t_start + k·Ts. `do_step(t, h)` takes
+//! every sample with t ≤ t_k < t + h, using the inputs set for the
+//! communication point t (extrapolated to t_k with the derivatives of
+//! fmi2SetRealInputDerivatives, if the master gave any). The outputs after
+//! the step are those of the last sample and are held until the next one, as
+//! a zero-order hold. With a master that steps the controller before the
+//! plant (Gauss-Seidel, controller first), the plant then sees u_k computed
+//! from the measurement at t_k over [t_k, t_k + Ts): no extra delay, as in
+//! spec §1.4.
+
+use crate::laws::{self, Command, Gains, Mode};
+use crate::variables::*;
+use fmi2_slave::{Model, ModelError, ModelInfo, SnapshotError, StateReader, StateWriter, Values};
+use muscle_physics::kinematics::{ALPHA_NEUTRAL, MuscleArmGeometry, null_flow_gain};
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Controller {
+    /// Integrator value after the last sample (V for PI, Pa for the cascade).
+    integrator: f64,
+    /// Index of the next sample.
+    next_sample: u64,
+    /// Origin of the sample grid (the time at which initialization ended).
+    t_start: f64,
+    /// theta_ref at the previous sample, for the backward difference.
+    previous_ref: f64,
+}
+
+fn mode(v: &Values) -> Mode {
+    // `mode` is range-checked by the layer (1..=3) when it is set.
+    Mode::from_parameter(v.integer(MODE)).unwrap_or(Mode::Pi)
+}
+
+fn gains(v: &Values) -> Gains {
+    Gains {
+        kp: v.real(KP),
+        ki: v.real(KI),
+        kp_outer: v.real(KP_OUTER),
+        ki_outer: v.real(KI_OUTER),
+        kp_inner: v.real(KP_INNER),
+        u_min: v.real(U_MIN),
+        u_max: v.real(U_MAX),
+        ts: v.real(TS),
+        p_s: v.real(P_S),
+    }
+}
+
+fn geometry(v: &Values) -> MuscleArmGeometry {
+    MuscleArmGeometry {
+        n: v.integer(N) as f64,
+        l0: v.real(L0),
+        r0: v.real(R0),
+        alpha0: v.real(ALPHA0),
+        r: v.real(R),
+        theta0: v.real(THETA0),
+    }
+}
+
+/// u_ff = Q_m(θd, θ̇d)/K_q0 [S0 Eq. 7], 0 in mode 1.
+fn feedforward(v: &Values, theta_ref: f64, theta_ref_der: f64) -> f64 {
+    if !mode(v).uses_feedforward() {
+        return 0.0;
+    }
+    geometry(v).flow_demand(theta_ref, theta_ref_der) / null_flow_gain(v.real(C_V), v.real(P_S))
+}
+
+fn write_outputs(v: &mut Values, c: Command) {
+    v.set_real(U_V, c.u_v);
+    v.set_real(U_FF, c.u_ff);
+    v.set_real(P_REF, c.p_ref);
+}
+
+impl Controller {
+    /// The reference derivative at a sample, from the selected source.
+    fn reference_derivative(&self, v: &Values, theta_ref: f64, dt: f64, first: bool) -> f64 {
+        match v.integer(REF_DER_SOURCE) {
+            DER_FROM_INPUT_DERIVATIVES => {
+                v.input_derivative(THETA_REF, 1) + v.input_derivative(THETA_REF, 2) * dt
+            }
+            DER_BACKWARD_DIFFERENCE if !first => (theta_ref - self.previous_ref) / v.real(TS),
+            DER_BACKWARD_DIFFERENCE => 0.0,
+            _ => v.real_extrapolated(THETA_REF_DER, dt),
+        }
+    }
+
+    /// The command at the start of the sample grid, without taking the
+    /// sample: what the outputs show after initialization.
+    fn preview(&self, v: &mut Values) {
+        let theta_ref = v.real(THETA_REF);
+        let der = self.reference_derivative(v, theta_ref, 0.0, true);
+        let u_ff = feedforward(v, theta_ref, der);
+        let (c, _) = laws::sample(mode(v), &gains(v), self.integrator, theta_ref - v.real(THETA), v.real(P_M), u_ff);
+        write_outputs(v, c);
+    }
+}
+
+pub const INFO: ModelInfo = ModelInfo {
+    model_identifier: "MuscleArmController",
+    description: "Angle controllers of the hydraulic McKibben muscle arm (Meller et al. 2018): PI, PI + model-based \
+                  feedforward, cascaded PI-P + feedforward; sampled-data, zero-order hold",
+    author: "McKibben muscle FMUs",
+    variables: &VARIABLES,
+    default_start_time: 0.0,
+    default_stop_time: 20.0,
+    default_step_size: 1e-3,
+    can_interpolate_inputs: true,
+    outputs_depend_on_inputs: false,
+};
+
+impl Model for Controller {
+    const INFO: ModelInfo = INFO;
+
+    fn new() -> Self {
+        Controller::default()
+    }
+
+    fn validate(&self, v: &Values) -> Result<(), ModelError> {
+        for (vr, name) in [(R0, "r0"), (L0, "l0"), (R, "R"), (C_V, "c_v"), (P_S, "p_s")] {
+            if v.real(vr) <= 0.0 {
+                return Err(ModelError::parameter(name, v.real(vr), "must be > 0"));
+            }
+        }
+        let alpha0 = v.real(ALPHA0);
+        if !(alpha0 > 0.0 && alpha0 < ALPHA_NEUTRAL) {
+            return Err(ModelError::parameter("alpha0", alpha0, "must lie in (0, 54.7356 deg) = (0, 0.955317 rad)"));
+        }
+        if v.real(U_MIN) >= v.real(U_MAX) {
+            return Err(ModelError::parameter(
+                "u_min",
+                v.real(U_MIN),
+                &format!("must be below u_max = {}", v.real(U_MAX)),
+            ));
+        }
+        Ok(())
+    }
+
+    fn update_initial(&mut self, v: &mut Values, _time: f64) {
+        self.integrator = laws::bumpless_integrator(mode(v), v.real(P_M), v.real(P_S));
+        self.previous_ref = v.real(THETA_REF);
+        self.preview(v);
+    }
+
+    fn initialize(&mut self, v: &mut Values, time: f64) -> Result<(), ModelError> {
+        self.t_start = time;
+        self.next_sample = 0;
+        self.update_initial(v, time);
+        Ok(())
+    }
+
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64) -> Result<(), ModelError> {
+        let ts = v.real(TS);
+        let end = t + h - 1e-6 * ts;
+        let (m, g) = (mode(v), gains(v));
+        loop {
+            let t_k = self.t_start + self.next_sample as f64 * ts;
+            if t_k >= end {
+                break;
+            }
+            let dt = (t_k - t).max(0.0);
+            let theta_ref = v.real_extrapolated(THETA_REF, dt);
+            let der = self.reference_derivative(v, theta_ref, dt, self.next_sample == 0);
+            let u_ff = feedforward(v, theta_ref, der);
+            let e = theta_ref - v.real_extrapolated(THETA, dt);
+            let (c, i) = laws::sample(m, &g, self.integrator, e, v.real_extrapolated(P_M, dt), u_ff);
+            self.integrator = i;
+            self.previous_ref = theta_ref;
+            self.next_sample += 1;
+            write_outputs(v, c);
+        }
+        Ok(())
+    }
+
+    fn save(&self, w: &mut StateWriter<'_>) {
+        w.f64(self.integrator);
+        w.u64(self.next_sample);
+        w.f64(self.t_start);
+        w.f64(self.previous_ref);
+    }
+
+    fn restore(&mut self, r: &mut StateReader<'_>) -> Result<(), SnapshotError> {
+        self.integrator = r.f64()?;
+        self.next_sample = r.u64()?;
+        self.t_start = r.f64()?;
+        self.previous_ref = r.f64()?;
+        Ok(())
+    }
+}
