@@ -186,3 +186,123 @@ impl Model for Controller {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+    const DEG: f64 = PI / 180.0;
+
+    fn values(mode: i32) -> Values {
+        let mut v = Values::at_start(&VARIABLES);
+        v.set_integer(MODE, mode);
+        v
+    }
+
+    #[test]
+    fn declaration_follows_the_rules() {
+        fmi2_slave::variables::check_declaration(&VARIABLES, fmi2_slave::units::is_known).unwrap();
+    }
+
+    #[test]
+    fn feedforward_of_the_1hz_sine_is_1_15_volt() {
+        // theta_d = -10 deg + 5 deg sin(2 pi t): peak |u_ff| = 1.15 V [spec 1.6].
+        let v = values(2);
+        let peak = (0..4000)
+            .map(|k| {
+                let t = k as f64 / 4000.0;
+                let th = -10.0 * DEG + 5.0 * DEG * (2.0 * PI * t).sin();
+                let dth = 5.0 * DEG * 2.0 * PI * (2.0 * PI * t).cos();
+                feedforward(&v, th, dth).abs()
+            })
+            .fold(0.0, f64::max);
+        assert!((peak - 1.15).abs() <= 0.01 * 1.15, "peak u_ff = {peak}");
+        for (f, expect) in [(0.125, 0.14), (0.25, 0.29), (0.5, 0.57)] {
+            let dth = 5.0 * DEG * 2.0 * PI * f;
+            let u = feedforward(&v, -10.0 * DEG, dth);
+            assert!((u - expect).abs() <= 0.02 * expect + 0.005, "f = {f}: {u}");
+        }
+    }
+
+    #[test]
+    fn feedforward_of_the_eq9_step_peaks_at_4_55_volt() {
+        // theta_d = 5 deg tanh((t-5)/0.04) - 10 deg [spec 2.5]: peak u_ff = 4.55 V [spec 1.6].
+        let v = values(3);
+        let peak = (0..20000)
+            .map(|k| {
+                let t = 4.9 + k as f64 * 1e-5;
+                let s = (t - 5.0) / 0.04;
+                let th = 5.0 * DEG * s.tanh() - 10.0 * DEG;
+                let dth = 5.0 * DEG / 0.04 / s.cosh().powi(2);
+                feedforward(&v, th, dth)
+            })
+            .fold(0.0, f64::max);
+        assert!((peak - 4.55).abs() <= 0.01 * 4.55, "peak u_ff = {peak}");
+    }
+
+    #[test]
+    fn no_feedforward_in_pi_mode() {
+        assert_eq!(feedforward(&values(1), -0.1, 1.0), 0.0);
+    }
+
+    fn run(mode: i32, steps: &[f64]) -> (Controller, Values) {
+        let mut v = values(mode);
+        let mut c = Controller::new();
+        c.initialize(&mut v, 0.0).unwrap();
+        v.set_real(THETA_REF, -9.0 * DEG);
+        let mut t = 0.0;
+        for &h in steps {
+            c.do_step(&mut v, t, h).unwrap();
+            t += h;
+        }
+        (c, v)
+    }
+
+    #[test]
+    fn long_steps_run_every_sample_and_match_short_ones() {
+        for mode in 1..=3 {
+            let (c1, v1) = run(mode, &[1e-3; 10]);
+            let (c2, v2) = run(mode, &[2.5e-3, 2.5e-3, 5e-3]);
+            let (c3, v3) = run(mode, &[0.4e-3; 25]);
+            assert_eq!(c1.next_sample, 10);
+            assert_eq!((c2.next_sample, c3.next_sample), (10, 10));
+            assert_eq!(c1.integrator, c2.integrator);
+            assert_eq!(c1.integrator, c3.integrator);
+            assert_eq!(v1.real(U_V), v2.real(U_V));
+            assert_eq!(v1.real(U_V), v3.real(U_V));
+        }
+    }
+
+    #[test]
+    fn bumpless_start_outputs_zero_at_equilibrium() {
+        for mode in 1..=3 {
+            let mut v = values(mode);
+            let mut c = Controller::new();
+            c.initialize(&mut v, 0.0).unwrap();
+            assert_eq!(v.real(U_V), 0.0, "mode {mode}");
+            c.do_step(&mut v, 0.0, 1e-3).unwrap();
+            assert_eq!(v.real(U_V), 0.0, "mode {mode}");
+        }
+        let mut v = values(3);
+        Controller::new().initialize(&mut v, 0.0).unwrap();
+        assert_eq!(v.real(P_REF), 2.13e5);
+    }
+
+    #[test]
+    fn backward_difference_estimates_the_reference_speed() {
+        let mut v = values(2);
+        v.set_integer(REF_DER_SOURCE, DER_BACKWARD_DIFFERENCE);
+        let mut c = Controller::new();
+        c.initialize(&mut v, 0.0).unwrap();
+        let mut t = 0.0;
+        for k in 0..5 {
+            // A ramp of 0.1 rad/s sampled every ms.
+            v.set_real(THETA_REF, -10.0 * DEG + 0.1 * (k as f64) * 1e-3);
+            v.set_real(THETA, v.real(THETA_REF));
+            c.do_step(&mut v, t, 1e-3).unwrap();
+            t += 1e-3;
+        }
+        let expect = feedforward(&v, v.real(THETA_REF), 0.1);
+        assert!((v.real(U_FF) - expect).abs() < 1e-9 * expect.abs(), "{} vs {expect}", v.real(U_FF));
+    }
+}

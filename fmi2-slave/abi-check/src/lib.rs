@@ -1,1 +1,125 @@
-//placeholder
+//! Compile-time proof that the exported FMI functions have exactly the C
+//! signatures that `fmi-sys` generates with bindgen from the official FMI 2.0
+//! headers (fmi2FunctionTypes.h). If a signature in `fmi2_slave::ffi_types`
+//! or in the export shims drifted, this crate would not compile.
+//!
+//! The shims are generic over the model, so checking one FMU checks the
+//! layer; each FMU crate can be added below.
+
+#![allow(non_snake_case)]
+
+use fmi_sys::fmi2 as std_abi;
+
+macro_rules! same_signature {
+    ($fmu:ident: $($f:ident => $ty:ident),* $(,)?) => {
+        $(
+            #[allow(dead_code)]
+            const _: std_abi::$ty = Some($fmu::$f);
+        )*
+    };
+}
+
+/// Also the plain types must agree, since the shims are written with them.
+const _: () = {
+    let _: fn(fmi2_slave::ffi::fmi2Status) -> std_abi::fmi2Status = |s| s;
+    let _: fn(fmi2_slave::ffi::fmi2Type) -> std_abi::fmi2Type = |s| s;
+    let _: fn(fmi2_slave::ffi::fmi2StatusKind) -> std_abi::fmi2StatusKind = |s| s;
+    let _: fn(fmi2_slave::ffi::fmi2Byte) -> std_abi::fmi2Byte = |s| s;
+    let _: fn(fmi2_slave::ffi::fmi2Boolean) -> std_abi::fmi2Boolean = |s| s;
+    let _: fn(fmi2_slave::ffi::fmi2ValueReference) -> std_abi::fmi2ValueReference = |s| s;
+    let _: fn(fmi2_slave::ffi::fmi2CallbackLogger) -> std_abi::fmi2CallbackLogger = |s| s;
+};
+
+/// The status constants are the standard's.
+pub const STATUS_CODES_MATCH: bool = fmi2_slave::ffi::fmi2OK == std_abi::fmi2Status_fmi2OK
+    && fmi2_slave::ffi::fmi2Warning == std_abi::fmi2Status_fmi2Warning
+    && fmi2_slave::ffi::fmi2Discard == std_abi::fmi2Status_fmi2Discard
+    && fmi2_slave::ffi::fmi2Error == std_abi::fmi2Status_fmi2Error
+    && fmi2_slave::ffi::fmi2Fatal == std_abi::fmi2Status_fmi2Fatal
+    && fmi2_slave::ffi::fmi2Pending == std_abi::fmi2Status_fmi2Pending
+    && fmi2_slave::ffi::fmi2CoSimulation == std_abi::fmi2Type_fmi2CoSimulation
+    && fmi2_slave::ffi::fmi2LastSuccessfulTime == std_abi::fmi2StatusKind_fmi2LastSuccessfulTime
+    && fmi2_slave::ffi::fmi2Terminated == std_abi::fmi2StatusKind_fmi2Terminated;
+const _: () = assert!(STATUS_CODES_MATCH);
+
+/// The callback struct has the standard's layout.
+const _: () = {
+    assert!(size_of::<fmi2_slave::ffi::fmi2CallbackFunctions>() == size_of::<std_abi::fmi2CallbackFunctions>());
+    assert!(align_of::<fmi2_slave::ffi::fmi2CallbackFunctions>() == align_of::<std_abi::fmi2CallbackFunctions>());
+    assert!(
+        std::mem::offset_of!(fmi2_slave::ffi::fmi2CallbackFunctions, componentEnvironment)
+            == std::mem::offset_of!(std_abi::fmi2CallbackFunctions, componentEnvironment)
+    );
+};
+
+use muscle_arm_controller as controller;
+
+/// fmi2Instantiate takes the callback struct, which is a distinct (but
+/// layout-identical, checked above) Rust type in each crate; every other
+/// parameter type is taken from fmi-sys.
+#[allow(dead_code)]
+const INSTANTIATE: unsafe extern "C" fn(
+    std_abi::fmi2String,
+    std_abi::fmi2Type,
+    std_abi::fmi2String,
+    std_abi::fmi2String,
+    *const fmi2_slave::ffi::fmi2CallbackFunctions,
+    std_abi::fmi2Boolean,
+    std_abi::fmi2Boolean,
+) -> std_abi::fmi2Component = controller::fmi2Instantiate;
+
+/// Every field of the callback struct sits where the standard header puts it.
+const _: () = {
+    use fmi2_slave::ffi::fmi2CallbackFunctions as Ours;
+    use std::mem::offset_of;
+    use std_abi::fmi2CallbackFunctions as Theirs;
+    assert!(offset_of!(Ours, logger) == offset_of!(Theirs, logger));
+    assert!(offset_of!(Ours, allocateMemory) == offset_of!(Theirs, allocateMemory));
+    assert!(offset_of!(Ours, freeMemory) == offset_of!(Theirs, freeMemory));
+    assert!(offset_of!(Ours, stepFinished) == offset_of!(Theirs, stepFinished));
+};
+
+same_signature!(controller:
+    fmi2GetTypesPlatform => fmi2GetTypesPlatformTYPE,
+    fmi2GetVersion => fmi2GetVersionTYPE,
+    fmi2SetDebugLogging => fmi2SetDebugLoggingTYPE,
+    fmi2FreeInstance => fmi2FreeInstanceTYPE,
+    fmi2SetupExperiment => fmi2SetupExperimentTYPE,
+    fmi2EnterInitializationMode => fmi2EnterInitializationModeTYPE,
+    fmi2ExitInitializationMode => fmi2ExitInitializationModeTYPE,
+    fmi2Terminate => fmi2TerminateTYPE,
+    fmi2Reset => fmi2ResetTYPE,
+    fmi2GetReal => fmi2GetRealTYPE,
+    fmi2GetInteger => fmi2GetIntegerTYPE,
+    fmi2GetBoolean => fmi2GetBooleanTYPE,
+    fmi2GetString => fmi2GetStringTYPE,
+    fmi2SetReal => fmi2SetRealTYPE,
+    fmi2SetInteger => fmi2SetIntegerTYPE,
+    fmi2SetBoolean => fmi2SetBooleanTYPE,
+    fmi2SetString => fmi2SetStringTYPE,
+    fmi2GetFMUstate => fmi2GetFMUstateTYPE,
+    fmi2SetFMUstate => fmi2SetFMUstateTYPE,
+    fmi2FreeFMUstate => fmi2FreeFMUstateTYPE,
+    fmi2SerializedFMUstateSize => fmi2SerializedFMUstateSizeTYPE,
+    fmi2SerializeFMUstate => fmi2SerializeFMUstateTYPE,
+    fmi2DeSerializeFMUstate => fmi2DeSerializeFMUstateTYPE,
+    fmi2GetDirectionalDerivative => fmi2GetDirectionalDerivativeTYPE,
+    fmi2SetRealInputDerivatives => fmi2SetRealInputDerivativesTYPE,
+    fmi2GetRealOutputDerivatives => fmi2GetRealOutputDerivativesTYPE,
+    fmi2DoStep => fmi2DoStepTYPE,
+    fmi2CancelStep => fmi2CancelStepTYPE,
+    fmi2GetStatus => fmi2GetStatusTYPE,
+    fmi2GetRealStatus => fmi2GetRealStatusTYPE,
+    fmi2GetIntegerStatus => fmi2GetIntegerStatusTYPE,
+    fmi2GetBooleanStatus => fmi2GetBooleanStatusTYPE,
+    fmi2GetStringStatus => fmi2GetStringStatusTYPE,
+);
+
+#[cfg(test)]
+mod tests {
+    /// The proof is the compilation; this test makes `cargo test` report it.
+    #[test]
+    fn signatures_match_fmi_sys() {
+        assert!(super::STATUS_CODES_MATCH);
+    }
+}
