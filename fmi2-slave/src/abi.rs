@@ -825,3 +825,56 @@ macro_rules! export_fmu {
         pub use fmi2_exports::*;
     };
 }
+
+/// A master-side logger for tests that drive an FMU through its C functions
+/// in process (feature `testing`).
+#[cfg(feature = "testing")]
+pub mod testing {
+    use super::*;
+    use std::sync::Mutex;
+
+    /// Collected log lines: "status category: message".
+    pub type Log = Mutex<Vec<String>>;
+
+    unsafe extern "C" fn collect(
+        env: fmi2ComponentEnvironment,
+        _name: fmi2String,
+        status: fmi2Status,
+        category: fmi2String,
+        message: fmi2String,
+        arg: *const c_char,
+    ) {
+        // SAFETY: `env` is the `&Log` registered in `callbacks`; the layer
+        // always calls the logger with the format "%s" and one C string.
+        unsafe {
+            let log = &*(env as *const Log);
+            let fmt = CStr::from_ptr(message).to_string_lossy();
+            let text = if fmt == "%s" { CStr::from_ptr(arg).to_string_lossy().into_owned() } else { fmt.into_owned() };
+            let cat = CStr::from_ptr(category).to_string_lossy();
+            if let Ok(mut l) = log.lock() {
+                l.push(format!("{status} {cat}: {text}"));
+            }
+        }
+    }
+
+    /// Callbacks whose logger appends to `log`, which must outlive the
+    /// instance. The C logger is variadic; Rust cannot define a variadic
+    /// function on stable, so this one takes exactly the arguments the layer
+    /// passes ("%s" and one string). On the x86-64 and AArch64 System V ABIs
+    /// that call is compatible; fmpy's ctypes logger relies on the same.
+    pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
+        type Fixed =
+            unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
+        type Variadic = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+        // SAFETY: both are plain function pointers of the same size; see above
+        // for why the call is sound on the supported targets.
+        let logger = unsafe { std::mem::transmute::<Fixed, Variadic>(collect) };
+        fmi2CallbackFunctions {
+            logger: Some(logger),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: log as *const Log as *mut _,
+        }
+    }
+}

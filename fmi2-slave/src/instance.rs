@@ -372,6 +372,7 @@ impl<M: Model> Instance<M> {
                     };
                     return Err(self.fail(call, format_args!("{msg}; the previous values are kept")));
                 }
+                self.model.parameters_changed(&self.values);
             }
             _ => {}
         }
@@ -608,7 +609,7 @@ impl<M: Model> Instance<M> {
             }
         }
         let mut model = M::new();
-        model.restore(&mut r)?;
+        model.restore(&mut r, &values)?;
         r.finish()?;
         Ok(Decoded {
             state,

@@ -55,6 +55,10 @@ pub trait Model: Sized + Send + 'static {
     /// tunable parameters change; a failure rejects the change.
     fn validate(&self, values: &Values) -> Result<(), ModelError>;
 
+    /// Called after tunable parameters changed between steps (and passed
+    /// `validate`), so that a model can refresh what it derives from them.
+    fn parameters_changed(&mut self, _values: &Values) {}
+
     /// Updates calculated values during initialization mode so that the
     /// master can read consistent outputs before initialization ends.
     fn update_initial(&mut self, values: &mut Values, time: f64);
@@ -70,6 +74,8 @@ pub trait Model: Sized + Send + 'static {
     /// Writes the internal state (everything not in `Values`) for FMU-state
     /// snapshots.
     fn save(&self, w: &mut StateWriter<'_>);
-    /// Restores what `save` wrote.
-    fn restore(&mut self, r: &mut StateReader<'_>) -> Result<(), SnapshotError>;
+    /// Restores what `save` wrote. `values` are the restored variable
+    /// values, from which a model rebuilds anything it derives from its
+    /// parameters.
+    fn restore(&mut self, r: &mut StateReader<'_>, values: &Values) -> Result<(), SnapshotError>;
 }

@@ -15,6 +15,9 @@ pub struct Values {
     /// Input derivatives of order 1 and 2 set by fmi2SetRealInputDerivatives,
     /// valid for the next communication step only.
     input_derivative: [Box<[f64]>; 2],
+    /// Whether any input derivative is non-zero, so that clearing them after
+    /// a step costs nothing when the master never sets them.
+    derivatives_set: bool,
 }
 
 impl Values {
@@ -26,6 +29,7 @@ impl Values {
             integer: vec![0; n].into_boxed_slice(),
             boolean: vec![false; n].into_boxed_slice(),
             input_derivative: [vec![0.0; n].into_boxed_slice(), vec![0.0; n].into_boxed_slice()],
+            derivatives_set: true,
         };
         v.reset_to_start(vars);
         v
@@ -71,16 +75,23 @@ impl Values {
     }
     pub(crate) fn set_input_derivative(&mut self, vr: Vr, order: usize, v: f64) {
         self.input_derivative[order - 1][vr as usize] = v;
+        self.derivatives_set = true;
     }
     /// Value of a Real input extrapolated from the communication point by
     /// `dt` with the derivatives the master gave (canInterpolateInputs).
     pub fn real_extrapolated(&self, vr: Vr, dt: f64) -> f64 {
         let i = vr as usize;
+        if !self.derivatives_set {
+            return self.real[i];
+        }
         self.real[i] + self.input_derivative[0][i] * dt + 0.5 * self.input_derivative[1][i] * dt * dt
     }
     pub(crate) fn clear_input_derivatives(&mut self) {
-        for d in &mut self.input_derivative {
-            d.fill(0.0);
+        if self.derivatives_set {
+            for d in &mut self.input_derivative {
+                d.fill(0.0);
+            }
+            self.derivatives_set = false;
         }
     }
 
@@ -106,6 +117,7 @@ impl Values {
         &self.input_derivative
     }
     pub(crate) fn input_derivatives_mut(&mut self) -> &mut [Box<[f64]>; 2] {
+        self.derivatives_set = true;
         &mut self.input_derivative
     }
 }

@@ -13,7 +13,7 @@
 use crate::laws::{self, Command, Gains, Mode};
 use crate::variables::*;
 use fmi2_slave::{Model, ModelError, ModelInfo, SnapshotError, StateReader, StateWriter, Values};
-use muscle_physics::kinematics::{ALPHA_NEUTRAL, MuscleArmGeometry, null_flow_gain};
+use muscle_physics::kinematics::{ALPHA_NEUTRAL, Kinematics, MuscleArmGeometry, null_flow_gain};
 
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Controller {
@@ -25,6 +25,35 @@ pub struct Controller {
     t_start: f64,
     /// theta_ref at the previous sample, for the backward difference.
     previous_ref: f64,
+    /// Derived from the parameters when initialization ends, after tunable
+    /// parameters change and after a state restore: nothing in the sample
+    /// loop reads a parameter from `Values`.
+    feedforward: Feedforward,
+    mode: Option<Mode>,
+    gains: Option<Gains>,
+    ref_der_source: i32,
+}
+
+/// u_ff = Q_m(θd, θ̇d)/K_q0 [S0 Eq. 7]; zero gain in mode 1.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Feedforward {
+    kinematics: Kinematics,
+    /// 1/K_q0, or 0 when the mode has no feedforward.
+    gain: f64,
+}
+
+impl Feedforward {
+    fn from_parameters(v: &Values) -> Feedforward {
+        let gain = if mode(v).uses_feedforward() { 1.0 / null_flow_gain(v.real(C_V), v.real(P_S)) } else { 0.0 };
+        Feedforward { kinematics: geometry(v).kinematics(), gain }
+    }
+
+    fn voltage(&self, theta_ref: f64, theta_ref_der: f64) -> f64 {
+        if self.gain == 0.0 {
+            return 0.0;
+        }
+        self.kinematics.flow_demand(theta_ref, theta_ref_der) * self.gain
+    }
 }
 
 fn mode(v: &Values) -> Mode {
@@ -57,14 +86,6 @@ fn geometry(v: &Values) -> MuscleArmGeometry {
     }
 }
 
-/// u_ff = Q_m(θd, θ̇d)/K_q0 [S0 Eq. 7], 0 in mode 1.
-fn feedforward(v: &Values, theta_ref: f64, theta_ref_der: f64) -> f64 {
-    if !mode(v).uses_feedforward() {
-        return 0.0;
-    }
-    geometry(v).flow_demand(theta_ref, theta_ref_der) / null_flow_gain(v.real(C_V), v.real(P_S))
-}
-
 fn write_outputs(v: &mut Values, c: Command) {
     v.set_real(U_V, c.u_v);
     v.set_real(U_FF, c.u_ff);
@@ -72,13 +93,20 @@ fn write_outputs(v: &mut Values, c: Command) {
 }
 
 impl Controller {
+    fn derive_from_parameters(&mut self, v: &Values) {
+        self.feedforward = Feedforward::from_parameters(v);
+        self.mode = Some(mode(v));
+        self.gains = Some(gains(v));
+        self.ref_der_source = v.integer(REF_DER_SOURCE);
+    }
+
     /// The reference derivative at a sample, from the selected source.
-    fn reference_derivative(&self, v: &Values, theta_ref: f64, dt: f64, first: bool) -> f64 {
-        match v.integer(REF_DER_SOURCE) {
+    fn reference_derivative(&self, v: &Values, g: &Gains, theta_ref: f64, dt: f64, first: bool) -> f64 {
+        match self.ref_der_source {
             DER_FROM_INPUT_DERIVATIVES => {
                 v.input_derivative(THETA_REF, 1) + v.input_derivative(THETA_REF, 2) * dt
             }
-            DER_BACKWARD_DIFFERENCE if !first => (theta_ref - self.previous_ref) / v.real(TS),
+            DER_BACKWARD_DIFFERENCE if !first => (theta_ref - self.previous_ref) / g.ts,
             DER_BACKWARD_DIFFERENCE => 0.0,
             _ => v.real_extrapolated(THETA_REF_DER, dt),
         }
@@ -87,10 +115,11 @@ impl Controller {
     /// The command at the start of the sample grid, without taking the
     /// sample: what the outputs show after initialization.
     fn preview(&self, v: &mut Values) {
+        let g = gains(v);
         let theta_ref = v.real(THETA_REF);
-        let der = self.reference_derivative(v, theta_ref, 0.0, true);
-        let u_ff = feedforward(v, theta_ref, der);
-        let (c, _) = laws::sample(mode(v), &gains(v), self.integrator, theta_ref - v.real(THETA), v.real(P_M), u_ff);
+        let der = self.reference_derivative(v, &g, theta_ref, 0.0, true);
+        let u_ff = self.feedforward.voltage(theta_ref, der);
+        let (c, _) = laws::sample(mode(v), &g, self.integrator, theta_ref - v.real(THETA), v.real(P_M), u_ff);
         write_outputs(v, c);
     }
 }
@@ -135,7 +164,12 @@ impl Model for Controller {
         Ok(())
     }
 
+    fn parameters_changed(&mut self, v: &Values) {
+        self.derive_from_parameters(v);
+    }
+
     fn update_initial(&mut self, v: &mut Values, _time: f64) {
+        self.derive_from_parameters(v);
         self.integrator = laws::bumpless_integrator(mode(v), v.real(P_M), v.real(P_S));
         self.previous_ref = v.real(THETA_REF);
         self.preview(v);
@@ -149,9 +183,11 @@ impl Model for Controller {
     }
 
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64) -> Result<(), ModelError> {
-        let ts = v.real(TS);
+        let (Some(m), Some(g)) = (self.mode, self.gains) else {
+            return Err(ModelError::Error("controller stepped before initialization".into()));
+        };
+        let ts = g.ts;
         let end = t + h - 1e-6 * ts;
-        let (m, g) = (mode(v), gains(v));
         loop {
             let t_k = self.t_start + self.next_sample as f64 * ts;
             if t_k >= end {
@@ -159,8 +195,8 @@ impl Model for Controller {
             }
             let dt = (t_k - t).max(0.0);
             let theta_ref = v.real_extrapolated(THETA_REF, dt);
-            let der = self.reference_derivative(v, theta_ref, dt, self.next_sample == 0);
-            let u_ff = feedforward(v, theta_ref, der);
+            let der = self.reference_derivative(v, &g, theta_ref, dt, self.next_sample == 0);
+            let u_ff = self.feedforward.voltage(theta_ref, der);
             let e = theta_ref - v.real_extrapolated(THETA, dt);
             let (c, i) = laws::sample(m, &g, self.integrator, e, v.real_extrapolated(P_M, dt), u_ff);
             self.integrator = i;
@@ -178,11 +214,12 @@ impl Model for Controller {
         w.f64(self.previous_ref);
     }
 
-    fn restore(&mut self, r: &mut StateReader<'_>) -> Result<(), SnapshotError> {
+    fn restore(&mut self, r: &mut StateReader<'_>, v: &Values) -> Result<(), SnapshotError> {
         self.integrator = r.f64()?;
         self.next_sample = r.u64()?;
         self.t_start = r.f64()?;
         self.previous_ref = r.f64()?;
+        self.derive_from_parameters(v);
         Ok(())
     }
 }
@@ -213,13 +250,13 @@ mod tests {
                 let t = k as f64 / 4000.0;
                 let th = -10.0 * DEG + 5.0 * DEG * (2.0 * PI * t).sin();
                 let dth = 5.0 * DEG * 2.0 * PI * (2.0 * PI * t).cos();
-                feedforward(&v, th, dth).abs()
+                Feedforward::from_parameters(&v).voltage(th, dth).abs()
             })
             .fold(0.0, f64::max);
         assert!((peak - 1.15).abs() <= 0.01 * 1.15, "peak u_ff = {peak}");
         for (f, expect) in [(0.125, 0.14), (0.25, 0.29), (0.5, 0.57)] {
             let dth = 5.0 * DEG * 2.0 * PI * f;
-            let u = feedforward(&v, -10.0 * DEG, dth);
+            let u = Feedforward::from_parameters(&v).voltage(-10.0 * DEG, dth);
             assert!((u - expect).abs() <= 0.02 * expect + 0.005, "f = {f}: {u}");
         }
     }
@@ -234,7 +271,7 @@ mod tests {
                 let s = (t - 5.0) / 0.04;
                 let th = 5.0 * DEG * s.tanh() - 10.0 * DEG;
                 let dth = 5.0 * DEG / 0.04 / s.cosh().powi(2);
-                feedforward(&v, th, dth)
+                Feedforward::from_parameters(&v).voltage(th, dth)
             })
             .fold(0.0, f64::max);
         assert!((peak - 4.55).abs() <= 0.01 * 4.55, "peak u_ff = {peak}");
@@ -242,7 +279,7 @@ mod tests {
 
     #[test]
     fn no_feedforward_in_pi_mode() {
-        assert_eq!(feedforward(&values(1), -0.1, 1.0), 0.0);
+        assert_eq!(Feedforward::from_parameters(&values(1)).voltage(-0.1, 1.0), 0.0);
     }
 
     fn run(mode: i32, steps: &[f64]) -> (Controller, Values) {
@@ -302,7 +339,7 @@ mod tests {
             c.do_step(&mut v, t, 1e-3).unwrap();
             t += 1e-3;
         }
-        let expect = feedforward(&v, v.real(THETA_REF), 0.1);
+        let expect = Feedforward::from_parameters(&v).voltage(v.real(THETA_REF), 0.1);
         assert!((v.real(U_FF) - expect).abs() < 1e-9 * expect.abs(), "{} vs {expect}", v.real(U_FF));
     }
 }

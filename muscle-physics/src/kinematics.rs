@@ -33,9 +33,39 @@ impl MuscleArmGeometry {
         theta0: -40.0 * std::f64::consts::PI / 180.0,
     };
 
+    /// The formulas with the parameter-only factors computed once, for use
+    /// at every sample or integration stage.
+    pub fn kinematics(&self) -> Kinematics {
+        let area0 = self.n * std::f64::consts::PI * self.r0 * self.r0;
+        let (s, t) = (self.alpha0.sin(), self.alpha0.tan());
+        Kinematics {
+            r: self.r,
+            l0: self.l0,
+            sin_theta0: self.theta0.sin(),
+            a_lin: area0 / (s * s),
+            a_cub: area0 / (self.l0 * self.l0 * t * t),
+        }
+    }
+}
+
+/// Stroke, volume, effective area and flow demand with the geometry folded
+/// into three constants: V(x) = a_lin·l − a_cub·l³ with l = l0 − x,
+/// A_eff = dV/dx = 3·a_cub·l² − a_lin.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Kinematics {
+    r: f64,
+    l0: f64,
+    sin_theta0: f64,
+    /// N π r0² / sin²α0
+    a_lin: f64,
+    /// N π r0² / (l0² tan²α0)
+    a_cub: f64,
+}
+
+impl Kinematics {
     /// Contraction x(θ) = R (sin θ − sin θ0) [S0 Eq. 2].
     pub fn stroke(&self, theta: f64) -> f64 {
-        self.r * (theta.sin() - self.theta0.sin())
+        self.r * (theta.sin() - self.sin_theta0)
     }
 
     /// dx/dθ = R cos θ, the moment arm of the muscle force.
@@ -43,29 +73,32 @@ impl MuscleArmGeometry {
         self.r * theta.cos()
     }
 
-    fn area0(&self) -> f64 {
-        self.n * std::f64::consts::PI * self.r0 * self.r0
-    }
-
     /// Total volume of the N muscles at contraction x [S0 Eq. 1].
     pub fn volume(&self, x: f64) -> f64 {
         let l = self.l0 - x;
-        let (s, t) = (self.alpha0.sin(), self.alpha0.tan());
-        self.area0() * (l / (s * s) - l * l * l / (self.l0 * self.l0 * t * t))
+        self.a_lin * l - self.a_cub * l * l * l
     }
 
     /// Effective piston area A_eff = dV/dx [S0 Eq. 3]; positive below the
     /// zero-force contraction.
     pub fn effective_area(&self, x: f64) -> f64 {
         let l = self.l0 - x;
-        let (s, t) = (self.alpha0.sin(), self.alpha0.tan());
-        self.area0() * (3.0 * l * l / (self.l0 * self.l0 * t * t) - 1.0 / (s * s))
+        3.0 * self.a_cub * l * l - self.a_lin
     }
 
     /// Flow the muscles take in when the arm moves: Q_m = A_eff(x(θ)) R cos θ θ̇.
     pub fn flow_demand(&self, theta: f64, omega: f64) -> f64 {
-        self.effective_area(self.stroke(theta)) * self.stroke_rate(theta) * omega
+        let (sin, cos) = sin_cos(theta);
+        self.effective_area(self.r * (sin - self.sin_theta0)) * self.r * cos * omega
     }
+}
+
+/// sin and cos of an arm angle. Inside ±1 rad (±57°, the whole working
+/// range) cos comes from sin by a square root, which is exact to a few ulp
+/// there and about twice as fast as a second libm call; outside, libm.
+pub fn sin_cos(theta: f64) -> (f64, f64) {
+    let s = theta.sin();
+    if theta.abs() < 1.0 { (s, (1.0 - s * s).sqrt()) } else { (s, theta.cos()) }
 }
 
 /// Null flow gain of a critically centred valve, K_q0 = c_v √(p_s/2)
@@ -76,9 +109,12 @@ pub fn null_flow_gain(c_v: f64, p_s: f64) -> f64 {
 
 #[cfg(test)]
 mod tests {
+    #![allow(non_snake_case)]
     use super::*;
     const DEG: f64 = std::f64::consts::PI / 180.0;
-    const G: MuscleArmGeometry = MuscleArmGeometry::M_CAL;
+    fn g() -> Kinematics {
+        MuscleArmGeometry::M_CAL.kinematics()
+    }
 
     fn close(a: f64, b: f64, rel: f64) -> bool {
         (a - b).abs() <= rel * b.abs()
@@ -86,12 +122,14 @@ mod tests {
 
     #[test]
     fn volume_at_rest_is_cylinder() {
-        let v = G.volume(0.0);
-        assert!(close(v, 6.0 * std::f64::consts::PI * G.r0 * G.r0 * G.l0, 1e-12));
+        let p = MuscleArmGeometry::M_CAL;
+        let v = g().volume(0.0);
+        assert!(close(v, 6.0 * std::f64::consts::PI * p.r0 * p.r0 * p.l0, 1e-12));
     }
 
     #[test]
     fn spec_1_6_volumes_areas_and_stroke() {
+        let G = g();
         // Vm at -40 / -10 deg: 135.1 / 187.8 ml; stroke -40..+20: 33.5 mm;
         // delivered volume 89.6 ml; Aeff at -10 deg: 27.11 cm2; dV/dtheta 90.8 ml/rad.
         assert!(close(G.volume(G.stroke(-40.0 * DEG)), 135.1e-6, 1e-3));
@@ -106,6 +144,7 @@ mod tests {
 
     #[test]
     fn effective_area_is_the_volume_derivative() {
+        let G = g();
         for x in [0.0, 0.01, 0.02, 0.03] {
             let h = 1e-7;
             let fd = (G.volume(x + h) - G.volume(x - h)) / (2.0 * h);
@@ -116,9 +155,30 @@ mod tests {
     #[test]
     fn zero_force_at_one_third_contraction() {
         // Aeff = 0 at 33.5 % contraction (alpha = 54.7 deg) [spec 1.6].
-        let x0 = G.l0 * (1.0 - (1.0 / (3.0_f64.sqrt() * G.alpha0.cos())));
-        assert!(G.effective_area(x0).abs() < 1e-12);
-        assert!(close(x0 / G.l0, 0.335, 3e-3));
+        let p = MuscleArmGeometry::M_CAL;
+        let x0 = p.l0 * (1.0 - (1.0 / (3.0_f64.sqrt() * p.alpha0.cos())));
+        assert!(g().effective_area(x0).abs() < 1e-12);
+        assert!(close(x0 / p.l0, 0.335, 3e-3));
+    }
+
+    #[test]
+    fn flow_demand_is_the_volume_rate() {
+        // Q_m = dV/dt along a trajectory, by finite differences in time.
+        let k = g();
+        let (theta, omega, dt) = (-0.2, 0.7, 1e-7);
+        let v = |t: f64| k.volume(k.stroke(theta + omega * t));
+        let fd = (v(dt) - v(-dt)) / (2.0 * dt);
+        assert!(close(k.flow_demand(theta, omega), fd, 1e-6));
+    }
+
+    #[test]
+    fn fast_sin_cos_matches_libm() {
+        for k in -3000..=3000 {
+            let th = k as f64 * 1e-3;
+            let (s, c) = sin_cos(th);
+            assert_eq!(s, th.sin());
+            assert!((c - th.cos()).abs() <= 4.0 * f64::EPSILON, "{th}");
+        }
     }
 
     #[test]

@@ -4,4 +4,4 @@
 
 pub mod kinematics;
 
-pub use kinematics::MuscleArmGeometry;
+pub use kinematics::{Kinematics, MuscleArmGeometry};

@@ -3,42 +3,9 @@
 
 use fmi2_slave::ffi::*;
 use muscle_arm_controller as fmu;
-use std::ffi::{CStr, CString, c_char};
-use std::sync::Mutex;
+use std::ffi::CString;
 
-/// Collected log lines of one instance: "status category: message".
-pub type Log = Mutex<Vec<String>>;
-
-unsafe extern "C" fn collect(env: fmi2ComponentEnvironment, _name: fmi2String, status: fmi2Status, category: fmi2String, message: fmi2String, arg: *const c_char) {
-    // SAFETY: env is the &Log we registered; the layer always calls the
-    // logger with the format "%s" and one string argument.
-    unsafe {
-        let log = &*(env as *const Log);
-        let fmt = CStr::from_ptr(message).to_string_lossy();
-        let text = if fmt == "%s" { CStr::from_ptr(arg).to_string_lossy().into_owned() } else { fmt.into_owned() };
-        let cat = CStr::from_ptr(category).to_string_lossy();
-        log.lock().unwrap().push(format!("{status} {cat}: {text}"));
-    }
-}
-
-/// The master's logger is variadic in C. Rust cannot define a variadic
-/// function on stable, so the test logger takes exactly the arguments the
-/// layer passes (format "%s" plus one string); on the x86-64 and AArch64
-/// System V ABIs such a call is compatible, which is also how fmpy's
-/// ctypes logger works.
-pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
-    type Fixed = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
-    type Variadic = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
-    // SAFETY: see above; both are plain function pointers of the same size.
-    let logger: Variadic = unsafe { std::mem::transmute::<Fixed, Variadic>(collect) };
-    fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: log as *const Log as *mut _,
-    }
-}
+pub use fmi2_slave::abi::testing::{Log, callbacks};
 
 pub fn guid() -> CString {
     CString::new(fmi2_slave::guid::guid(&fmu::model::INFO)).unwrap()
