@@ -62,7 +62,41 @@ pub struct Kinematics {
     a_cub: f64,
 }
 
+/// Everything the plant needs of the geometry at one arm angle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MusclePoint {
+    pub sin: f64,
+    pub cos: f64,
+    /// Contraction x.
+    pub stroke: f64,
+    /// dx/dθ = R cos θ.
+    pub stroke_rate: f64,
+    /// Muscle volume V_m(x).
+    pub volume: f64,
+    /// A_eff(x) = dV/dx.
+    pub effective_area: f64,
+    /// dA_eff/dθ.
+    pub effective_area_rate: f64,
+}
+
 impl Kinematics {
+    /// All geometric quantities at θ with one sin/cos evaluation.
+    pub fn at(&self, theta: f64) -> MusclePoint {
+        let (sin, cos) = sin_cos(theta);
+        let x = self.r * (sin - self.sin_theta0);
+        let l = self.l0 - x;
+        let stroke_rate = self.r * cos;
+        MusclePoint {
+            sin,
+            cos,
+            stroke: x,
+            stroke_rate,
+            volume: self.a_lin * l - self.a_cub * l * l * l,
+            effective_area: 3.0 * self.a_cub * l * l - self.a_lin,
+            effective_area_rate: -6.0 * self.a_cub * l * stroke_rate,
+        }
+    }
+
     /// Contraction x(θ) = R (sin θ − sin θ0) [S0 Eq. 2].
     pub fn stroke(&self, theta: f64) -> f64 {
         self.r * (theta.sin() - self.sin_theta0)
