@@ -4,7 +4,7 @@
 
 use crate::guid;
 use crate::log::{Category, Enabled, MessageBuffer};
-use crate::model::{Model, ModelError};
+use crate::model::{Experiment, Model, ModelError};
 use crate::snapshot::{self, SnapshotError, StateReader, StateWriter};
 use crate::state::{Call, State};
 use crate::values::{Values, Vr};
@@ -248,7 +248,8 @@ impl<M: Model> Instance<M> {
         if let Err(e) = self.model.validate(&self.values) {
             return self.model_error(call, e).and(Err(Fail));
         }
-        if let Err(e) = self.model.initialize(&mut self.values, self.time) {
+        let experiment = Experiment { start_time: self.time, stop_time: self.stop_time, tolerance: self.tolerance };
+        if let Err(e) = self.model.initialize(&mut self.values, &experiment) {
             return self.model_error(call, e).and(Err(Fail));
         }
         self.dirty = false;

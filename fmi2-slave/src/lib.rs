@@ -23,7 +23,7 @@ pub mod xml;
 
 pub use ffi_types as ffi;
 pub use instance::{Instance, LogSink, Status};
-pub use model::{Model, ModelError, ModelInfo};
+pub use model::{Experiment, Model, ModelError, ModelInfo, ParameterSet};
 pub use snapshot::{SnapshotError, StateReader, StateWriter};
 pub use values::{Values, Vr};
 pub use variables::Variable;

@@ -44,6 +44,25 @@ impl ModelError {
     }
 }
 
+/// What the master said in fmi2SetupExperiment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Experiment {
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    /// Relative tolerance, if the master defined one.
+    pub tolerance: Option<f64>,
+}
+
+/// A named set of parameter values that masters can apply as a whole (the
+/// packager writes each as an SSP parameter file, .ssv).
+#[derive(Debug)]
+pub struct ParameterSet {
+    pub name: &'static str,
+    pub description: &'static str,
+    /// (variable name, value); Integer parameters take integral values.
+    pub values: &'static [(&'static str, f64)],
+}
+
 pub trait Model: Sized + Send + 'static {
     const INFO: ModelInfo;
 
@@ -64,8 +83,8 @@ pub trait Model: Sized + Send + 'static {
     fn update_initial(&mut self, values: &mut Values, time: f64);
 
     /// fmi2ExitInitializationMode: set internal states from parameters and
-    /// inputs and compute the outputs at `time`.
-    fn initialize(&mut self, values: &mut Values, time: f64) -> Result<(), ModelError>;
+    /// inputs and compute the outputs at the start time.
+    fn initialize(&mut self, values: &mut Values, experiment: &Experiment) -> Result<(), ModelError>;
 
     /// Advance from `time` to `time + h`; update the outputs. The layer has
     /// checked the communication point and `h > 0`. Must not allocate.

@@ -40,6 +40,7 @@ pub const UNITS: &[Unit] = &[
     Unit { name: "m", base: Some([0, 1, 0, 0, 0, 0, 0, 0]), display: &[du("mm", 1e3)] },
     Unit { name: "m2", base: Some([0, 2, 0, 0, 0, 0, 0, 0]), display: &[du("cm2", 1e4)] },
     Unit { name: "m3", base: Some([0, 3, 0, 0, 0, 0, 0, 0]), display: &[du("ml", 1e6)] },
+    Unit { name: "m/s2", base: Some([0, 1, -2, 0, 0, 0, 0, 0]), display: &[] },
     Unit { name: "kg", base: Some([1, 0, 0, 0, 0, 0, 0, 0]), display: &[] },
     Unit { name: "N", base: Some([1, 1, -2, 0, 0, 0, 0, 0]), display: &[] },
     Unit { name: "N.m", base: Some([1, 2, -2, 0, 0, 0, 0, 0]), display: &[] },

@@ -35,7 +35,7 @@ impl Model for Faulty {
         Ok(())
     }
     fn update_initial(&mut self, _: &mut Values, _: f64) {}
-    fn initialize(&mut self, _: &mut Values, _: f64) -> Result<(), ModelError> {
+    fn initialize(&mut self, _: &mut Values, _: &fmi2_slave::Experiment) -> Result<(), ModelError> {
         Ok(())
     }
     fn do_step(&mut self, v: &mut Values, _: f64, _: f64) -> Result<(), ModelError> {

@@ -12,7 +12,7 @@
 
 use crate::laws::{self, Command, Gains, Mode};
 use crate::variables::*;
-use fmi2_slave::{Model, ModelError, ModelInfo, SnapshotError, StateReader, StateWriter, Values};
+use fmi2_slave::{Experiment, Model, ModelError, ModelInfo, SnapshotError, StateReader, StateWriter, Values};
 use muscle_physics::kinematics::{ALPHA_NEUTRAL, Kinematics, MuscleArmGeometry, null_flow_gain};
 
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -175,10 +175,10 @@ impl Model for Controller {
         self.preview(v);
     }
 
-    fn initialize(&mut self, v: &mut Values, time: f64) -> Result<(), ModelError> {
-        self.t_start = time;
+    fn initialize(&mut self, v: &mut Values, experiment: &Experiment) -> Result<(), ModelError> {
+        self.t_start = experiment.start_time;
         self.next_sample = 0;
-        self.update_initial(v, time);
+        self.update_initial(v, experiment.start_time);
         Ok(())
     }
 
@@ -229,6 +229,8 @@ mod tests {
     use super::*;
     use std::f64::consts::PI;
     const DEG: f64 = PI / 180.0;
+
+    const EXP: Experiment = Experiment { start_time: 0.0, stop_time: None, tolerance: None };
 
     fn values(mode: i32) -> Values {
         let mut v = Values::at_start(&VARIABLES);
@@ -285,7 +287,7 @@ mod tests {
     fn run(mode: i32, steps: &[f64]) -> (Controller, Values) {
         let mut v = values(mode);
         let mut c = Controller::new();
-        c.initialize(&mut v, 0.0).unwrap();
+        c.initialize(&mut v, &EXP).unwrap();
         v.set_real(THETA_REF, -9.0 * DEG);
         let mut t = 0.0;
         for &h in steps {
@@ -315,13 +317,13 @@ mod tests {
         for mode in 1..=3 {
             let mut v = values(mode);
             let mut c = Controller::new();
-            c.initialize(&mut v, 0.0).unwrap();
+            c.initialize(&mut v, &EXP).unwrap();
             assert_eq!(v.real(U_V), 0.0, "mode {mode}");
             c.do_step(&mut v, 0.0, 1e-3).unwrap();
             assert_eq!(v.real(U_V), 0.0, "mode {mode}");
         }
         let mut v = values(3);
-        Controller::new().initialize(&mut v, 0.0).unwrap();
+        Controller::new().initialize(&mut v, &EXP).unwrap();
         assert_eq!(v.real(P_REF), 2.13e5);
     }
 
@@ -330,7 +332,7 @@ mod tests {
         let mut v = values(2);
         v.set_integer(REF_DER_SOURCE, DER_BACKWARD_DIFFERENCE);
         let mut c = Controller::new();
-        c.initialize(&mut v, 0.0).unwrap();
+        c.initialize(&mut v, &EXP).unwrap();
         let mut t = 0.0;
         for k in 0..5 {
             // A ramp of 0.1 rad/s sampled every ms.

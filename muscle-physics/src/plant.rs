@@ -289,6 +289,52 @@ pub(crate) mod tests {
         }
     }
 
+    /// Central-difference linearisation at the equilibrium at -10 deg without
+    /// Coulomb friction, as in spec 1.6 (differences at x_v = 0 give the mean
+    /// of the in- and outflow gains).
+    fn linearisation() -> nalgebra::Matrix4<f64> {
+        let a = HydraulicArm::new(&PlantParameters { tau_c: 0.0, ..m_cal() });
+        let y0 = a.equilibrium(-10.0 * DEG);
+        let steps = [1e-6, 1e-6, 1.0, 1e-4];
+        let mut m = nalgebra::Matrix4::zeros();
+        for k in 0..4 {
+            let (mut yp, mut ym) = (y0, y0);
+            yp[k] += steps[k];
+            ym[k] -= steps[k];
+            let (fp, fm) = (a.rhs(&yp, 0.0), a.rhs(&ym, 0.0));
+            for i in 0..4 {
+                m[(i, k)] = (fp[i] - fm[i]) / (2.0 * steps[k]);
+            }
+        }
+        m
+    }
+
+    #[test]
+    fn linearisation_at_minus_10_degrees_matches_spec_1_6() {
+        let m = linearisation();
+        let spec = [
+            ((1, 0), -20.836),
+            ((1, 1), -4.1301),
+            ((1, 2), 1.10274e-4),
+            ((2, 1), -2.50068e6),
+            ((2, 3), 1.16842e6),
+            ((3, 3), -62.832),
+        ];
+        for ((i, k), want) in spec {
+            assert!((m[(i, k)] / want - 1.0).abs() < 2e-3, "A[{i}][{k}] = {} vs {want}", m[(i, k)]);
+        }
+        assert!(m[(2, 2)].abs() < 1e-3 && m[(0, 1)] == 1.0);
+        // The hydraulic mode: 2.74 Hz, damping ratio 0.12 (within 2 %).
+        let ev = m.complex_eigenvalues();
+        let mode = ev.iter().find(|e| e.im > 1.0).expect("an oscillatory mode");
+        let wn = mode.norm();
+        let (f, zeta) = (wn / (2.0 * PI), -mode.re / wn);
+        assert!((f / 2.74 - 1.0).abs() < 0.02, "f = {f} Hz");
+        assert!((zeta / 0.12 - 1.0).abs() < 0.02, "zeta = {zeta}");
+        assert!(ev.iter().any(|e| e.norm() < 1e-6), "the integrating pole at 0");
+        assert!(ev.iter().any(|e| (e.re + 62.832).abs() < 1e-3 && e.im.abs() < 1e-9), "the valve pole");
+    }
+
     #[test]
     fn floor_stops_the_pressure_falling() {
         let a = HydraulicArm::new(&m_cal());

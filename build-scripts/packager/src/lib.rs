@@ -4,14 +4,16 @@
 //!
 //! Adding an FMU to the project means one more entry in [`FMUS`].
 
-use fmi2_slave::ModelInfo;
+use fmi2_slave::{ModelInfo, ParameterSet};
 use fmi2_slave::variables::{Kind, Variable};
 use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 mod documentation;
+mod ssv;
 pub use documentation::documentation_html;
+pub use ssv::parameter_file;
 
 /// One FMU of the project.
 pub struct FmuSpec {
@@ -20,13 +22,25 @@ pub struct FmuSpec {
     pub lib_name: &'static str,
     /// The model's own part of documentation/index.html (equations, timing).
     pub documentation: &'static str,
+    /// Named parameter sets, shipped as resources/<set>.ssv and as
+    /// dist/<modelIdentifier>.<set>.ssv.
+    pub parameter_sets: &'static [ParameterSet],
 }
 
-pub const FMUS: &[FmuSpec] = &[FmuSpec {
-    info: &muscle_arm_controller::model::INFO,
-    lib_name: "muscle_arm_controller",
-    documentation: muscle_arm_controller::DOCUMENTATION,
-}];
+pub const FMUS: &[FmuSpec] = &[
+    FmuSpec {
+        info: &muscle_arm_controller::model::INFO,
+        lib_name: "muscle_arm_controller",
+        documentation: muscle_arm_controller::DOCUMENTATION,
+        parameter_sets: &[],
+    },
+    FmuSpec {
+        info: &hydraulic_muscle_arm::model::INFO,
+        lib_name: "hydraulic_muscle_arm",
+        documentation: hydraulic_muscle_arm::DOCUMENTATION,
+        parameter_sets: hydraulic_muscle_arm::parameter_sets::SETS,
+    },
+];
 
 pub fn find(model_identifier: &str) -> Option<&'static FmuSpec> {
     FMUS.iter().find(|f| f.info.model_identifier == model_identifier)
@@ -61,11 +75,19 @@ pub fn package(spec: &FmuSpec, lib_dir: &Path, out_dir: &Path) -> Result<PathBuf
     let options = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    let entries: [(String, &[u8]); 3] = [
+    let mut sets = Vec::new();
+    for set in spec.parameter_sets {
+        let text = parameter_file(spec.info, set)?;
+        let loose = out_dir.join(format!("{id}.{}.ssv", set.name));
+        std::fs::write(&loose, &text).map_err(|e| format!("{}: {e}", loose.display()))?;
+        sets.push((format!("resources/{}.ssv", set.name), text));
+    }
+    let mut entries: Vec<(String, &[u8])> = vec![
         ("modelDescription.xml".into(), xml.as_bytes()),
         (format!("binaries/{}/{id}.so", platform_folder()), &binary),
         ("documentation/index.html".into(), html.as_bytes()),
     ];
+    entries.extend(sets.iter().map(|(n, t)| (n.clone(), t.as_bytes())));
     for (name, data) in entries {
         zip.start_file(name.as_str(), options).map_err(|e| format!("{name}: {e}"))?;
         zip.write_all(data).map_err(|e| format!("{name}: {e}"))?;
