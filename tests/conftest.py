@@ -12,54 +12,119 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from fmi2_ctypes import Instance, Library  # noqa: E402
 
 CONTROLLER = "MuscleArmController"
+PLANT = "HydraulicMuscleArm"
+MODELS = [CONTROLLER, PLANT]
 
 
-def fmu_file(model):
-    path = DIST / f"{model}.fmu"
-    if not path.exists():
-        pytest.fail(f"{path} is missing: run build-scripts/build-fmus.sh first")
-    return path
+class Packaged:
+    """One packaged FMU from dist/, unpacked once per test session."""
+
+    def __init__(self, model, tmp_path_factory):
+        self.model = model
+        self.path = DIST / f"{model}.fmu"
+        if not self.path.exists():
+            pytest.fail(f"{self.path} is missing: run build-scripts/build-fmus.sh first")
+        self.dir = tmp_path_factory.mktemp(model)
+        with zipfile.ZipFile(self.path) as z:
+            z.extractall(self.dir)
+        self.md = read_model_description(str(self.path), validate=True)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.so = self.dir / "binaries" / "linux64" / f"{model}.so"
+        self.lib = Library(self.so)
+        self.guid = self.md.guid.encode()
+
+    def slave(self, name="slave"):
+        from fmpy.fmi2 import FMU2Slave
+        fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=str(self.dir), modelIdentifier=self.model,
+                        instanceName=name)
+        fmu.instantiate()
+        return fmu
+
+
+_packaged = {}
+
+
+def packaged(model, tmp_path_factory):
+    if model not in _packaged:
+        _packaged[model] = Packaged(model, tmp_path_factory)
+    return _packaged[model]
 
 
 @pytest.fixture(scope="session")
-def controller_fmu():
-    return fmu_file(CONTROLLER)
+def controller(tmp_path_factory):
+    return packaged(CONTROLLER, tmp_path_factory)
 
 
 @pytest.fixture(scope="session")
-def controller_dir(controller_fmu, tmp_path_factory):
-    d = tmp_path_factory.mktemp("controller")
-    with zipfile.ZipFile(controller_fmu) as z:
-        z.extractall(d)
-    return d
+def plant(tmp_path_factory):
+    return packaged(PLANT, tmp_path_factory)
+
+
+@pytest.fixture(scope="session", params=MODELS)
+def any_fmu(request, tmp_path_factory):
+    return packaged(request.param, tmp_path_factory)
+
+
+# Older names used by the controller tests.
+@pytest.fixture(scope="session")
+def controller_fmu(controller):
+    return controller.path
 
 
 @pytest.fixture(scope="session")
-def controller_md(controller_fmu):
-    return read_model_description(str(controller_fmu), validate=True)
+def controller_dir(controller):
+    return controller.dir
 
 
 @pytest.fixture(scope="session")
-def vr(controller_md):
-    return {v.name: v.valueReference for v in controller_md.modelVariables}
+def controller_md(controller):
+    return controller.md
 
 
 @pytest.fixture(scope="session")
-def controller_lib(controller_dir):
-    return Library(controller_dir / "binaries" / "linux64" / f"{CONTROLLER}.so")
+def vr(controller):
+    return controller.vr
 
 
-@pytest.fixture
-def new(controller_lib, controller_md):
-    """Factory of raw instances, freed after the test."""
+@pytest.fixture(scope="session")
+def controller_lib(controller):
+    return controller.lib
+
+
+def _factory(pkg):
     made = []
 
     def make(**kw):
-        kw.setdefault("guid", controller_md.guid.encode())
-        inst = Instance(controller_lib, **kw)
+        kw.setdefault("guid", pkg.guid)
+        inst = Instance(pkg.lib, **kw)
         made.append(inst)
         return inst
 
+    return make, made
+
+
+@pytest.fixture
+def new(controller):
+    """Factory of raw controller instances, freed after the test."""
+    make, made = _factory(controller)
     yield make
+    for inst in made:
+        inst.free()
+
+
+@pytest.fixture
+def new_any(any_fmu):
+    """Factory of raw instances of each FMU in turn."""
+    make, made = _factory(any_fmu)
+    yield make, any_fmu
+    for inst in made:
+        inst.free()
+
+
+@pytest.fixture
+def new_plant(plant):
+    """Factory of raw plant instances, freed after the test."""
+    make, made = _factory(plant)
+    yield make, plant
     for inst in made:
         inst.free()

@@ -19,13 +19,13 @@ fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus
 """.split())
 
 
-def test_fmpy_validation_reports_no_problem(controller_fmu):
-    assert validate_fmu(str(controller_fmu)) == []
+def test_fmpy_validation_reports_no_problem(any_fmu):
+    assert validate_fmu(str(any_fmu.path)) == []
 
 
-def test_fmutool_check_passes(controller_fmu):
+def test_fmutool_check_passes(any_fmu):
     fmutool = ROOT / ".venv" / "bin" / "fmutool"
-    r = subprocess.run([str(fmutool), "-input", str(controller_fmu), "-check"],
+    r = subprocess.run([str(fmutool), "-input", str(any_fmu.path), "-check"],
                        capture_output=True, text=True, timeout=120)
     out = r.stdout + r.stderr
     assert r.returncode == 0, out
@@ -34,34 +34,35 @@ def test_fmutool_check_passes(controller_fmu):
     assert "ERROR" not in out, out
 
 
-def test_exports_exactly_the_fmi2_cosimulation_api(controller_dir):
-    so = controller_dir / "binaries" / "linux64" / f"{CONTROLLER}.so"
-    r = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True)
+def test_exports_exactly_the_fmi2_cosimulation_api(any_fmu):
+    r = subprocess.run(["nm", "-D", "--defined-only", str(any_fmu.so)], capture_output=True, text=True, check=True)
     symbols = sorted(line.split()[-1] for line in r.stdout.splitlines() if line.strip())
     assert symbols == FMI2_CS_FUNCTIONS
     assert len(symbols) == 34
 
 
-def test_archive_layout_and_committed_model_description(controller_fmu):
-    with zipfile.ZipFile(controller_fmu) as z:
+def test_archive_layout_and_committed_model_description(any_fmu):
+    m = any_fmu.model
+    with zipfile.ZipFile(any_fmu.path) as z:
         names = set(z.namelist())
-        assert {"modelDescription.xml", f"binaries/linux64/{CONTROLLER}.so",
-                "documentation/index.html"} <= names
+        assert {"modelDescription.xml", f"binaries/linux64/{m}.so", "documentation/index.html"} <= names
         packed = z.read("modelDescription.xml").decode()
-        html = z.read("documentation/index.html").decode()
-    committed = (ROOT / "modelDescription" / f"{CONTROLLER}.xml").read_text()
+    committed = (ROOT / "modelDescription" / f"{m}.xml").read_text()
     assert packed == committed
 
 
-def test_documentation_lists_every_variable_with_its_unit(controller_fmu, controller_md):
-    with zipfile.ZipFile(controller_fmu) as z:
+def test_documentation_lists_every_variable_with_its_unit(any_fmu):
+    with zipfile.ZipFile(any_fmu.path) as z:
         html = z.read("documentation/index.html").decode()
-    for v in controller_md.modelVariables:
+    for v in any_fmu.md.modelVariables:
         assert f"<code>{v.name}</code>" in html
         if v.unit:
-            assert v.unit in html
-    assert "Tyreus-Luyben" in html and "[S0 p.5]" in html
-    assert "t<sub>k</sub> = t<sub>start</sub> + k Ts" in html
+            assert v.unit.replace("<", "&lt;") in html
+    assert "[S0 p.5]" in html
+    if any_fmu.model == CONTROLLER:
+        assert "Tyreus-Luyben" in html and "t<sub>k</sub> = t<sub>start</sub> + k Ts" in html
+    else:
+        assert "A_eff(x) = dV_m/dx" in html and "RODAS" in html
 
 
 def test_model_description_contract(controller_md):
@@ -94,3 +95,34 @@ def test_model_description_contract(controller_md):
     assert outputs == ["u_v", "u_ff", "p_ref"]
     cats = [c.name for c in md.logCategories]
     assert {"logStatusError", "logStatusWarning", "logAll"} <= set(cats)
+
+
+PLANT_PARAMETERS = """N l0 r0 alpha0 R theta0 theta_max m_load m_arm L b_v tau_c w_eps k_stop c_stop p_s p_t c_v
+tau_v q_sat beta_e V_h G_L dp_reg p_floor enc_counts theta_start""".split()
+
+
+def test_plant_model_description_contract(plant):
+    md = plant.md
+    assert md.coSimulation.modelIdentifier == "HydraulicMuscleArm"
+    by_name = {v.name: v for v in md.modelVariables}
+    assert by_name["u_v"].causality == "input" and by_name["u_v"].unit == "V"
+    outputs = {"theta": "rad", "theta_enc": "rad", "omega": "rad/s", "p_m": "Pa", "q_v": "m3/s", "x_v": "V",
+               "V_m": "m3", "F_m": "N"}
+    for name, unit in outputs.items():
+        assert by_name[name].causality == "output" and by_name[name].unit == unit, name
+    for name in PLANT_PARAMETERS:
+        assert by_name[name].causality == "parameter", name
+    defaults = {"l0": 0.1778, "r0": 6.35e-3, "R": 0.034, "m_load": 4.54, "m_arm": 0.5, "L": 0.4182, "b_v": 3.4,
+                "tau_c": 0.5, "w_eps": 0.01, "k_stop": 5e3, "c_stop": 50.0, "p_s": 7.6e5, "p_t": 0.0,
+                "c_v": 7.062e-8, "beta_e": 6e6, "V_h": 30e-6, "G_L": 0.0, "dp_reg": 2000.0, "p_floor": -0.9e5}
+    for name, value in defaults.items():
+        assert float(by_name[name].start) == value, name
+    import math
+    assert abs(float(by_name["alpha0"].start) - math.radians(29.7)) < 1e-15
+    assert abs(float(by_name["theta_start"].start) - math.radians(-10)) < 1e-15
+    assert abs(float(by_name["tau_v"].start) - 1 / (2 * math.pi * 10)) < 1e-15
+    assert abs(float(by_name["q_sat"].start) * 6e4 - 4.0) < 1e-12
+    assert int(by_name["N"].start) == 6 and int(by_name["enc_counts"].start) == 10000
+    assert by_name["p_m"].displayUnit == "bar" and by_name["q_v"].displayUnit == "L/min"
+    assert by_name["theta"].displayUnit == "deg"
+    assert [u.variable.name for u in md.outputs][:8] == list(outputs)

@@ -42,6 +42,14 @@ ALLOWED = {
 }
 
 
+# Per FMU: an output, a fixed Integer parameter, an input, and whether the
+# FMU interpolates inputs (fmi2SetRealInputDerivatives).
+NAMES = {
+    "MuscleArmController": dict(output="u_v", integer="mode", input="theta", interpolates=True),
+    "HydraulicMuscleArm": dict(output="theta", integer="solver", input="u_v", interpolates=False),
+}
+
+
 def drive(inst, state, vr):
     """Bring a fresh instance into `state`."""
     if state == INST:
@@ -62,7 +70,7 @@ def drive(inst, state, vr):
     raise AssertionError(state)
 
 
-def call(inst, name, vr, snapshot, snapshot_bytes):
+def call(inst, name, vr, snapshot, snapshot_bytes, names):
     """Calls `name` with arguments that are valid apart from the state."""
     lib, c = inst.lib, inst.c
     out_r, out_i, out_s = Real(), Integer(), C.c_int()
@@ -74,13 +82,13 @@ def call(inst, name, vr, snapshot, snapshot_bytes):
                 "fmi2Reset", "fmi2CancelStep"):
         return getattr(lib, name)(c)
     if name == "fmi2GetReal":
-        return inst.get_real([vr["u_v"]])[0]
+        return inst.get_real([vr[names["output"]]])[0]
     if name == "fmi2GetInteger":
-        return inst.get_integer([vr["mode"]])[0]
+        return inst.get_integer([vr[names["integer"]]])[0]
     if name in ("fmi2GetBoolean", "fmi2GetString", "fmi2SetBoolean", "fmi2SetString", "fmi2SetInteger"):
         return getattr(lib, name)(c, None, 0, None)
     if name == "fmi2SetReal":
-        return inst.set_real([vr["theta"]], [-0.1])
+        return inst.set_real([vr[names["input"]]], [-0.1])
     if name == "fmi2GetFMUstate":
         s = C.c_void_p()
         st = lib.fmi2GetFMUstate(c, C.byref(s))
@@ -105,7 +113,7 @@ def call(inst, name, vr, snapshot, snapshot_bytes):
     if name == "fmi2GetDirectionalDerivative":
         return lib.fmi2GetDirectionalDerivative(c, None, 0, None, 0, None, None)
     if name == "fmi2SetRealInputDerivatives":
-        return lib.fmi2SetRealInputDerivatives(c, array(VR, [vr["theta_ref"]]), 1, array(Integer, [1]),
+        return lib.fmi2SetRealInputDerivatives(c, array(VR, [vr[names["input"]]]), 1, array(Integer, [1]),
                                                array(Real, [0.1]))
     if name == "fmi2GetRealOutputDerivatives":
         return lib.fmi2GetRealOutputDerivatives(c, None, 0, None, None)
@@ -126,18 +134,22 @@ def call(inst, name, vr, snapshot, snapshot_bytes):
 
 @pytest.mark.parametrize("state", [INST, INIT, DONE, TERM, ERR])
 @pytest.mark.parametrize("name", sorted(ALLOWED))
-def test_state_machine(name, state, new, vr):
+def test_state_machine(name, state, new_any):
+    new, pkg = new_any
+    vr, names = pkg.vr, NAMES[pkg.model]
     inst = new()
     snapshot = inst.get_state()  # taken in instantiated, valid everywhere
     snapshot_bytes = inst.serialize(snapshot)
     drive(inst, state, vr)
     inst.messages.clear()
-    status = call(inst, name, vr, snapshot, snapshot_bytes)
+    status = call(inst, name, vr, snapshot, snapshot_bytes, names)
     illegal = [m for m in inst.errors() if "illegal call sequence" in m]
     if state in ALLOWED[name]:
         assert not illegal, illegal
         if name == "fmi2GetDirectionalDerivative":
             assert status == ERROR and "providesDirectionalDerivative = false" in inst.errors()[0]
+        elif name == "fmi2SetRealInputDerivatives" and not names["interpolates"]:
+            assert status == ERROR and "canInterpolateInputs = false" in inst.errors()[0]
         elif name in ("fmi2GetStatus", "fmi2GetIntegerStatus", "fmi2GetStringStatus"):
             assert status == DISCARD  # status information this slave does not have
         else:
@@ -148,7 +160,7 @@ def test_state_machine(name, state, new, vr):
         # After an error only what the standard allows there is accepted.
         assert inst.step(0.0, 1e-3) == ERROR
         assert inst.errors()[-1] == "fmi2DoStep: illegal call sequence in state error"
-        assert inst.get_real([vr["u_v"]])[0] == OK
+        assert inst.get_real([vr[names["output"]]])[0] == OK
         assert inst.lib.fmi2Reset(inst.c) == OK
         inst.init()
         assert inst.step(0.0, 1e-3) == OK
@@ -273,7 +285,8 @@ def test_null_arguments(new, vr, controller_lib):
     controller_lib.fmi2FreeInstance(None)
 
 
-def test_instantiate_refuses_bad_arguments(new, controller_lib, controller_md):
+def test_instantiate_refuses_bad_arguments(new_any):
+    new, pkg = new_any
     inst = new(guid=b"{00000000-0000-0000-0000-000000000000}")
     assert not inst.c
     assert "does not match this FMU's GUID" in inst.errors()[0]
@@ -283,15 +296,24 @@ def test_instantiate_refuses_bad_arguments(new, controller_lib, controller_md):
     assert not inst.c and "instanceName" in inst.errors()[0]
     inst = new(guid=None)
     assert not inst.c and "fmuGUID is NULL" in inst.errors()[0]
-    g = controller_md.guid.encode()
-    assert not controller_lib.fmi2Instantiate(b"x", 1, g, b"", None, 0, 0)
-    assert not controller_lib.fmi2Instantiate(b"x", 1, g, b"", C.byref(Callbacks()), 0, 0)
+    g = pkg.guid
+    assert not pkg.lib.fmi2Instantiate(b"x", 1, g, b"", None, 0, 0)
+    assert not pkg.lib.fmi2Instantiate(b"x", 1, g, b"", C.byref(Callbacks()), 0, 0)
+    # The other FMU's GUID is refused too.
+    import xml.etree.ElementTree as ET
+    from conftest import ROOT
+    other = [m for m in NAMES if m != pkg.model][0]
+    other_guid = ET.parse(ROOT / "modelDescription" / f"{other}.xml").getroot().get("guid").encode()
+    assert other_guid != pkg.guid
+    inst = new(guid=other_guid)
+    assert not inst.c and "does not match this FMU's GUID" in inst.errors()[0]
 
 
 @pytest.mark.parametrize("resource", [None, b"", b"file:///tmp/a%20b/resources", b"file:/tmp/r",
                                       b"file:////tmp/r", b"file://localhost/tmp/r", b"/tmp/r",
                                       b"C:\\weird\\path"])
-def test_any_resource_location_is_accepted(new, vr, resource):
+def test_any_resource_location_is_accepted(new_any, resource):
+    new, _ = new_any
     inst = new(resource=resource)
     assert inst.c
     inst.init()
@@ -319,7 +341,9 @@ def reseal(data, guid):
     return body + struct.pack("<I", zlib.crc32(body))
 
 
-def test_corrupted_or_foreign_state_buffers_are_rejected(new, vr):
+def test_corrupted_or_foreign_state_buffers_are_rejected(new_any):
+    new, pkg = new_any
+    vr = pkg.vr
     inst = stepping(new, vr)
     for k in range(10):
         inst.step(k * 1e-3, 1e-3)
