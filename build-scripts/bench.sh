@@ -3,5 +3,5 @@
 # which `cargo bench` alone does not refresh, so build it first.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-cargo build --release --locked -p fmu-controller
-cargo bench --locked -p fmu-controller --bench do_step "$@"
+cargo build --release --locked -p fmu-controller -p fmu-plant
+cargo bench --locked -p fmu-controller -p fmu-plant --bench do_step "$@"

@@ -826,11 +826,15 @@ macro_rules! export_fmu {
     };
 }
 
-/// A master-side logger for tests that drive an FMU through its C functions
-/// in process (feature `testing`).
+/// Test support for FMUs built on this layer (feature `testing`): a
+/// collecting logger, an in-process driver that goes through the same
+/// functions as the exported symbols, and an allocation counter.
 #[cfg(feature = "testing")]
 pub mod testing {
     use super::*;
+    use std::alloc::{GlobalAlloc, Layout, System};
+    use std::cell::Cell;
+    use std::marker::PhantomData;
     use std::sync::Mutex;
 
     /// Collected log lines: "status category: message".
@@ -876,5 +880,233 @@ pub mod testing {
             stepFinished: None,
             componentEnvironment: log as *const Log as *mut _,
         }
+    }
+
+    /// One instance of model `M`, driven in process through the functions
+    /// behind the exported symbols.
+    pub struct Slave<M: Model> {
+        c: fmi2Component,
+        // Boxed so that their addresses stay fixed for the instance.
+        _callbacks: Box<fmi2CallbackFunctions>,
+        log: Box<Log>,
+        _model: PhantomData<M>,
+    }
+
+    impl<M: Model> Slave<M> {
+        pub fn new() -> Slave<M> {
+            let log = Box::new(Log::default());
+            let callbacks = Box::new(callbacks(&log));
+            let guid = CString::new(crate::guid::guid(&M::INFO)).expect("no NUL");
+            // SAFETY: valid strings; the callbacks and the log live as long
+            // as the instance (freed first in Drop).
+            let c = unsafe {
+                instantiate::<M>(c"test".as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &*callbacks, 0, 0)
+            };
+            assert!(!c.is_null(), "instantiate failed: {:?}", log.lock().map(|l| l.clone()));
+            Slave { c, _callbacks: callbacks, log, _model: PhantomData }
+        }
+        pub fn log(&self) -> Vec<String> {
+            self.log.lock().map(|l| l.clone()).unwrap_or_default()
+        }
+        pub fn set_real(&self, vr: &[u32], v: &[f64]) -> fmi2Status {
+            assert_eq!(vr.len(), v.len());
+            // SAFETY: live instance, arrays of equal length.
+            unsafe { set_values::<M, f64>(self.c, Call::SetReal, vr.as_ptr(), vr.len(), v.as_ptr(), Instance::set_real) }
+        }
+        pub fn set_integer(&self, vr: &[u32], v: &[i32]) -> fmi2Status {
+            assert_eq!(vr.len(), v.len());
+            // SAFETY: live instance, arrays of equal length.
+            unsafe { set_values::<M, i32>(self.c, Call::SetInteger, vr.as_ptr(), vr.len(), v.as_ptr(), Instance::set_integer) }
+        }
+        pub fn get_real(&self, vr: &[u32], v: &mut [f64]) -> fmi2Status {
+            assert_eq!(vr.len(), v.len());
+            // SAFETY: live instance, arrays of equal length.
+            unsafe { get_values::<M, f64>(self.c, Call::GetReal, vr.as_ptr(), vr.len(), v.as_mut_ptr(), Instance::get_real) }
+        }
+        /// setupExperiment(start 0), enter and exit initialization mode.
+        pub fn init(&self) {
+            // SAFETY: live instance.
+            unsafe {
+                assert_eq!(setup_experiment::<M>(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+                assert_eq!(simple::<M>(self.c, Call::EnterInitializationMode), fmi2OK);
+                assert_eq!(simple::<M>(self.c, Call::ExitInitializationMode), fmi2OK, "{:?}", self.log());
+            }
+        }
+        pub fn do_step(&self, t: f64, h: f64) -> fmi2Status {
+            // SAFETY: live instance.
+            unsafe { do_step::<M>(self.c, t, h, 1) }
+        }
+        /// The current FMU state, serialized.
+        pub fn save(&self) -> Vec<u8> {
+            let mut state: fmi2FMUstate = std::ptr::null_mut();
+            let mut size = 0usize;
+            // SAFETY: live instance; out-pointers to locals; the state is freed.
+            unsafe {
+                assert_eq!(get_fmu_state::<M>(self.c, &mut state), fmi2OK);
+                assert_eq!(serialized_fmu_state_size::<M>(self.c, state, &mut size), fmi2OK);
+                let mut buf = vec![0 as fmi2Byte; size];
+                assert_eq!(serialize_fmu_state::<M>(self.c, state, buf.as_mut_ptr(), size), fmi2OK);
+                assert_eq!(free_fmu_state::<M>(self.c, &mut state), fmi2OK);
+                buf.into_iter().map(|b| b as u8).collect()
+            }
+        }
+        /// Restores a serialized FMU state.
+        pub fn restore(&self, bytes: &[u8]) -> fmi2Status {
+            let mut state: fmi2FMUstate = std::ptr::null_mut();
+            // SAFETY: live instance; buffer of bytes.len() bytes; state freed.
+            unsafe {
+                let st = deserialize_fmu_state::<M>(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut state);
+                if st != fmi2OK {
+                    return st;
+                }
+                let st = set_fmu_state::<M>(self.c, state);
+                free_fmu_state::<M>(self.c, &mut state);
+                st
+            }
+        }
+    }
+
+    impl<M: Model> Default for Slave<M> {
+        fn default() -> Self {
+            Self::new()
+        }
+    }
+
+    impl<M: Model> Drop for Slave<M> {
+        fn drop(&mut self) {
+            // SAFETY: the instance is live and not used afterwards.
+            unsafe { free_instance::<M>(self.c) }
+        }
+    }
+
+    /// An FMU's shared library loaded like a master loads it, for
+    /// benchmarks through the real exported symbols.
+    pub struct Loaded {
+        _lib: libloading::Library,
+        c: fmi2Component,
+        free: unsafe extern "C" fn(fmi2Component),
+        set_real: unsafe extern "C" fn(fmi2Component, *const u32, usize, *const f64) -> fmi2Status,
+        get_real: unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut f64) -> fmi2Status,
+        set_integer: unsafe extern "C" fn(fmi2Component, *const u32, usize, *const i32) -> fmi2Status,
+        do_step: unsafe extern "C" fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status,
+        enter: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
+        exit: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
+        setup: unsafe extern "C" fn(fmi2Component, fmi2Boolean, f64, f64, fmi2Boolean, f64) -> fmi2Status,
+        _callbacks: Box<fmi2CallbackFunctions>,
+        _log: Box<Log>,
+    }
+
+    impl Loaded {
+        /// Loads `path` (the built lib<name>.so) and instantiates model `M`.
+        pub fn new<M: Model>(path: &std::path::Path) -> Loaded {
+            type Instantiate = unsafe extern "C" fn(
+                fmi2String,
+                fmi2Type,
+                fmi2String,
+                fmi2String,
+                *const fmi2CallbackFunctions,
+                fmi2Boolean,
+                fmi2Boolean,
+            ) -> fmi2Component;
+            let log = Box::new(Log::default());
+            let callbacks = Box::new(callbacks(&log));
+            let guid = CString::new(crate::guid::guid(&M::INFO)).expect("no NUL");
+            // SAFETY: loading an FMU library of this project; the symbols have
+            // the FMI 2.0 signatures (checked by fmi2-abi-check) and the
+            // function pointers are used only while `_lib` is alive.
+            unsafe {
+                let lib = libloading::Library::new(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+                let instantiate: Instantiate = *lib.get(b"fmi2Instantiate").expect("symbol");
+                let c = instantiate(c"bench".as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &*callbacks, 0, 0);
+                assert!(!c.is_null(), "instantiate failed");
+                Loaded {
+                    c,
+                    free: *lib.get(b"fmi2FreeInstance").expect("symbol"),
+                    set_real: *lib.get(b"fmi2SetReal").expect("symbol"),
+                    get_real: *lib.get(b"fmi2GetReal").expect("symbol"),
+                    set_integer: *lib.get(b"fmi2SetInteger").expect("symbol"),
+                    do_step: *lib.get(b"fmi2DoStep").expect("symbol"),
+                    enter: *lib.get(b"fmi2EnterInitializationMode").expect("symbol"),
+                    exit: *lib.get(b"fmi2ExitInitializationMode").expect("symbol"),
+                    setup: *lib.get(b"fmi2SetupExperiment").expect("symbol"),
+                    _lib: lib,
+                    _callbacks: callbacks,
+                    _log: log,
+                }
+            }
+        }
+        pub fn set_real(&self, vr: &[u32], v: &[f64]) -> fmi2Status {
+            // SAFETY: live instance, arrays of equal length.
+            unsafe { (self.set_real)(self.c, vr.as_ptr(), vr.len().min(v.len()), v.as_ptr()) }
+        }
+        pub fn set_integer(&self, vr: &[u32], v: &[i32]) -> fmi2Status {
+            // SAFETY: live instance, arrays of equal length.
+            unsafe { (self.set_integer)(self.c, vr.as_ptr(), vr.len().min(v.len()), v.as_ptr()) }
+        }
+        pub fn get_real(&self, vr: &[u32], v: &mut [f64]) -> fmi2Status {
+            // SAFETY: live instance, arrays of equal length.
+            unsafe { (self.get_real)(self.c, vr.as_ptr(), vr.len().min(v.len()), v.as_mut_ptr()) }
+        }
+        pub fn init(&self) {
+            // SAFETY: live instance.
+            unsafe {
+                assert_eq!((self.setup)(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+                assert_eq!((self.enter)(self.c), fmi2OK);
+                assert_eq!((self.exit)(self.c), fmi2OK);
+            }
+        }
+        pub fn do_step(&self, t: f64, h: f64) -> fmi2Status {
+            // SAFETY: live instance.
+            unsafe { (self.do_step)(self.c, t, h, 1) }
+        }
+    }
+
+    impl Drop for Loaded {
+        fn drop(&mut self) {
+            // SAFETY: the instance is live and not used afterwards; the
+            // library is unloaded after this (field order).
+            unsafe { (self.free)(self.c) }
+        }
+    }
+
+    /// lib<name>.so of the release build (benches run after
+    /// build-scripts/bench.sh has built it).
+    pub fn release_library(manifest_dir: &str, lib_name: &str) -> std::path::PathBuf {
+        let dir = std::env::var_os("CARGO_TARGET_DIR")
+            .map(std::path::PathBuf::from)
+            .unwrap_or_else(|| std::path::Path::new(manifest_dir).join("../target"));
+        dir.join(format!("release/lib{lib_name}.so"))
+    }
+
+    thread_local! {
+        static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+    }
+
+    /// A global allocator that counts allocations per thread. Install it in
+    /// a test binary with `#[global_allocator]`.
+    pub struct CountingAllocator;
+
+    // SAFETY: forwards to the system allocator; the counter is a const
+    // thread-local Cell, which never allocates itself.
+    unsafe impl GlobalAlloc for CountingAllocator {
+        unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+            ALLOCATIONS.with(|c| c.set(c.get() + 1));
+            // SAFETY: same contract as the caller's.
+            unsafe { System.alloc(l) }
+        }
+        unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+            // SAFETY: same contract as the caller's.
+            unsafe { System.dealloc(p, l) }
+        }
+        unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+            ALLOCATIONS.with(|c| c.set(c.get() + 1));
+            // SAFETY: same contract as the caller's.
+            unsafe { System.realloc(p, l, n) }
+        }
+    }
+
+    /// Allocations made on this thread so far (with [`CountingAllocator`]).
+    pub fn allocations() -> usize {
+        ALLOCATIONS.with(Cell::get)
     }
 }

@@ -1,44 +1,12 @@
 //! doStep, get and set never touch the heap: a counting global allocator
-//! watches the exported C functions of the controller in process.
+//! watches the controller driven through the C-ABI functions, in process.
 
-mod support;
-
+use fmi2_slave::abi::testing::{CountingAllocator, Slave, allocations};
+use muscle_arm_controller::Controller;
 use muscle_arm_controller::variables::*;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use support::{Log, Slave};
-
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards to the system allocator; the counter is a plain
-// thread-local Cell that never allocates itself.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|c| c.set(c.get() + 1));
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(l) }
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(p, l) }
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        ALLOCATIONS.with(|c| c.set(c.get() + 1));
-        // SAFETY: same contract as the caller's.
-        unsafe { System.realloc(p, l, n) }
-    }
-}
 
 #[global_allocator]
-static A: Counting = Counting;
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(Cell::get)
-}
+static A: CountingAllocator = CountingAllocator;
 
 #[test]
 fn the_counter_sees_allocations() {
@@ -51,8 +19,7 @@ fn the_counter_sees_allocations() {
 #[test]
 fn step_get_and_set_do_not_allocate() {
     for mode in 1..=3 {
-        let log = Log::default();
-        let s = Slave::new(&log);
+        let s = Slave::<Controller>::new();
         assert_eq!(s.set_integer(&[MODE], &[mode]), 0);
         s.init();
         let inputs = [THETA_REF, THETA_REF_DER, THETA, P_M];

@@ -3,8 +3,7 @@
 //! headers (fmi2FunctionTypes.h). If a signature in `fmi2_slave::ffi_types`
 //! or in the export shims drifted, this crate would not compile.
 //!
-//! The shims are generic over the model, so checking one FMU checks the
-//! layer; each FMU crate can be added below.
+//! Each FMU crate of the project is checked (one line at the bottom).
 
 #![allow(non_snake_case)]
 
@@ -52,22 +51,6 @@ const _: () = {
     );
 };
 
-use muscle_arm_controller as controller;
-
-/// fmi2Instantiate takes the callback struct, which is a distinct (but
-/// layout-identical, checked above) Rust type in each crate; every other
-/// parameter type is taken from fmi-sys.
-#[allow(dead_code)]
-const INSTANTIATE: unsafe extern "C" fn(
-    std_abi::fmi2String,
-    std_abi::fmi2Type,
-    std_abi::fmi2String,
-    std_abi::fmi2String,
-    *const fmi2_slave::ffi::fmi2CallbackFunctions,
-    std_abi::fmi2Boolean,
-    std_abi::fmi2Boolean,
-) -> std_abi::fmi2Component = controller::fmi2Instantiate;
-
 /// Every field of the callback struct sits where the standard header puts it.
 const _: () = {
     use fmi2_slave::ffi::fmi2CallbackFunctions as Ours;
@@ -79,41 +62,63 @@ const _: () = {
     assert!(offset_of!(Ours, stepFinished) == offset_of!(Theirs, stepFinished));
 };
 
-same_signature!(controller:
-    fmi2GetTypesPlatform => fmi2GetTypesPlatformTYPE,
-    fmi2GetVersion => fmi2GetVersionTYPE,
-    fmi2SetDebugLogging => fmi2SetDebugLoggingTYPE,
-    fmi2FreeInstance => fmi2FreeInstanceTYPE,
-    fmi2SetupExperiment => fmi2SetupExperimentTYPE,
-    fmi2EnterInitializationMode => fmi2EnterInitializationModeTYPE,
-    fmi2ExitInitializationMode => fmi2ExitInitializationModeTYPE,
-    fmi2Terminate => fmi2TerminateTYPE,
-    fmi2Reset => fmi2ResetTYPE,
-    fmi2GetReal => fmi2GetRealTYPE,
-    fmi2GetInteger => fmi2GetIntegerTYPE,
-    fmi2GetBoolean => fmi2GetBooleanTYPE,
-    fmi2GetString => fmi2GetStringTYPE,
-    fmi2SetReal => fmi2SetRealTYPE,
-    fmi2SetInteger => fmi2SetIntegerTYPE,
-    fmi2SetBoolean => fmi2SetBooleanTYPE,
-    fmi2SetString => fmi2SetStringTYPE,
-    fmi2GetFMUstate => fmi2GetFMUstateTYPE,
-    fmi2SetFMUstate => fmi2SetFMUstateTYPE,
-    fmi2FreeFMUstate => fmi2FreeFMUstateTYPE,
-    fmi2SerializedFMUstateSize => fmi2SerializedFMUstateSizeTYPE,
-    fmi2SerializeFMUstate => fmi2SerializeFMUstateTYPE,
-    fmi2DeSerializeFMUstate => fmi2DeSerializeFMUstateTYPE,
-    fmi2GetDirectionalDerivative => fmi2GetDirectionalDerivativeTYPE,
-    fmi2SetRealInputDerivatives => fmi2SetRealInputDerivativesTYPE,
-    fmi2GetRealOutputDerivatives => fmi2GetRealOutputDerivativesTYPE,
-    fmi2DoStep => fmi2DoStepTYPE,
-    fmi2CancelStep => fmi2CancelStepTYPE,
-    fmi2GetStatus => fmi2GetStatusTYPE,
-    fmi2GetRealStatus => fmi2GetRealStatusTYPE,
-    fmi2GetIntegerStatus => fmi2GetIntegerStatusTYPE,
-    fmi2GetBooleanStatus => fmi2GetBooleanStatusTYPE,
-    fmi2GetStringStatus => fmi2GetStringStatusTYPE,
-);
+/// All 34 functions of one FMU crate. fmi2Instantiate takes the callback
+/// struct, a distinct (layout-identical, checked above) Rust type in each
+/// crate; every other parameter type of it is taken from fmi-sys.
+macro_rules! check_fmu {
+    ($fmu:ident) => {
+        #[allow(dead_code)]
+        const _: unsafe extern "C" fn(
+            std_abi::fmi2String,
+            std_abi::fmi2Type,
+            std_abi::fmi2String,
+            std_abi::fmi2String,
+            *const fmi2_slave::ffi::fmi2CallbackFunctions,
+            std_abi::fmi2Boolean,
+            std_abi::fmi2Boolean,
+        ) -> std_abi::fmi2Component = $fmu::fmi2Instantiate;
+        same_signature!($fmu:
+            fmi2GetTypesPlatform => fmi2GetTypesPlatformTYPE,
+            fmi2GetVersion => fmi2GetVersionTYPE,
+            fmi2SetDebugLogging => fmi2SetDebugLoggingTYPE,
+            fmi2FreeInstance => fmi2FreeInstanceTYPE,
+            fmi2SetupExperiment => fmi2SetupExperimentTYPE,
+            fmi2EnterInitializationMode => fmi2EnterInitializationModeTYPE,
+            fmi2ExitInitializationMode => fmi2ExitInitializationModeTYPE,
+            fmi2Terminate => fmi2TerminateTYPE,
+            fmi2Reset => fmi2ResetTYPE,
+            fmi2GetReal => fmi2GetRealTYPE,
+            fmi2GetInteger => fmi2GetIntegerTYPE,
+            fmi2GetBoolean => fmi2GetBooleanTYPE,
+            fmi2GetString => fmi2GetStringTYPE,
+            fmi2SetReal => fmi2SetRealTYPE,
+            fmi2SetInteger => fmi2SetIntegerTYPE,
+            fmi2SetBoolean => fmi2SetBooleanTYPE,
+            fmi2SetString => fmi2SetStringTYPE,
+            fmi2GetFMUstate => fmi2GetFMUstateTYPE,
+            fmi2SetFMUstate => fmi2SetFMUstateTYPE,
+            fmi2FreeFMUstate => fmi2FreeFMUstateTYPE,
+            fmi2SerializedFMUstateSize => fmi2SerializedFMUstateSizeTYPE,
+            fmi2SerializeFMUstate => fmi2SerializeFMUstateTYPE,
+            fmi2DeSerializeFMUstate => fmi2DeSerializeFMUstateTYPE,
+            fmi2GetDirectionalDerivative => fmi2GetDirectionalDerivativeTYPE,
+            fmi2SetRealInputDerivatives => fmi2SetRealInputDerivativesTYPE,
+            fmi2GetRealOutputDerivatives => fmi2GetRealOutputDerivativesTYPE,
+            fmi2DoStep => fmi2DoStepTYPE,
+            fmi2CancelStep => fmi2CancelStepTYPE,
+            fmi2GetStatus => fmi2GetStatusTYPE,
+            fmi2GetRealStatus => fmi2GetRealStatusTYPE,
+            fmi2GetIntegerStatus => fmi2GetIntegerStatusTYPE,
+            fmi2GetBooleanStatus => fmi2GetBooleanStatusTYPE,
+            fmi2GetStringStatus => fmi2GetStringStatusTYPE,
+        );
+    };
+}
+
+use hydraulic_muscle_arm as plant;
+use muscle_arm_controller as controller;
+check_fmu!(controller);
+check_fmu!(plant);
 
 #[cfg(test)]
 mod tests {
