@@ -1,0 +1,301 @@
+//! A coupled co-simulation of several FMU instances.
+//!
+//! Order of execution: the instances step in the order in which they were
+//! added. At each communication point t, an instance's inputs take the
+//! latest values of their sources: outputs of instances earlier in the order
+//! have already stepped to t (their outputs are those at t, Gauss-Seidel),
+//! outputs of instances later in the order are still those of t as well
+//! (not yet stepped). For a controller added before the plant, the plant
+//! then applies u_k computed from its own measurement at t_k over
+//! [t_k, t_k + h): the usual sampled-data loop without extra delay.
+
+use crate::ffi::{FmiError, Instance, LogMessage};
+use crate::fmu::Fmu;
+use crate::model_description::Type;
+use crate::signals::Signal;
+use std::sync::Arc;
+
+/// Where an input takes its value from.
+#[derive(Clone)]
+enum Source {
+    Output { node: usize, slot: usize },
+    Signal { signal: Arc<dyn Signal>, derivative: bool },
+}
+
+struct Node {
+    name: String,
+    instance: Instance,
+    input_vrs: Vec<u32>,
+    input_sources: Vec<Source>,
+    input_values: Vec<f64>,
+    /// Outputs read after each step (connections and probes).
+    output_vrs: Vec<u32>,
+    output_values: Vec<f64>,
+    reals: Vec<(u32, f64)>,
+    integers: Vec<(u32, i32)>,
+}
+
+/// A logged quantity.
+struct Probe {
+    label: String,
+    source: Source,
+}
+
+/// The logged time series of a run.
+#[derive(Clone, Debug, Default)]
+pub struct Trace {
+    pub labels: Vec<String>,
+    pub time: Vec<f64>,
+    pub columns: Vec<Vec<f64>>,
+    /// What the FMUs logged, with the instance name.
+    pub messages: Vec<(String, LogMessage)>,
+}
+
+impl Trace {
+    pub fn column(&self, label: &str) -> &[f64] {
+        let i = self.labels.iter().position(|l| l == label).unwrap_or_else(|| panic!("no column {label}"));
+        &self.columns[i]
+    }
+
+    pub fn to_csv(&self) -> String {
+        let mut s = format!("time,{}\n", self.labels.join(","));
+        for (k, t) in self.time.iter().enumerate() {
+            s.push_str(&format!("{t}"));
+            for c in &self.columns {
+                s.push_str(&format!(",{}", c[k]));
+            }
+            s.push('\n');
+        }
+        s
+    }
+}
+
+pub struct System {
+    nodes: Vec<Node>,
+    /// The model description of each node, for names, types and units.
+    fmus_md: Vec<crate::model_description::ModelDescription>,
+    probes: Vec<Probe>,
+}
+
+fn split(path: &str) -> Result<(&str, &str), String> {
+    path.split_once('.').ok_or(format!("`{path}` must be instance.variable"))
+}
+
+impl System {
+    pub fn new() -> System {
+        System { nodes: Vec::new(), fmus_md: Vec::new(), probes: Vec::new() }
+    }
+
+    /// Instantiates `fmu` as `name`; instances step in the order added.
+    pub fn add(&mut self, name: &str, fmu: &Fmu) -> Result<(), String> {
+        if self.nodes.iter().any(|n| n.name == name) {
+            return Err(format!("instance name `{name}` is used twice"));
+        }
+        let instance = Instance::new(Arc::clone(&fmu.api), name, &fmu.md.guid, &fmu.resource_uri(), false)?;
+        self.nodes.push(Node {
+            name: name.to_owned(),
+            instance,
+            input_vrs: Vec::new(),
+            input_sources: Vec::new(),
+            input_values: Vec::new(),
+            output_vrs: Vec::new(),
+            output_values: Vec::new(),
+            reals: Vec::new(),
+            integers: Vec::new(),
+        });
+        self.fmus_md.push(fmu.md.clone());
+        Ok(())
+    }
+
+    fn node(&self, name: &str) -> Result<usize, String> {
+        self.nodes.iter().position(|n| n.name == name).ok_or(format!("no instance named `{name}`"))
+    }
+
+    fn variable(&self, path: &str) -> Result<(usize, &crate::model_description::ScalarVariable), String> {
+        let (inst, var) = split(path)?;
+        let n = self.node(inst)?;
+        let v = self.fmus_md[n].variable(var).ok_or(format!("`{inst}` has no variable `{var}`"))?;
+        Ok((n, v))
+    }
+
+    /// Sets a parameter before initialization: `value` in `unit` (SI if
+    /// empty, or one of the variable's display units such as deg or bar).
+    pub fn parameter(&mut self, path: &str, value: f64, unit: &str) -> Result<(), String> {
+        let (n, v) = self.variable(path)?;
+        let (vr, kind) = (v.value_reference, v.kind());
+        match kind {
+            Type::Real => {
+                let si = self.fmus_md[n].to_si(v, value, unit)?;
+                self.nodes[n].reals.push((vr, si));
+            }
+            Type::Integer if value.fract() == 0.0 && unit.is_empty() => self.nodes[n].integers.push((vr, value as i32)),
+            _ => return Err(format!("`{path}` is of type {kind:?}; cannot set {value}{unit}")),
+        }
+        Ok(())
+    }
+
+    fn output_slot(&mut self, node: usize, vr: u32) -> usize {
+        let n = &mut self.nodes[node];
+        match n.output_vrs.iter().position(|&x| x == vr) {
+            Some(i) => i,
+            None => {
+                n.output_vrs.push(vr);
+                n.output_values.push(0.0);
+                n.output_vrs.len() - 1
+            }
+        }
+    }
+
+    fn real_input(&self, path: &str) -> Result<(usize, u32), String> {
+        let (n, v) = self.variable(path)?;
+        if v.causality != "input" || v.kind() != Type::Real {
+            return Err(format!("`{path}` is not a Real input"));
+        }
+        Ok((n, v.value_reference))
+    }
+
+    fn add_input(&mut self, node: usize, vr: u32, source: Source) {
+        let n = &mut self.nodes[node];
+        n.input_vrs.push(vr);
+        n.input_sources.push(source);
+        n.input_values.push(0.0);
+    }
+
+    /// Connects an output to an input, both as instance.variable.
+    pub fn connect(&mut self, from: &str, to: &str) -> Result<(), String> {
+        let (src, v) = self.variable(from)?;
+        if v.causality != "output" || v.kind() != Type::Real {
+            return Err(format!("`{from}` is not a Real output"));
+        }
+        let vr = v.value_reference;
+        let (dst, dvr) = self.real_input(to)?;
+        let slot = self.output_slot(src, vr);
+        self.add_input(dst, dvr, Source::Output { node: src, slot });
+        Ok(())
+    }
+
+    /// Drives an input with a signal's value, or with its derivative.
+    pub fn drive(&mut self, to: &str, signal: Arc<dyn Signal>, derivative: bool) -> Result<(), String> {
+        let (dst, vr) = self.real_input(to)?;
+        self.add_input(dst, vr, Source::Signal { signal, derivative });
+        Ok(())
+    }
+
+    /// Logs an output (instance.variable) under `label`.
+    pub fn log(&mut self, path: &str, label: &str) -> Result<(), String> {
+        let (n, v) = self.variable(path)?;
+        if v.kind() != Type::Real {
+            return Err(format!("`{path}` is not a Real variable"));
+        }
+        let vr = v.value_reference;
+        let slot = self.output_slot(n, vr);
+        self.probes.push(Probe { label: label.to_owned(), source: Source::Output { node: n, slot } });
+        Ok(())
+    }
+
+    /// Logs a signal under `label`.
+    pub fn log_signal(&mut self, signal: Arc<dyn Signal>, label: &str) {
+        self.probes.push(Probe { label: label.to_owned(), source: Source::Signal { signal, derivative: false } });
+    }
+
+    fn value(nodes: &[Node], source: &Source, t: f64) -> f64 {
+        match source {
+            Source::Output { node, slot } => nodes[*node].output_values[*slot],
+            Source::Signal { signal, derivative: false } => signal.value(t),
+            Source::Signal { signal, derivative: true } => signal.derivative(t),
+        }
+    }
+
+    fn set_inputs(&mut self, i: usize, t: f64) -> Result<(), FmiError> {
+        for k in 0..self.nodes[i].input_sources.len() {
+            let v = Self::value(&self.nodes, &self.nodes[i].input_sources[k], t);
+            self.nodes[i].input_values[k] = v;
+        }
+        let n = &mut self.nodes[i];
+        if n.input_vrs.is_empty() {
+            return Ok(());
+        }
+        n.instance.set_real(&n.input_vrs, &n.input_values)
+    }
+
+    fn read_outputs(&mut self, i: usize) -> Result<(), FmiError> {
+        let n = &mut self.nodes[i];
+        if n.output_vrs.is_empty() {
+            return Ok(());
+        }
+        n.instance.get_real(&n.output_vrs, &mut n.output_values)
+    }
+
+    fn record(&self, trace: &mut Trace, t: f64) {
+        trace.time.push(t);
+        for (c, p) in trace.columns.iter_mut().zip(&self.probes) {
+            c.push(Self::value(&self.nodes, &p.source, t));
+        }
+    }
+
+    fn initialize(&mut self, t0: f64, t_end: f64) -> Result<(), FmiError> {
+        for n in &mut self.nodes {
+            let (vrs, vals): (Vec<u32>, Vec<f64>) = n.reals.iter().cloned().unzip();
+            if !vrs.is_empty() {
+                n.instance.set_real(&vrs, &vals)?;
+            }
+            let (vrs, vals): (Vec<u32>, Vec<i32>) = n.integers.iter().cloned().unzip();
+            if !vrs.is_empty() {
+                n.instance.set_integer(&vrs, &vals)?;
+            }
+            n.instance.setup_experiment(t0, Some(t_end))?;
+            n.instance.enter_initialization_mode()?;
+        }
+        // Outputs in initialization mode, so that inputs start consistent
+        // (a controller's bumpless start needs the plant's initial state).
+        for i in 0..self.nodes.len() {
+            self.read_outputs(i)?;
+        }
+        for i in 0..self.nodes.len() {
+            self.set_inputs(i, t0)?;
+        }
+        for i in 0..self.nodes.len() {
+            self.nodes[i].instance.exit_initialization_mode()?;
+            self.read_outputs(i)?;
+        }
+        Ok(())
+    }
+
+    /// Runs from t0 to t_end with communication step h; logs at every step.
+    pub fn run(mut self, t0: f64, t_end: f64, h: f64) -> Result<Trace, String> {
+        let steps = ((t_end - t0) / h).round() as usize;
+        let mut trace = Trace {
+            labels: self.probes.iter().map(|p| p.label.clone()).collect(),
+            columns: vec![Vec::with_capacity(steps + 1); self.probes.len()],
+            ..Trace::default()
+        };
+        let result = (|| -> Result<(), FmiError> {
+            self.initialize(t0, t_end)?;
+            self.record(&mut trace, t0);
+            for k in 0..steps {
+                let t = t0 + k as f64 * h;
+                for i in 0..self.nodes.len() {
+                    self.set_inputs(i, t)?;
+                    self.nodes[i].instance.do_step(t, h)?;
+                    self.read_outputs(i)?;
+                }
+                self.record(&mut trace, t0 + (k + 1) as f64 * h);
+            }
+            for n in &mut self.nodes {
+                n.instance.terminate()?;
+            }
+            Ok(())
+        })();
+        for n in &self.nodes {
+            trace.messages.extend(n.instance.take_messages().into_iter().map(|m| (n.name.clone(), m)));
+        }
+        result.map_err(|e| e.to_string())?;
+        Ok(trace)
+    }
+}
+
+impl Default for System {
+    fn default() -> Self {
+        Self::new()
+    }
+}
