@@ -45,7 +45,7 @@ impl Api {
         // loading an FMU means; the symbols are read with the FMI 2.0
         // signatures of fmi2FunctionTypes.h and used only while `_lib` lives.
         unsafe {
-            let lib = libloading::Library::new(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let lib = libloading::Library::new(path).map_err(|e| match std::error::Error::source(&e) { Some(s) => format!("{}: {e}: {s}", path.display()), None => format!("{}: {e:?}", path.display()) })?;
             macro_rules! sym {
                 ($name:literal) => {
                     *lib.get($name).map_err(|e| format!("{}: {e}", path.display()))?
@@ -172,6 +172,11 @@ impl Instance {
             return Err(format!("{name}: fmi2Instantiate failed: {}", msgs.join("; ")));
         }
         Ok(Instance { api, c, name: name.to_owned(), log, _callbacks: cb })
+    }
+
+    /// A new instance of a loaded FMU.
+    pub fn create(fmu: &crate::fmu::Fmu, name: &str) -> Result<Instance, String> {
+        Instance::new(Arc::clone(&fmu.api), name, &fmu.md.guid, &fmu.resource_uri(), false)
     }
 
     /// Messages logged since the last call, removed from the buffer.
