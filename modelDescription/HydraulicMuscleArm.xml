@@ -82,22 +82,22 @@
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="p_m" valueReference="4" description="Gauge pressure common to all muscles (sensor)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+      <Real unit="Pa" displayUnit="bar" nominal="100000"/>
     </ScalarVariable>
     <ScalarVariable name="q_v" valueReference="5" description="Valve flow into the muscles (positive = filling)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+      <Real unit="m3/s" displayUnit="L/min" nominal="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="x_v" valueReference="6" description="Spool position as an equivalent voltage" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
     <ScalarVariable name="V_m" valueReference="7" description="Total volume of the muscles" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="ml"/>
+      <Real unit="m3" displayUnit="ml" nominal="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="F_m" valueReference="8" description="Total muscle tension" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="V_in" valueReference="9" description="Oil volume delivered through the valve since initialization (integral of q_v)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="ml"/>
+      <Real unit="m3" displayUnit="ml" nominal="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="N" valueReference="10" description="Number of muscles in parallel" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000" start="6"/>
@@ -154,7 +154,7 @@
       <Real unit="Pa" displayUnit="bar" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="c_v" valueReference="28" description="Valve flow coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.V.Pa0.5)" displayUnit="L/(min.V.bar0.5)" min="0" start="0.00000007062"/>
+      <Real unit="m3/(s.V.Pa0.5)" displayUnit="L/(min.V.bar0.5)" min="0" nominal="0.0000001" start="0.00000007062"/>
     </ScalarVariable>
     <ScalarVariable name="tau_v" valueReference="29" description="Spool time constant (10 Hz first-order lag)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="0" start="0.015915494309189534"/>
@@ -163,7 +163,7 @@
       <Real unit="m3/s" displayUnit="L/min" min="0" start="0.00006666666666666667"/>
     </ScalarVariable>
     <ScalarVariable name="beta_e" valueReference="31" description="Effective bulk modulus (oil, air, bladder, hoses)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="6000000"/>
+      <Real unit="Pa" displayUnit="bar" min="0" nominal="10000000" start="6000000"/>
     </ScalarVariable>
     <ScalarVariable name="V_h" valueReference="32" description="Hose and manifold volume" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" displayUnit="ml" min="0" start="0.00003"/>

@@ -69,7 +69,7 @@
       <Real unit="rad" displayUnit="deg" start="-0.17453292519943295"/>
     </ScalarVariable>
     <ScalarVariable name="p_m" valueReference="3" description="Measured muscle gauge pressure (used by mode 3; its start value is the M-CAL holding pressure at -10 deg)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="213000"/>
+      <Real unit="Pa" displayUnit="bar" nominal="100000" start="213000"/>
     </ScalarVariable>
     <ScalarVariable name="u_v" valueReference="4" description="Valve command, saturated to [u_min, u_max], held between samples" causality="output" variability="discrete" initial="calculated">
       <Real unit="V"/>
@@ -78,7 +78,7 @@
       <Real unit="V"/>
     </ScalarVariable>
     <ScalarVariable name="p_ref" valueReference="6" description="Pressure reference of the inner loop, clamped to [0, p_s] (mode 3; 0 otherwise)" causality="output" variability="discrete" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+      <Real unit="Pa" displayUnit="bar" nominal="100000"/>
     </ScalarVariable>
     <ScalarVariable name="mode" valueReference="7" description="Control law: 1 = PI, 2 = PI + model feedforward, 3 = cascaded PI-P + feedforward" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="1"/>
@@ -90,13 +90,13 @@
       <Real unit="V/(rad.s)" displayUnit="V/(deg.s)" min="0" start="3.598"/>
     </ScalarVariable>
     <ScalarVariable name="Kp_outer" valueReference="10" description="Proportional gain of the outer angle PI of the cascade (mode 3)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="Pa/rad" displayUnit="bar/deg" min="0" start="1109000"/>
+      <Real unit="Pa/rad" displayUnit="bar/deg" min="0" nominal="1000000" start="1109000"/>
     </ScalarVariable>
     <ScalarVariable name="Ki_outer" valueReference="11" description="Integral gain of the outer angle PI of the cascade (mode 3)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="Pa/(rad.s)" displayUnit="bar/(deg.s)" min="0" start="1532000"/>
+      <Real unit="Pa/(rad.s)" displayUnit="bar/(deg.s)" min="0" nominal="1000000" start="1532000"/>
     </ScalarVariable>
     <ScalarVariable name="Kp_inner" valueReference="12" description="Proportional gain of the inner pressure loop (mode 3)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="V/Pa" displayUnit="V/bar" min="0" start="0.00002"/>
+      <Real unit="V/Pa" displayUnit="V/bar" min="0" nominal="0.00001" start="0.00002"/>
     </ScalarVariable>
     <ScalarVariable name="u_min" valueReference="13" description="Lower limit of the valve command" causality="parameter" variability="tunable" initial="exact">
       <Real unit="V" min="-10" max="10" start="-10"/>
@@ -129,10 +129,10 @@
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="-0.6981317007977318"/>
     </ScalarVariable>
     <ScalarVariable name="c_v" valueReference="23" description="Valve flow coefficient; the feedforward gain is 1/K_q0 with K_q0 = c_v sqrt(p_s/2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.V.Pa0.5)" displayUnit="L/(min.V.bar0.5)" min="0" start="0.00000007062"/>
+      <Real unit="m3/(s.V.Pa0.5)" displayUnit="L/(min.V.bar0.5)" min="0" nominal="0.0000001" start="0.00000007062"/>
     </ScalarVariable>
     <ScalarVariable name="p_s" valueReference="24" description="Supply gauge pressure: feedforward gain and upper clamp of p_ref" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="760000"/>
+      <Real unit="Pa" displayUnit="bar" min="0" nominal="100000" start="760000"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -2,7 +2,7 @@
 
 use clap::{Parser, Subcommand};
 use cosim::experiments::{self, Controller, Setup, Test};
-use cosim::signals::{Signal, Sine, Table};
+use cosim::signals::{Chirp, Signal, Sine, Table};
 use cosim::{Fmu, System, plots, report, tuning};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -74,6 +74,9 @@ enum Command {
         /// NAME.VAR=OFFSET,AMPLITUDE,FREQUENCY: drive an input with a sine (SI)
         #[arg(long = "sine")]
         sines: Vec<String>,
+        /// NAME.VAR=OFFSET,AMPLITUDE,F0,F1,DURATION: drive an input with a linear chirp (SI)
+        #[arg(long = "chirp")]
+        chirps: Vec<String>,
         /// NAME.VAR=FILE.csv: drive an input from a time,value table
         #[arg(long = "table")]
         tables: Vec<String>,
@@ -256,6 +259,7 @@ fn run(
     params: &[String],
     connections: &[String],
     sines: &[String],
+    chirps: &[String],
     tables: &[String],
     logs: &[String],
     stop: f64,
@@ -281,13 +285,22 @@ fn run(
         let (from, to) = pair(c, "--connect")?;
         sys.connect(&from, &to)?;
     }
-    for s in sines {
-        let (var, spec) = pair(s, "--sine")?;
-        let v: Vec<f64> = spec.split(',').map(|x| x.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| format!("--sine {s}: need OFFSET,AMPLITUDE,FREQUENCY"))?;
-        if v.len() != 3 {
-            return Err(format!("--sine {s}: need OFFSET,AMPLITUDE,FREQUENCY"));
+    let numbers = |s: &str, flag: &str, n: usize, what: &str| -> Result<(String, Vec<f64>), String> {
+        let (var, spec) = pair(s, flag)?;
+        let v: Vec<f64> = spec.split(',').map(|x| x.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| format!("{flag} {s}: need {what}"))?;
+        if v.len() != n {
+            return Err(format!("{flag} {s}: need {what}"));
         }
+        Ok((var, v))
+    };
+    for s in sines {
+        let (var, v) = numbers(s, "--sine", 3, "OFFSET,AMPLITUDE,FREQUENCY")?;
         let sig: Arc<dyn Signal> = Arc::new(Sine { offset: v[0], amplitude: v[1], frequency: v[2] });
+        sys.drive(&var, sig, false)?;
+    }
+    for s in chirps {
+        let (var, v) = numbers(s, "--chirp", 5, "OFFSET,AMPLITUDE,F0,F1,DURATION")?;
+        let sig: Arc<dyn Signal> = Arc::new(Chirp { offset: v[0], amplitude: v[1], f0: v[2], f1: v[3], duration: v[4] });
         sys.drive(&var, sig, false)?;
     }
     for t in tables {
@@ -317,8 +330,8 @@ fn main() -> ExitCode {
             meller(&dist, &out, &set, &controllers, frequencies, no_step, gains, threads, csv_every)
         }
         Command::Tune { dist, set, method } => tune(&dist, &set, &method),
-        Command::Run { fmus, params, connections, sines, tables, logs, stop, step, out } => {
-            run(&fmus, &params, &connections, &sines, &tables, &logs, stop, step, out)
+        Command::Run { fmus, params, connections, sines, chirps, tables, logs, stop, step, out } => {
+            run(&fmus, &params, &connections, &sines, &chirps, &tables, &logs, stop, step, out)
         }
     };
     match result {

@@ -56,6 +56,7 @@ pub static VARIABLES: [Variable; 25] = [
         .describe("Measured arm angle (connect the plant's theta_enc)"),
     Variable::real(P_M, "p_m")
         .input(2.13e5)
+        .nominal(1e5)
         .unit("Pa")
         .display("bar")
         .describe("Measured muscle gauge pressure (used by mode 3; its start value is the M-CAL holding pressure at -10 deg)"),
@@ -72,6 +73,7 @@ pub static VARIABLES: [Variable; 25] = [
     Variable::real(P_REF, "p_ref")
         .output()
         .discrete()
+        .nominal(1e5)
         .unit("Pa")
         .display("bar")
         .describe("Pressure reference of the inner loop, clamped to [0, p_s] (mode 3; 0 otherwise)"),
@@ -98,6 +100,7 @@ pub static VARIABLES: [Variable; 25] = [
         .source("Tyreus-Luyben on M-CAL, spec 2.2 (0.0628 V/(deg s))"),
     Variable::real(KP_OUTER, "Kp_outer")
         .parameter(1.109e6)
+        .nominal(1e6)
         .tunable()
         .min(0.0)
         .unit("Pa/rad")
@@ -106,6 +109,7 @@ pub static VARIABLES: [Variable; 25] = [
         .source("Tyreus-Luyben, inner loop closed, spec 2.4 (0.1935 bar/deg)"),
     Variable::real(KI_OUTER, "Ki_outer")
         .parameter(1.532e6)
+        .nominal(1e6)
         .tunable()
         .min(0.0)
         .unit("Pa/(rad.s)")
@@ -114,6 +118,7 @@ pub static VARIABLES: [Variable; 25] = [
         .source("Tyreus-Luyben, inner loop closed, spec 2.4 (0.2673 bar/(deg s))"),
     Variable::real(KP_INNER, "Kp_inner")
         .parameter(2e-5)
+        .nominal(1e-5)
         .tunable()
         .min(0.0)
         .unit("V/Pa")
@@ -190,6 +195,7 @@ pub static VARIABLES: [Variable; 25] = [
         .source("[ASSUMED] spec 1.5, lower end of Fig. 6"),
     Variable::real(C_V, "c_v")
         .parameter(7.062e-8)
+        .nominal(1e-7)
         .min(0.0)
         .unit("m3/(s.V.Pa0.5)")
         .display("L/(min.V.bar0.5)")
@@ -197,6 +203,7 @@ pub static VARIABLES: [Variable; 25] = [
         .source("[S0 4.2] 1.34 L/min/(V sqrt(bar))"),
     Variable::real(P_S, "p_s")
         .parameter(7.6e5)
+        .nominal(1e5)
         .min(0.0)
         .unit("Pa")
         .display("bar")

@@ -72,13 +72,14 @@ pub static VARIABLES: [Variable; 41] = [
     out(THETA_ENC, "theta_enc", "rad", "Arm angle as the encoder reports it (quantised to 2 pi/enc_counts)")
         .display("deg"),
     out(OMEGA, "omega", "rad/s", "Angular velocity of the arm").display("deg/s"),
-    out(P_M, "p_m", "Pa", "Gauge pressure common to all muscles (sensor)").display("bar"),
-    out(Q_V, "q_v", "m3/s", "Valve flow into the muscles (positive = filling)").display("L/min"),
+    out(P_M, "p_m", "Pa", "Gauge pressure common to all muscles (sensor)").display("bar").nominal(1e5),
+    out(Q_V, "q_v", "m3/s", "Valve flow into the muscles (positive = filling)").display("L/min").nominal(1e-4),
     out(X_V, "x_v", "V", "Spool position as an equivalent voltage"),
-    out(V_M, "V_m", "m3", "Total volume of the muscles").display("ml"),
+    out(V_M, "V_m", "m3", "Total volume of the muscles").display("ml").nominal(1e-4),
     out(F_M, "F_m", "N", "Total muscle tension"),
     out(V_IN, "V_in", "m3", "Oil volume delivered through the valve since initialization (integral of q_v)")
-        .display("ml"),
+        .display("ml")
+        .nominal(1e-4),
     Variable::integer(N, "N")
         .parameter(6.0)
         .range(1.0, 1000.0)
@@ -114,6 +115,7 @@ pub static VARIABLES: [Variable; 41] = [
     par(P_T, "p_t", 0.0, "Pa", "Tank gauge pressure", "[S0 3.2]").display("bar"),
     par(C_V, "c_v", 7.062e-8, "m3/(s.V.Pa0.5)", "Valve flow coefficient", "[S0 4.2] 1.34 L/min/(V sqrt(bar))")
         .min(0.0)
+        .nominal(1e-7)
         .display("L/(min.V.bar0.5)"),
     par(TAU_V, "tau_v", 0.015_915_494_309_189_534, "s", "Spool time constant (10 Hz first-order lag)", "[S0 p.12]")
         .min(0.0)
@@ -123,6 +125,7 @@ pub static VARIABLES: [Variable; 41] = [
         .display("L/min"),
     par(BETA_E, "beta_e", 6e6, "Pa", "Effective bulk modulus (oil, air, bladder, hoses)", "[CAL] spec 1.7")
         .min(0.0)
+        .nominal(1e7)
         .display("bar"),
     par(V_H, "V_h", 30e-6, "m3", "Hose and manifold volume", "[ASSUMED] spec 1.5").min(0.0).display("ml"),
     par(G_L, "G_L", 0.0, "m3/(s.Pa)", "Null leakage conductance of the valve", "[ASSUMED] critically centred, spec 1.5")
