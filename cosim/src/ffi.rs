@@ -2,10 +2,10 @@
 //! one instance of it. The only unsafe code of the master.
 
 use fmi2_slave::ffi::*;
-use std::ffi::{CStr, CString, c_char};
+use std::ffi::CString;
 use std::fmt;
 use std::path::Path;
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
 type Instantiate = unsafe extern "C" fn(
     fmi2String,
@@ -71,52 +71,8 @@ impl Api {
 }
 
 /// A message an FMU logged.
-#[derive(Clone, Debug)]
-pub struct LogMessage {
-    pub status: fmi2Status,
-    pub category: String,
-    pub message: String,
-}
-
-type Log = Mutex<Vec<LogMessage>>;
-
-unsafe extern "C" fn logger(
-    env: fmi2ComponentEnvironment,
-    _name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    message: fmi2String,
-    arg: *const c_char,
-) {
-    // SAFETY: `env` is the `Log` of the instance (boxed, outlives it). The
-    // logger is variadic in C; stable Rust cannot define one, so this reads
-    // the first variadic argument as a register value (sound on the x86-64
-    // and AArch64 System V ABIs, as fmpy's ctypes logger does) and uses it
-    // only for the format "%s". Other formats are logged as they are.
-    unsafe {
-        let text = |p: *const c_char| if p.is_null() { String::new() } else { CStr::from_ptr(p).to_string_lossy().into_owned() };
-        let fmt = text(message);
-        let message = if fmt == "%s" { text(arg) } else { fmt };
-        if let Ok(mut log) = (*(env as *const Log)).lock() {
-            log.push(LogMessage { status, category: text(category), message });
-        }
-    }
-}
-
-fn callbacks(log: &Log) -> fmi2CallbackFunctions {
-    type Fixed =
-        unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
-    type Variadic = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
-    // SAFETY: both are plain function pointers; see `logger` for the call.
-    let f = unsafe { std::mem::transmute::<Fixed, Variadic>(logger) };
-    fmi2CallbackFunctions {
-        logger: Some(f),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: log as *const Log as *mut _,
-    }
-}
+pub use fmi2_slave::abi::master::LogRecord as LogMessage;
+use fmi2_slave::abi::master::{CollectedLog as Log, collecting_callbacks as callbacks};
 
 /// An FMI call that returned fmi2Error or worse, with what the FMU logged.
 #[derive(Debug, Clone)]

@@ -826,19 +826,21 @@ macro_rules! export_fmu {
     };
 }
 
-/// Test support for FMUs built on this layer (feature `testing`): a
-/// collecting logger, an in-process driver that goes through the same
-/// functions as the exported symbols, and an allocation counter.
-#[cfg(feature = "testing")]
-pub mod testing {
+/// A master's side of logging, for masters and tests that load FMUs: a
+/// logger callback that collects every message.
+pub mod master {
     use super::*;
-    use std::alloc::{GlobalAlloc, Layout, System};
-    use std::cell::Cell;
-    use std::marker::PhantomData;
     use std::sync::Mutex;
 
-    /// Collected log lines: "status category: message".
-    pub type Log = Mutex<Vec<String>>;
+    /// One logged message.
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct LogRecord {
+        pub status: fmi2Status,
+        pub category: String,
+        pub message: String,
+    }
+
+    pub type CollectedLog = Mutex<Vec<LogRecord>>;
 
     unsafe extern "C" fn collect(
         env: fmi2ComponentEnvironment,
@@ -848,25 +850,27 @@ pub mod testing {
         message: fmi2String,
         arg: *const c_char,
     ) {
-        // SAFETY: `env` is the `&Log` registered in `callbacks`; the layer
-        // always calls the logger with the format "%s" and one C string.
+        // SAFETY: `env` is the `CollectedLog` registered in
+        // `collecting_callbacks`, which outlives the instance. Only the first
+        // variadic argument is read (see `collecting_callbacks`), and only for
+        // the format "%s"; other formats are kept as they are.
         unsafe {
-            let log = &*(env as *const Log);
-            let fmt = CStr::from_ptr(message).to_string_lossy();
-            let text = if fmt == "%s" { CStr::from_ptr(arg).to_string_lossy().into_owned() } else { fmt.into_owned() };
-            let cat = CStr::from_ptr(category).to_string_lossy();
-            if let Ok(mut l) = log.lock() {
-                l.push(format!("{status} {cat}: {text}"));
+            let text = |p: *const c_char| if p.is_null() { String::new() } else { CStr::from_ptr(p).to_string_lossy().into_owned() };
+            let fmt = text(message);
+            let message = if fmt == "%s" { text(arg) } else { fmt };
+            if let Ok(mut log) = (*(env as *const CollectedLog)).lock() {
+                log.push(LogRecord { status, category: text(category), message });
             }
         }
     }
 
     /// Callbacks whose logger appends to `log`, which must outlive the
     /// instance. The C logger is variadic; Rust cannot define a variadic
-    /// function on stable, so this one takes exactly the arguments the layer
-    /// passes ("%s" and one string). On the x86-64 and AArch64 System V ABIs
-    /// that call is compatible; fmpy's ctypes logger relies on the same.
-    pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
+    /// function on stable, so this one reads the first variadic argument as
+    /// an ordinary one. On the x86-64 and AArch64 System V ABIs that call is
+    /// compatible (variadic arguments are passed like the fixed ones);
+    /// fmpy's ctypes logger relies on the same.
+    pub fn collecting_callbacks(log: &CollectedLog) -> fmi2CallbackFunctions {
         type Fixed =
             unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
         type Variadic = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
@@ -878,9 +882,22 @@ pub mod testing {
             allocateMemory: None,
             freeMemory: None,
             stepFinished: None,
-            componentEnvironment: log as *const Log as *mut _,
+            componentEnvironment: log as *const CollectedLog as *mut _,
         }
     }
+}
+
+/// Test support for FMUs built on this layer (feature `testing`): a
+/// collecting logger, an in-process driver that goes through the same
+/// functions as the exported symbols, and an allocation counter.
+#[cfg(feature = "testing")]
+pub mod testing {
+    use super::*;
+    use std::alloc::{GlobalAlloc, Layout, System};
+    use std::cell::Cell;
+    use std::marker::PhantomData;
+
+    pub use super::master::{CollectedLog as Log, collecting_callbacks as callbacks};
 
     /// One instance of model `M`, driven in process through the functions
     /// behind the exported symbols.
@@ -905,8 +922,12 @@ pub mod testing {
             assert!(!c.is_null(), "instantiate failed: {:?}", log.lock().map(|l| l.clone()));
             Slave { c, _callbacks: callbacks, log, _model: PhantomData }
         }
+        /// The logged lines as "status category: message".
         pub fn log(&self) -> Vec<String> {
-            self.log.lock().map(|l| l.clone()).unwrap_or_default()
+            self.log
+                .lock()
+                .map(|l| l.iter().map(|r| format!("{} {}: {}", r.status, r.category, r.message)).collect())
+                .unwrap_or_default()
         }
         pub fn set_real(&self, vr: &[u32], v: &[f64]) -> fmi2Status {
             assert_eq!(vr.len(), v.len());

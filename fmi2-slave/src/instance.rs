@@ -277,32 +277,28 @@ impl<M: Model> Instance<M> {
 
     // -------------------------------------------------------------- getters
 
-    pub fn get_real(&mut self, vrs: &[Vr], out: &mut [f64]) -> Outcome {
+    /// Reads variables of one kind; the first unknown or mistyped value
+    /// reference stops the call with its name in the log.
+    fn get<T>(&mut self, call: Call, kind: Kind, vrs: &[Vr], out: &mut [T], read: impl Fn(&Values, Vr) -> T) -> Outcome {
         self.refresh_if_dirty();
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            self.variable(Call::GetReal, vr, Kind::Real)?;
-            *o = self.values.real(vr);
+            self.variable(call, vr, kind)?;
+            *o = read(&self.values, vr);
         }
         Ok(Status::Ok)
     }
 
+    pub fn get_real(&mut self, vrs: &[Vr], out: &mut [f64]) -> Outcome {
+        self.get(Call::GetReal, Kind::Real, vrs, out, Values::real)
+    }
+
     pub fn get_integer(&mut self, vrs: &[Vr], out: &mut [i32]) -> Outcome {
-        self.refresh_if_dirty();
-        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            self.variable(Call::GetInteger, vr, Kind::Integer)?;
-            *o = self.values.integer(vr);
-        }
-        Ok(Status::Ok)
+        self.get(Call::GetInteger, Kind::Integer, vrs, out, Values::integer)
     }
 
     /// Booleans as the C API wants them: fmi2True = 1, fmi2False = 0.
     pub fn get_boolean(&mut self, vrs: &[Vr], out: &mut [i32]) -> Outcome {
-        self.refresh_if_dirty();
-        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            self.variable(Call::GetBoolean, vr, Kind::Boolean)?;
-            *o = self.values.boolean(vr) as i32;
-        }
-        Ok(Status::Ok)
+        self.get(Call::GetBoolean, Kind::Boolean, vrs, out, |v, vr| v.boolean(vr) as i32)
     }
 
     /// No model of this project declares String variables; any value

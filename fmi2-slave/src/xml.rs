@@ -87,8 +87,10 @@ struct UnitXml {
     display: Vec<DisplayUnitXml>,
 }
 
+/// The BaseUnit element, shared with SSP files (same attributes); zero
+/// exponents are left out (their default).
 #[derive(Serialize)]
-struct BaseUnitXml {
+pub struct BaseUnitXml {
     #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
     kg: i32,
     #[serde(rename = "@m", skip_serializing_if = "is_zero")]
@@ -109,6 +111,12 @@ struct BaseUnitXml {
 
 fn is_zero(v: &i32) -> bool {
     *v == 0
+}
+
+impl From<units::Exponents> for BaseUnitXml {
+    fn from(e: units::Exponents) -> BaseUnitXml {
+        BaseUnitXml { kg: e[0], m: e[1], s: e[2], a: e[3], k: e[4], mol: e[5], cd: e[6], rad: e[7] }
+    }
 }
 
 #[derive(Serialize)]
@@ -308,16 +316,7 @@ pub fn model_description(info: &ModelInfo) -> Result<String, String> {
                 .iter()
                 .map(|u| UnitXml {
                     name: u.name,
-                    base: u.base.map(|e| BaseUnitXml {
-                        kg: e[0],
-                        m: e[1],
-                        s: e[2],
-                        a: e[3],
-                        k: e[4],
-                        mol: e[5],
-                        cd: e[6],
-                        rad: e[7],
-                    }),
+                    base: u.base.map(BaseUnitXml::from),
                     display: u
                         .display
                         .iter()

@@ -71,6 +71,10 @@ fn instance(log: &testing::Log) -> (fmi2Component, Box<fmi2CallbackFunctions>) {
     (c, cb)
 }
 
+fn log_lines(log: &testing::Log) -> Vec<String> {
+    log.lock().unwrap().iter().map(|r| format!("{} {}", r.category, r.message)).collect()
+}
+
 fn set_u(c: fmi2Component, u: f64) {
     // SAFETY: live instance, one-element arrays.
     let st = unsafe { abi::set_values::<Faulty, f64>(c, Call::SetReal, &0, 1, &u, fmi2_slave::Instance::set_real) };
@@ -85,7 +89,7 @@ fn panic_becomes_fatal_and_only_free_is_allowed() {
     // SAFETY: live instance.
     let st = unsafe { abi::do_step::<Faulty>(c, 0.0, 1e-3, 1) };
     assert_eq!(st, fmi2Fatal);
-    let lines = log.lock().unwrap().clone();
+    let lines = log_lines(&log);
     assert!(lines.iter().any(|l| l.contains("logStatusFatal") && l.contains("panic: model bug")), "{lines:?}");
     // SAFETY: live (fatal) instance.
     unsafe {
@@ -93,7 +97,7 @@ fn panic_becomes_fatal_and_only_free_is_allowed() {
         assert_eq!(abi::do_step::<Faulty>(c, 0.0, 1e-3, 1), fmi2Error);
         abi::free_instance::<Faulty>(c);
     }
-    assert!(log.lock().unwrap().iter().any(|l| l.contains("fmi2Reset: illegal call sequence in state fatal")));
+    assert!(log_lines(&log).iter().any(|l| l.contains("fmi2Reset: illegal call sequence in state fatal")));
 }
 
 #[test]
@@ -112,7 +116,7 @@ fn discard_enters_step_failed_where_terminate_is_allowed() {
         assert_eq!(abi::do_step::<Faulty>(c, 0.0, 1e-3, 1), fmi2Error);
         abi::free_instance::<Faulty>(c);
     }
-    let lines = log.lock().unwrap().clone();
+    let lines = log_lines(&log);
     assert!(lines.iter().any(|l| l.contains("logStatusDiscard") && l.contains("cannot reach the end")), "{lines:?}");
     assert!(lines.iter().any(|l| l.contains("fmi2DoStep: illegal call sequence in state terminated")), "{lines:?}");
 }

@@ -64,27 +64,7 @@ struct UnitXml<'a> {
     #[serde(rename = "@name")]
     name: &'a str,
     #[serde(rename = "ssc:BaseUnit", skip_serializing_if = "Option::is_none")]
-    base: Option<BaseUnitXml>,
-}
-
-#[derive(Serialize)]
-struct BaseUnitXml {
-    #[serde(rename = "@kg")]
-    kg: i32,
-    #[serde(rename = "@m")]
-    m: i32,
-    #[serde(rename = "@s")]
-    s: i32,
-    #[serde(rename = "@A")]
-    a: i32,
-    #[serde(rename = "@K")]
-    k: i32,
-    #[serde(rename = "@mol")]
-    mol: i32,
-    #[serde(rename = "@cd")]
-    cd: i32,
-    #[serde(rename = "@rad")]
-    rad: i32,
+    base: Option<fmi2_slave::xml::BaseUnitXml>,
 }
 
 /// The .ssv text of `set`; fails if a name is not a parameter of the model
@@ -128,16 +108,7 @@ pub fn parameter_file(info: &ModelInfo, set: &ParameterSet) -> Result<String, St
                 .iter()
                 .map(|&u| UnitXml {
                     name: u,
-                    base: fmi2_slave::units::find(u).and_then(|d| d.base).map(|e| BaseUnitXml {
-                        kg: e[0],
-                        m: e[1],
-                        s: e[2],
-                        a: e[3],
-                        k: e[4],
-                        mol: e[5],
-                        cd: e[6],
-                        rad: e[7],
-                    }),
+                    base: fmi2_slave::units::find(u).and_then(|d| d.base).map(Into::into),
                 })
                 .collect(),
         },

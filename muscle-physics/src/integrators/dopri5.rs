@@ -1,7 +1,7 @@
 //! Dormand–Prince 5(4) with FSAL and the classical step-size controller
 //! (Hairer, Nørsett, Wanner, Solving ODE I, §II.4–5).
 
-use super::{IntegrationError, Limits, Stats, System, Tolerance, all_finite, next_step};
+use super::{IntegrationError, Limits, StepControl, Stats, System, Tolerance, all_finite, next_step};
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -63,7 +63,7 @@ pub fn dopri5<S: System<N>, const N: usize>(
     let mut t = 0.0;
     let mut k1 = sys.rhs(y);
     stats.evaluations += 1;
-    let mut last_rejected = false;
+    let mut control = StepControl::new(5.0, 10.0);
     while t < span {
         if stats.accepted + stats.rejected >= limits.max_steps {
             return Err(IntegrationError::TooManySteps { t, steps: limits.max_steps });
@@ -85,7 +85,6 @@ pub fn dopri5<S: System<N>, const N: usize>(
             err[i] = step * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
         }
         let e = tol.norm(&err, y, &y_new);
-        let factor = if e == 0.0 { 10.0 } else { (0.9 * e.powf(-0.2)).clamp(0.2, 10.0) };
         if e <= 1.0 && all_finite(&y_new) {
             t = if truncated { span } else { t + step };
             *y = y_new;
@@ -95,15 +94,10 @@ pub fn dopri5<S: System<N>, const N: usize>(
                 stats.evaluations += 1;
             }
             stats.accepted += 1;
-            let grown = step * if last_rejected { factor.min(1.0) } else { factor };
-            // A step cut short to land on the end says little about the
-            // step the dynamics allow: never shrink the proposal for it.
-            *h = if truncated { grown.max(*h) } else { grown };
-            last_rejected = false;
+            control.accepted(e, step, truncated, h);
         } else {
             stats.rejected += 1;
-            *h = step * if e.is_finite() { factor.min(1.0) } else { 0.2 };
-            last_rejected = true;
+            control.rejected(e, step, h);
         }
     }
     if !all_finite(y) {

@@ -103,6 +103,40 @@ fn all_finite<const N: usize>(y: &[f64; N]) -> bool {
     y.iter().all(|v| v.is_finite())
 }
 
+/// Step-size control shared by the adaptive methods (Hairer's classical
+/// controller): grow or shrink by safety·err^(−1/order), within limits;
+/// no growth right after a rejection.
+struct StepControl {
+    exponent: f64,
+    max_growth: f64,
+    last_rejected: bool,
+}
+
+impl StepControl {
+    fn new(order: f64, max_growth: f64) -> StepControl {
+        StepControl { exponent: -1.0 / order, max_growth, last_rejected: false }
+    }
+
+    fn factor(&self, err: f64) -> f64 {
+        if err == 0.0 { self.max_growth } else { (0.9 * err.powf(self.exponent)).clamp(0.2, self.max_growth) }
+    }
+
+    /// New proposal after an accepted step of `step` (cut short to land on
+    /// the end of the interval if `truncated`; such a step says little about
+    /// the step the dynamics allow, so it never shrinks the proposal).
+    fn accepted(&mut self, err: f64, step: f64, truncated: bool, h: &mut f64) {
+        let f = self.factor(err);
+        let grown = step * if self.last_rejected { f.min(1.0) } else { f };
+        *h = if truncated { grown.max(*h) } else { grown };
+        self.last_rejected = false;
+    }
+
+    fn rejected(&mut self, err: f64, step: f64, h: &mut f64) {
+        *h = step * if err.is_finite() { self.factor(err).min(1.0) } else { 0.2 };
+        self.last_rejected = true;
+    }
+}
+
 /// The next step to try when `span` is left to integrate: the proposal, or
 /// exactly the rest if that would (nearly) reach the end.
 fn next_step(h_proposal: f64, remaining: f64) -> (f64, bool) {

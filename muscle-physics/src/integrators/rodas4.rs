@@ -3,7 +3,7 @@
 //! order-3 solution, stiffly accurate and L-stable. One Jacobian and one LU
 //! decomposition per step; the Jacobian is kept for a rejected step.
 
-use super::{IntegrationError, Limits, Stats, System, Tolerance, all_finite, next_step};
+use super::{IntegrationError, Limits, StepControl, Stats, System, Tolerance, all_finite, next_step};
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 
 pub(super) const GAMMA: f64 = 0.25;
@@ -91,7 +91,7 @@ where
 {
     let mut stats = Stats::default();
     let mut t = 0.0;
-    let mut last_rejected = false;
+    let mut control = StepControl::new(4.0, 6.0);
     let mut f0 = sys.rhs(y);
     let mut jac = sys.jacobian(y);
     stats.evaluations += 1;
@@ -106,20 +106,16 @@ where
         stats.evaluations += 5;
         let Some((y_new, err)) = step(sys, y, &f0, &jac, h_step) else {
             stats.rejected += 1;
-            *h = h_step * 0.2;
-            last_rejected = true;
+            control.rejected(f64::INFINITY, h_step, h);
             continue;
         };
         let e = tol.norm(&err, y, &y_new);
-        let factor = if e == 0.0 { 6.0 } else { (0.9 * e.powf(-0.25)).clamp(0.2, 6.0) };
         if e <= 1.0 && all_finite(&y_new) {
             t = if truncated { span } else { t + h_step };
             *y = y_new;
             sys.project(y);
             stats.accepted += 1;
-            let grown = h_step * if last_rejected { factor.min(1.0) } else { factor };
-            *h = if truncated { grown.max(*h) } else { grown };
-            last_rejected = false;
+            control.accepted(e, h_step, truncated, h);
             if t < span {
                 f0 = sys.rhs(y);
                 jac = sys.jacobian(y);
@@ -127,8 +123,7 @@ where
             }
         } else {
             stats.rejected += 1;
-            *h = h_step * if e.is_finite() { factor.min(1.0) } else { 0.2 };
-            last_rejected = true;
+            control.rejected(e, h_step, h);
         }
     }
     Ok(stats)
