@@ -137,6 +137,11 @@ impl RunResult {
 
 /// The closed loop: controller first, then plant (see `system`).
 pub fn run(setup: &Setup, controller: Controller, test: Test) -> Result<RunResult, String> {
+    run_for(setup, controller, test, test.duration(), 1)
+}
+
+/// As `run`, for `duration` seconds, logging every `every`-th step.
+pub fn run_for(setup: &Setup, controller: Controller, test: Test, duration: f64, every: usize) -> Result<RunResult, String> {
     let reference = test.reference();
     let mut sys = System::new();
     sys.add("controller", &setup.controller)?;
@@ -164,7 +169,7 @@ pub fn run(setup: &Setup, controller: Controller, test: Test) -> Result<RunResul
     sys.log("controller.u_ff", "u_ff")?;
     sys.log("controller.p_ref", "p_ref")?;
     sys.log("plant.p_m", "p_m")?;
-    let trace = sys.run(0.0, test.duration(), setup.step_size)?;
+    let trace = sys.run_logging_every(0.0, duration, setup.step_size, every)?;
     Ok(RunResult { controller, test, trace })
 }
 

@@ -262,11 +262,18 @@ impl System {
     }
 
     /// Runs from t0 to t_end with communication step h; logs at every step.
-    pub fn run(mut self, t0: f64, t_end: f64, h: f64) -> Result<Trace, String> {
+    pub fn run(self, t0: f64, t_end: f64, h: f64) -> Result<Trace, String> {
+        self.run_logging_every(t0, t_end, h, 1)
+    }
+
+    /// As `run`, logging only every `every`-th communication point (and the
+    /// first), for long runs.
+    pub fn run_logging_every(mut self, t0: f64, t_end: f64, h: f64, every: usize) -> Result<Trace, String> {
         let steps = ((t_end - t0) / h).round() as usize;
+        let every = every.max(1);
         let mut trace = Trace {
             labels: self.probes.iter().map(|p| p.label.clone()).collect(),
-            columns: vec![Vec::with_capacity(steps + 1); self.probes.len()],
+            columns: vec![Vec::with_capacity(steps / every + 1); self.probes.len()],
             ..Trace::default()
         };
         let result = (|| -> Result<(), FmiError> {
@@ -279,7 +286,9 @@ impl System {
                     self.nodes[i].instance.do_step(t, h)?;
                     self.read_outputs(i)?;
                 }
-                self.record(&mut trace, t0 + (k + 1) as f64 * h);
+                if (k + 1) % every == 0 {
+                    self.record(&mut trace, t0 + (k + 1) as f64 * h);
+                }
             }
             for n in &mut self.nodes {
                 n.instance.terminate()?;
