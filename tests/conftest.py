@@ -13,7 +13,8 @@ from fmi2_ctypes import Instance, Library  # noqa: E402
 
 CONTROLLER = "MuscleArmController"
 PLANT = "HydraulicMuscleArm"
-MODELS = [CONTROLLER, PLANT]
+REFERENCE = "MellerReference"
+MODELS = [CONTROLLER, PLANT, REFERENCE]
 
 
 class Packaged:
@@ -58,6 +59,11 @@ def controller(tmp_path_factory):
 @pytest.fixture(scope="session")
 def plant(tmp_path_factory):
     return packaged(PLANT, tmp_path_factory)
+
+
+@pytest.fixture(scope="session")
+def reference(tmp_path_factory):
+    return packaged(REFERENCE, tmp_path_factory)
 
 
 @pytest.fixture(scope="session", params=MODELS)

@@ -58,11 +58,13 @@ def test_documentation_lists_every_variable_with_its_unit(any_fmu):
         assert f"<code>{v.name}</code>" in html
         if v.unit:
             assert v.unit.replace("<", "&lt;") in html
-    assert "[S0 p.5]" in html
+    assert "[S0" in html
     if any_fmu.model == CONTROLLER:
         assert "Tyreus-Luyben" in html and "t<sub>k</sub> = t<sub>start</sub> + k Ts" in html
-    else:
+    elif any_fmu.model == "HydraulicMuscleArm":
         assert "A_eff(x) = dV_m/dx" in html and "RODAS" in html
+    else:
+        assert "tanh((t - t0)/tau)" in html
 
 
 def test_model_description_contract(controller_md):

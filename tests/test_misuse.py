@@ -47,6 +47,7 @@ ALLOWED = {
 NAMES = {
     "MuscleArmController": dict(output="u_v", integer="mode", input="theta", interpolates=True),
     "HydraulicMuscleArm": dict(output="theta", integer="solver", input="u_v", interpolates=False),
+    "MellerReference": dict(output="theta_ref", integer="shape", input=None, interpolates=False),
 }
 
 
@@ -88,6 +89,8 @@ def call(inst, name, vr, snapshot, snapshot_bytes, names):
     if name in ("fmi2GetBoolean", "fmi2GetString", "fmi2SetBoolean", "fmi2SetString", "fmi2SetInteger"):
         return getattr(lib, name)(c, None, 0, None)
     if name == "fmi2SetReal":
+        if names["input"] is None:  # an FMU without inputs: an empty set
+            return inst.lib.fmi2SetReal(c, None, 0, None)
         return inst.set_real([vr[names["input"]]], [-0.1])
     if name == "fmi2GetFMUstate":
         s = C.c_void_p()
@@ -113,6 +116,8 @@ def call(inst, name, vr, snapshot, snapshot_bytes, names):
     if name == "fmi2GetDirectionalDerivative":
         return lib.fmi2GetDirectionalDerivative(c, None, 0, None, 0, None, None)
     if name == "fmi2SetRealInputDerivatives":
+        if names["input"] is None:
+            return lib.fmi2SetRealInputDerivatives(c, None, 0, None, None)
         return lib.fmi2SetRealInputDerivatives(c, array(VR, [vr[names["input"]]]), 1, array(Integer, [1]),
                                                array(Real, [0.1]))
     if name == "fmi2GetRealOutputDerivatives":
@@ -302,7 +307,7 @@ def test_instantiate_refuses_bad_arguments(new_any):
     # The other FMU's GUID is refused too.
     import xml.etree.ElementTree as ET
     from conftest import ROOT
-    other = [m for m in NAMES if m != pkg.model][0]
+    other = [m for m in NAMES if m != pkg.model][0]  # any other FMU of the project
     other_guid = ET.parse(ROOT / "modelDescription" / f"{other}.xml").getroot().get("guid").encode()
     assert other_guid != pkg.guid
     inst = new(guid=other_guid)

@@ -36,6 +36,7 @@ pub const UNITS: &[Unit] = &[
     Unit { name: "1", base: Some([0, 0, 0, 0, 0, 0, 0, 0]), display: &[du("%", 100.0)] },
     Unit { name: "rad", base: Some([0, 0, 0, 0, 0, 0, 0, 1]), display: &[du("deg", DEG_PER_RAD)] },
     Unit { name: "rad/s", base: Some([0, 0, -1, 0, 0, 0, 0, 1]), display: &[du("deg/s", DEG_PER_RAD)] },
+    Unit { name: "Hz", base: Some([0, 0, -1, 0, 0, 0, 0, 0]), display: &[] },
     Unit { name: "s", base: Some([0, 0, 1, 0, 0, 0, 0, 0]), display: &[du("ms", 1e3)] },
     Unit { name: "m", base: Some([0, 1, 0, 0, 0, 0, 0, 0]), display: &[du("mm", 1e3)] },
     Unit { name: "m2", base: Some([0, 2, 0, 0, 0, 0, 0, 0]), display: &[du("cm2", 1e4)] },

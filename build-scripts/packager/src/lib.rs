@@ -40,6 +40,12 @@ pub const FMUS: &[FmuSpec] = &[
         documentation: hydraulic_muscle_arm::DOCUMENTATION,
         parameter_sets: hydraulic_muscle_arm::parameter_sets::SETS,
     },
+    FmuSpec {
+        info: &meller_reference::INFO,
+        lib_name: "meller_reference",
+        documentation: meller_reference::DOCUMENTATION,
+        parameter_sets: meller_reference::SETS,
+    },
 ];
 
 pub fn find(model_identifier: &str) -> Option<&'static FmuSpec> {

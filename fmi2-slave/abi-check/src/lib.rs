@@ -116,9 +116,11 @@ macro_rules! check_fmu {
 }
 
 use hydraulic_muscle_arm as plant;
+use meller_reference as reference;
 use muscle_arm_controller as controller;
 check_fmu!(controller);
 check_fmu!(plant);
+check_fmu!(reference);
 
 #[cfg(test)]
 mod tests {
