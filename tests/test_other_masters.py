@@ -47,3 +47,121 @@ def test_libcosim_sine(reference, controller, plant, rust, mode, f):
     assert abs(mag - float(row["magnitude_dB"])) <= 0.2
     assert abs(phase - float(row["phase_deg"])) <= 2.0
     assert rms == pytest.approx(float(row["rms_error_deg"]), rel=0.03)
+
+
+# ---------------------------------------------------------------- the .ssp
+
+SSP = ROOT / "dist" / "MuscleArmClosedLoop.ssp"
+DEG = 3.141592653589793 / 180
+
+
+def fmpy_ssp(mode, test):
+    """fmpy's SSP simulation: it applies no ParameterBinding, so the
+    system-level parameter files of the .ssp go in as its parameter_set."""
+    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import Parameter, read_ssv
+    if test == "step":
+        files = ["plant.M-CAL.step", "reference.step"]
+        extra = []
+        t_end = 20.0
+    else:
+        files = ["plant.M-CAL", "reference.sine"]
+        extra = [Parameter(name="reference.frequency", type="Real", value=float(test))]
+        t_end = 40.0
+    ps = read_ssv(str(SSP), resource=f"resources/MuscleArmClosedLoop.{files[0]}.ssv")
+    for f in files[1:]:
+        ps.parameters += read_ssv(str(SSP), resource=f"resources/MuscleArmClosedLoop.{f}.ssv").parameters
+    # A later entry of the same name wins in fmpy: the frequency after the sine set.
+    ps.parameters += extra + [Parameter(name="controller.mode", type="Integer", value=mode)]
+    res = simulate_ssp(str(SSP), stop_time=t_end, step_size=1e-3, parameter_set=ps)
+    # fmpy labels the values after a step with the step's start time.
+    return res["time"] + 1e-3, res["plant.theta"], res["reference.theta_ref"], res["controller.u_v"]
+
+
+def libcosim_ssp(mode, test):
+    """libcosim's SSP loader: it applies the first ParameterBinding of each
+    component; other experiments set initial values on top."""
+    import numpy as np
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    ex = CosimExecution.from_ssp_file(ssp_path=str(SSP), step_size=1_000_000)
+    idx = {n: ex.slave_index_from_instance_name(n) for n in ("reference", "controller", "plant")}
+    vr = {n: {(v.name.decode() if isinstance(v.name, bytes) else v.name): v.reference for v in ex.slave_variables(i)}
+          for n, i in idx.items()}
+    ex.integer_initial_value(idx["controller"], vr["controller"]["mode"], mode)
+    t_end = 20.0
+    if test != "step":
+        t_end = 40.0
+        ex.integer_initial_value(idx["reference"], vr["reference"]["shape"], 2)
+        for name, value in (("offset", -10 * DEG), ("amplitude", 5 * DEG), ("frequency", float(test))):
+            ex.real_initial_value(idx["reference"], vr["reference"][name], value)
+        ex.real_initial_value(idx["plant"], vr["plant"]["theta_start"], -10 * DEG)
+    n = int(round(t_end / 1e-3))
+    obs = CosimObserver.create_time_series(buffer_size=n + 10)
+    ex.add_observer(obs)
+    probes = [("plant", "theta"), ("reference", "theta_ref"), ("controller", "u_v")]
+    for c, v in probes:
+        obs.start_time_series(idx[c], vr[c][v], CosimVariableType.REAL)
+    assert ex.simulate_until(target_time=int(round(t_end * 1e9)))
+    cols = []
+    for c, v in probes:
+        t, _, x = obs.time_series_real_samples(idx[c], vr[c][v], from_step=0, sample_count=n + 1)
+        cols.append(np.array(x))
+    return np.array(t) * 1e-9, cols[0], cols[1], cols[2]
+
+
+@pytest.mark.parametrize("runner", [fmpy_ssp, libcosim_ssp], ids=["fmpy-ssp", "libcosim-ssp"])
+@pytest.mark.parametrize("mode", [1, 2, 3])
+def test_ssp_step(runner, rust, mode):
+    T, Y, R, U = runner(mode, "step")
+    got = step_metrics(T, Y)
+    row = rust[0][MODES[mode]]
+    want = (float(row["rise_0_100_s"]), float(row["delay_s"]), float(row["settling_5pct_s"]), float(row["overshoot_pct"]))
+    for g, w, name in zip(got, want, ("rise", "delay", "settling", "overshoot")):
+        assert g == pytest.approx(w, rel=0.03), f"{name}: {g} vs cosim {w}"
+
+
+@pytest.mark.parametrize("runner", [fmpy_ssp, libcosim_ssp], ids=["fmpy-ssp", "libcosim-ssp"])
+@pytest.mark.parametrize("f", [0.25, 1.0])
+@pytest.mark.parametrize("mode", [1, 2, 3])
+def test_ssp_sine(runner, rust, mode, f):
+    T, Y, R, U = runner(mode, f)
+    mag, phase, rms = bode_point(T, Y, R, f)
+    row = rust[1][(MODES[mode], f)]
+    assert abs(mag - float(row["magnitude_dB"])) <= 0.2
+    assert abs(phase - float(row["phase_deg"])) <= 2.0
+    assert rms == pytest.approx(float(row["rms_error_deg"]), rel=0.03)
+
+
+def test_ssp_structure_validates_and_lists_the_parameter_sets():
+    import zipfile
+    from fmpy.ssp.ssd import read_ssd
+    ssd = read_ssd(str(SSP), validate=True)  # against the SSP 1.0 schema fmpy ships
+    names = sorted(c.name for c in ssd.system.elements)
+    assert names == ["controller", "plant", "reference"]
+    assert len(ssd.system.connections) == 5
+    with zipfile.ZipFile(SSP) as z:
+        files = set(z.namelist())
+    for s in ("M-CAL", "M-STIFF"):
+        assert f"resources/HydraulicMuscleArm.{s}.ssv" in files
+        assert f"resources/MuscleArmClosedLoop.plant.{s}.ssv" in files
+    variant = read_ssd(str(ROOT / "dist" / "MuscleArmClosedLoop.input.ssp"), validate=True)
+    assert sorted(c.name for c in variant.system.connectors) == ["theta_ref", "theta_ref_der"]
+
+
+def test_ssp_with_the_reference_as_system_input_in_fmpy(rust):
+    """The variant for masters that drive system inputs (fmpy's `input`)."""
+    import math
+    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import Parameter, read_ssv
+    from fmpy_master import eq9
+    path = ROOT / "dist" / "MuscleArmClosedLoop.input.ssp"
+    ps = read_ssv(str(path), resource="resources/MuscleArmClosedLoop.plant.M-CAL.step.ssv")
+    ps.parameters.append(Parameter(name="controller.mode", type="Integer", value=3))
+    res = simulate_ssp(str(path), stop_time=20.0, step_size=1e-3, parameter_set=ps,
+                       input={"theta_ref": lambda t: eq9(t)[0], "theta_ref_der": lambda t: eq9(t)[1]})
+    got = step_metrics(res["time"] + 1e-3, res["plant.theta"])
+    row = rust[0]["pipff"]
+    assert got[0] == pytest.approx(float(row["rise_0_100_s"]), rel=0.03)
+    assert got[3] == pytest.approx(float(row["overshoot_pct"]), rel=0.03)

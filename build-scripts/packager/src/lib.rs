@@ -11,9 +11,10 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 mod documentation;
+pub mod ssp;
 mod ssv;
 pub use documentation::documentation_html;
-pub use ssv::parameter_file;
+pub use ssv::{parameter_file, parameter_file_with_prefix};
 
 /// One FMU of the project.
 pub struct FmuSpec {

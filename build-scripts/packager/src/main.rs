@@ -51,7 +51,8 @@ fn main() -> ExitCode {
             }
         }
     };
-    for spec in selected {
+    let all = names.is_empty();
+    for spec in &selected {
         let id = spec.info.model_identifier;
         if let Some(dir) = &descriptions {
             let written = model_description(spec)
@@ -65,6 +66,16 @@ fn main() -> ExitCode {
             Ok(p) => println!("wrote {}", p.display()),
             Err(e) => {
                 eprintln!("fmu-packager: {id}: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    // The closed-loop system of all three FMUs, when all were packed.
+    if all {
+        match fmu_packager::ssp::package(&selected, &out) {
+            Ok(paths) => paths.iter().for_each(|p| println!("wrote {}", p.display())),
+            Err(e) => {
+                eprintln!("fmu-packager: MuscleArmClosedLoop.ssp: {e}");
                 return ExitCode::FAILURE;
             }
         }

@@ -32,7 +32,7 @@ struct ParametersXml<'a> {
 #[derive(Serialize)]
 struct ParameterXml<'a> {
     #[serde(rename = "@name")]
-    name: &'a str,
+    name: String,
     #[serde(rename = "ssv:Real", skip_serializing_if = "Option::is_none")]
     real: Option<RealXml<'a>>,
     #[serde(rename = "ssv:Integer", skip_serializing_if = "Option::is_none")]
@@ -70,38 +70,51 @@ struct UnitXml<'a> {
 /// The .ssv text of `set`; fails if a name is not a parameter of the model
 /// or a value is outside its declared range.
 pub fn parameter_file(info: &ModelInfo, set: &ParameterSet) -> Result<String, String> {
+    parameter_file_with_prefix(info, set.name, set.description, set.values, "")
+}
+
+/// As `parameter_file` for the values given, with every name as `prefix` +
+/// name (for system-level parameter sets of an SSP, e.g. "plant.beta_e").
+pub fn parameter_file_with_prefix(
+    info: &ModelInfo,
+    name: &str,
+    description: &str,
+    values: &[(&str, f64)],
+    prefix: &str,
+) -> Result<String, String> {
+    let set_name = name;
     let mut params = Vec::new();
     let mut units: Vec<&str> = Vec::new();
-    for &(name, value) in set.values {
+    for &(name, value) in values {
         let v = info
             .variables
             .iter()
             .find(|v| v.name == name)
-            .ok_or(format!("{}: `{name}` is not a variable of {}", set.name, info.model_identifier))?;
+            .ok_or(format!("{set_name}: `{name}` is not a variable of {}", info.model_identifier))?;
         if v.causality != Causality::Parameter {
-            return Err(format!("{}: `{name}` is not a parameter", set.name));
+            return Err(format!("{set_name}: `{name}` is not a parameter"));
         }
         if v.min.is_some_and(|lo| value < lo) || v.max.is_some_and(|hi| value > hi) {
-            return Err(format!("{}: `{name}` = {value} is outside its declared range", set.name));
+            return Err(format!("{set_name}: `{name}` = {value} is outside its declared range"));
         }
         let (real, integer) = match v.kind {
             Kind::Real => (Some(RealXml { value, unit: v.unit }), None),
             Kind::Integer if value.fract() == 0.0 => (None, Some(IntegerXml { value: value as i32 })),
-            _ => return Err(format!("{}: `{name}` = {value} does not fit type {}", set.name, v.kind.name())),
+            _ => return Err(format!("{set_name}: `{name}` = {value} does not fit type {}", v.kind.name())),
         };
         if let Some(u) = v.unit {
             if !units.contains(&u) {
                 units.push(u);
             }
         }
-        params.push(ParameterXml { name, real, integer });
+        params.push(ParameterXml { name: format!("{prefix}{name}"), real, integer });
     }
     let doc = ParameterSetXml {
         ns_ssv: "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
         ns_ssc: "http://ssp-standard.org/SSP1/SystemStructureCommon",
         version: "1.0",
-        name: set.name,
-        description: set.description,
+        name: set_name,
+        description,
         parameters: ParametersXml { parameter: params },
         units: UnitsXml {
             unit: units
