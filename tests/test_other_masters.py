@@ -165,3 +165,71 @@ def test_ssp_with_the_reference_as_system_input_in_fmpy(rust):
     row = rust[0]["pipff"]
     assert got[0] == pytest.approx(float(row["rise_0_100_s"]), rel=0.03)
     assert got[3] == pytest.approx(float(row["overshoot_pct"]), rel=0.03)
+
+
+# ------------------------------------------- an FMU container (fmucontainer)
+
+@pytest.fixture(scope="module")
+def container(tmp_path_factory):
+    """The three FMUs in one FMU, built by fmu-manipulation-toolbox's
+    fmucontainer in sequential mode (the instances step in the listed
+    order, as in cosim), parameters exposed as the container's own."""
+    import json
+    import shutil
+    d = tmp_path_factory.mktemp("container")
+    for m in ("MellerReference", "MuscleArmController", "HydraulicMuscleArm"):
+        shutil.copy(ROOT / "dist" / f"{m}.fmu", d)
+    config = {
+        "name": "MuscleArmClosedLoopContainer.fmu", "sequential": True, "step_size": 0.001,
+        "auto_link": False, "auto_input": False, "auto_output": False, "auto_parameter": True, "auto_local": False,
+        "fmu": ["MellerReference.fmu", "MuscleArmController.fmu", "HydraulicMuscleArm.fmu"],
+        "link": [["MellerReference.fmu", "theta_ref", "MuscleArmController.fmu", "theta_ref"],
+                 ["MellerReference.fmu", "theta_ref_der", "MuscleArmController.fmu", "theta_ref_der"],
+                 ["HydraulicMuscleArm.fmu", "theta_enc", "MuscleArmController.fmu", "theta"],
+                 ["HydraulicMuscleArm.fmu", "p_m", "MuscleArmController.fmu", "p_m"],
+                 ["MuscleArmController.fmu", "u_v", "HydraulicMuscleArm.fmu", "u_v"]],
+        "output": [["HydraulicMuscleArm.fmu", "theta", "theta"], ["MellerReference.fmu", "theta_ref", "theta_ref"],
+                   ["MuscleArmController.fmu", "u_v", "u_v"]],
+    }
+    (d / "loop.json").write_text(json.dumps(config))
+    r = subprocess.run([str(ROOT / ".venv" / "bin" / "fmucontainer"), "-fmu-directory", str(d), "-container", "loop.json"],
+                       cwd=d, capture_output=True, text=True, timeout=300)
+    path = d / "MuscleArmClosedLoopContainer.fmu"
+    assert r.returncode == 0 and path.exists(), r.stdout + r.stderr
+    return path
+
+
+def container_run(path, mode, test):
+    from fmpy import simulate_fmu
+    start = {"musclearmcontroller.mode": mode}
+    if test == "step":
+        start["hydraulicmusclearm.theta_start"] = -15 * DEG
+        t_end = 20.0
+    else:
+        start.update({"mellerreference.shape": 2, "mellerreference.offset": -10 * DEG,
+                      "mellerreference.amplitude": 5 * DEG, "mellerreference.frequency": float(test)})
+        t_end = 40.0
+    r = simulate_fmu(str(path), stop_time=t_end, step_size=1e-3, output_interval=1e-3, start_values=start,
+                     output=["theta", "theta_ref", "u_v"])
+    return r["time"], r["theta"], r["theta_ref"], r["u_v"]
+
+
+@pytest.mark.parametrize("mode", [1, 2, 3])
+def test_container_step(container, rust, mode):
+    T, Y, R, U = container_run(container, mode, "step")
+    got = step_metrics(T, Y)
+    row = rust[0][MODES[mode]]
+    want = (float(row["rise_0_100_s"]), float(row["delay_s"]), float(row["settling_5pct_s"]), float(row["overshoot_pct"]))
+    for g, w, name in zip(got, want, ("rise", "delay", "settling", "overshoot")):
+        assert float(g) == pytest.approx(w, rel=0.03), f"{name}: {g} vs cosim {w}"
+
+
+@pytest.mark.parametrize("f", [0.25, 1.0])
+@pytest.mark.parametrize("mode", [1, 2, 3])
+def test_container_sine(container, rust, mode, f):
+    T, Y, R, U = container_run(container, mode, f)
+    mag, phase, rms = bode_point(T, Y, R, f)
+    row = rust[1][(MODES[mode], f)]
+    assert abs(mag - float(row["magnitude_dB"])) <= 0.2
+    assert abs(phase - float(row["phase_deg"])) <= 2.0
+    assert rms == pytest.approx(float(row["rms_error_deg"]), rel=0.03)
