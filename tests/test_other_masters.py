@@ -1,8 +1,10 @@
 """The closed loop in independent FMI masters gives the Rust master's
 metrics within +-0.2 dB, +-2 deg and +-3 % (the Eq. 9 step and sines at
 1/4 Hz and 1 Hz, for the three controllers). Masters here: libcosim
-(libcosimpy) directly. See the README for what each master does
-differently."""
+(libcosimpy) and Ecos (ecospy) directly, fmpy's and libcosim's SSP
+loaders on the shipped .ssp, and an fmucontainer FMU run in fmpy (the
+fmpy master loop is in test_experiments.py). See the README for what each
+master does differently."""
 import csv
 import subprocess
 
@@ -10,7 +12,10 @@ import pytest
 
 from conftest import ROOT
 from fmpy_master import bode_point, max_abs, step_metrics
+import ecos_master
 import libcosim_master
+
+DIRECT = [libcosim_master.closed_loop, ecos_master.closed_loop]
 
 MODES = {1: "pi", 2: "piff", 3: "pipff"}
 
@@ -27,21 +32,23 @@ def rust(tmp_path_factory):
     return step, freq
 
 
+@pytest.mark.parametrize("runner", DIRECT, ids=["libcosim", "ecos"])
 @pytest.mark.parametrize("mode", [1, 2, 3])
-def test_libcosim_step(reference, controller, plant, rust, mode):
-    T, Y, R, U = libcosim_master.closed_loop(reference, controller, plant, mode, "step", 20.0)
+def test_direct_step(reference, controller, plant, rust, mode, runner):
+    T, Y, R, U = runner(reference, controller, plant, mode, "step", 20.0)
     got = step_metrics(T, Y)
     row = rust[0][MODES[mode]]
     want = (float(row["rise_0_100_s"]), float(row["delay_s"]), float(row["settling_5pct_s"]), float(row["overshoot_pct"]))
     for g, w, name in zip(got, want, ("rise", "delay", "settling", "overshoot")):
-        assert g == pytest.approx(w, rel=0.03), f"{name}: libcosim {g}, cosim {w}"
+        assert g == pytest.approx(w, rel=0.03), f"{name}: {g}, cosim {w}"
     assert max_abs(T, U, 5.0) == pytest.approx(float(row["max_u_V"]), rel=0.03)
 
 
+@pytest.mark.parametrize("runner", DIRECT, ids=["libcosim", "ecos"])
 @pytest.mark.parametrize("f", [0.25, 1.0])
 @pytest.mark.parametrize("mode", [1, 2, 3])
-def test_libcosim_sine(reference, controller, plant, rust, mode, f):
-    T, Y, R, U = libcosim_master.closed_loop(reference, controller, plant, mode, f, 40.0)
+def test_direct_sine(reference, controller, plant, rust, mode, f, runner):
+    T, Y, R, U = runner(reference, controller, plant, mode, f, 40.0)
     mag, phase, rms = bode_point(T, Y, R, f)
     row = rust[1][(MODES[mode], f)]
     assert abs(mag - float(row["magnitude_dB"])) <= 0.2
