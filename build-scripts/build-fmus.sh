@@ -6,5 +6,5 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 target="${CARGO_TARGET_DIR:-$root/target}"
-cargo build --release --locked -p fmu-controller -p fmu-plant -p fmu-reference -p fmu-packager
+cargo build --release --locked -p fmu-controller -p fmu-plant -p fmu-reference -p fmu-bench-proxy -p fmu-packager
 "$target/release/fmu-packager" --lib-dir "$target/release" --out "$root/dist" --model-descriptions "$root/modelDescription"

@@ -134,3 +134,19 @@ def new_plant(plant):
     yield make, plant
     for inst in made:
         inst.free()
+
+
+@pytest.fixture
+def new_proxy_raw():
+    """Factory of raw instances of a given package (freed after the test)."""
+    made = []
+
+    def make(pkg, **kw):
+        kw.setdefault("guid", pkg.guid)
+        inst = Instance(pkg.lib, **kw)
+        made.append(inst)
+        return inst
+
+    yield make
+    for inst in made:
+        inst.free()

@@ -30,7 +30,8 @@ def closed_loop(controller, plant, mode, reference, t_end, plant_values=None, h=
     p.setupExperiment(startTime=0.0, stopTime=t_end)
     for name, value in (plant_values or {}).items():
         (p.setInteger if isinstance(value, int) else p.setReal)([pv[name]], [value])
-    p.setReal([pv["theta_start"]], [reference(0.0)[0]])
+    if "theta_start" in pv:  # a bench proxy has no plant parameters: the bench has them
+        p.setReal([pv["theta_start"]], [reference(0.0)[0]])
     p.enterInitializationMode()
     c.setupExperiment(startTime=0.0, stopTime=t_end)
     c.setInteger([cv["mode"]], [mode])

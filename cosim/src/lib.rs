@@ -8,7 +8,10 @@
 //! - `signals`: Eq. 9 step, steps, sines, chirps, CSV tables
 //! - `metrics`: the metric definitions of MODEL_SPEC.md §3.3
 //! - `experiments`, `tuning`, `report`, `plots`, `paper`: the main job
+//! - `bench`: a test-bench emulator that answers HydraulicMuscleArmProxy
+//!   over UDP with a plant FMU
 
+pub mod bench;
 pub mod experiments;
 pub mod ffi;
 pub mod fmu;

@@ -90,6 +90,27 @@ enum Command {
         /// CSV file for the log (default: standard output)
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Pace the steps by the wall clock and report jitter, doStep cost and overruns
+        #[arg(long)]
+        realtime: bool,
+    },
+    /// Test-bench emulator: a plant FMU answering the HydraulicMuscleArmProxy FMU over UDP
+    Bench {
+        /// The plant FMU that stands in for the bench
+        #[arg(long, default_value = "dist/HydraulicMuscleArm.fmu")]
+        fmu: PathBuf,
+        /// Address to listen on
+        #[arg(long, default_value = "127.0.0.1:50400")]
+        listen: String,
+        /// VAR=VALUE[unit] parameters of the plant, e.g. theta_start=-15deg
+        #[arg(long = "param")]
+        params: Vec<String>,
+        /// Drop every n-th reply (0: none), to exercise the proxy's loss handling
+        #[arg(long, default_value_t = 0)]
+        drop_every: u64,
+        /// Exit after this many seconds without a request
+        #[arg(long, default_value_t = 10.0)]
+        idle_exit: f64,
     },
 }
 
@@ -265,6 +286,7 @@ fn run(
     stop: f64,
     step: f64,
     out: Option<PathBuf>,
+    realtime: bool,
 ) -> Result<(), String> {
     let pair = |s: &str, what: &str| s.split_once('=').map(|(a, b)| (a.trim().to_owned(), b.trim().to_owned())).ok_or(format!("{what} `{s}`: expected A=B"));
     let mut loaded = Vec::new();
@@ -312,7 +334,13 @@ fn run(
     for l in logs {
         sys.log(l, l)?;
     }
-    let trace = sys.run(0.0, stop, step)?;
+    let trace = if realtime {
+        let (trace, stats) = sys.run_realtime(0.0, stop, step)?;
+        eprint!("{}", stats.report());
+        trace
+    } else {
+        sys.run(0.0, stop, step)?
+    };
     for (inst, m) in &trace.messages {
         eprintln!("[{inst}] {}: {}", m.category, m.message);
     }
@@ -323,6 +351,23 @@ fn run(
     Ok(())
 }
 
+fn bench(path: &Path, listen: &str, params: &[String], drop_every: u64, idle_exit: f64) -> Result<(), String> {
+    let fmu = Fmu::load(path)?;
+    let mut values = Vec::new();
+    for p in params {
+        let (name, value) = p.split_once('=').ok_or(format!("--param {p}: expected VAR=VALUE"))?;
+        let var = fmu.md.variable(name.trim()).ok_or(format!("the bench FMU has no `{name}`"))?;
+        let (v, unit) = value_with_unit(value)?;
+        values.push((var.value_reference, fmu.md.to_si(var, v, &unit)?));
+    }
+    let socket = std::net::UdpSocket::bind(listen).map_err(|e| format!("{listen}: {e}"))?;
+    eprintln!("bench: {} on {}", fmu.model_identifier(), socket.local_addr().map_err(|e| e.to_string())?);
+    let options = cosim::bench::BenchOptions { drop_every, idle_exit: std::time::Duration::from_secs_f64(idle_exit) };
+    let served = cosim::bench::serve(&fmu, &values, &socket, &options)?;
+    eprintln!("bench: idle for {idle_exit} s after {served} requests; exiting");
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -330,9 +375,10 @@ fn main() -> ExitCode {
             meller(&dist, &out, &set, &controllers, frequencies, no_step, gains, threads, csv_every)
         }
         Command::Tune { dist, set, method } => tune(&dist, &set, &method),
-        Command::Run { fmus, params, connections, sines, chirps, tables, logs, stop, step, out } => {
-            run(&fmus, &params, &connections, &sines, &chirps, &tables, &logs, stop, step, out)
+        Command::Run { fmus, params, connections, sines, chirps, tables, logs, stop, step, out, realtime } => {
+            run(&fmus, &params, &connections, &sines, &chirps, &tables, &logs, stop, step, out, realtime)
         }
+        Command::Bench { fmu, listen, params, drop_every, idle_exit } => bench(&fmu, &listen, &params, drop_every, idle_exit),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

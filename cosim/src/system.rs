@@ -280,12 +280,7 @@ impl System {
             self.initialize(t0, t_end)?;
             self.record(&mut trace, t0);
             for k in 0..steps {
-                let t = t0 + k as f64 * h;
-                for i in 0..self.nodes.len() {
-                    self.set_inputs(i, t)?;
-                    self.nodes[i].instance.do_step(t, h)?;
-                    self.read_outputs(i)?;
-                }
+                self.step_all(t0 + k as f64 * h, h, None)?;
                 if (k + 1) % every == 0 {
                     self.record(&mut trace, t0 + (k + 1) as f64 * h);
                 }
@@ -295,11 +290,126 @@ impl System {
             }
             Ok(())
         })();
+        self.finish(trace, result)
+    }
+
+    fn finish(&self, mut trace: Trace, result: Result<(), FmiError>) -> Result<Trace, String> {
         for n in &self.nodes {
             trace.messages.extend(n.instance.take_messages().into_iter().map(|m| (n.name.clone(), m)));
         }
         result.map_err(|e| e.to_string())?;
         Ok(trace)
+    }
+
+    /// One communication step of every instance in order; with `cost`, the
+    /// wall time of each instance's doStep is appended to it.
+    fn step_all(&mut self, t: f64, h: f64, mut cost: Option<&mut [Vec<f64>]>) -> Result<(), FmiError> {
+        for i in 0..self.nodes.len() {
+            self.set_inputs(i, t)?;
+            let start = cost.is_some().then(std::time::Instant::now);
+            self.nodes[i].instance.do_step(t, h)?;
+            if let (Some(c), Some(s)) = (cost.as_deref_mut(), start) {
+                c[i].push(s.elapsed().as_secs_f64());
+            }
+            self.read_outputs(i)?;
+        }
+        Ok(())
+    }
+
+    /// Runs paced by the wall clock: communication point k starts at
+    /// wall-clock start + k·h (sleep, then spin for the last 200 µs).
+    /// Records the lateness of each step's start, the cost of each
+    /// instance's doStep, and overruns (steps that start later than one
+    /// period after their deadline).
+    pub fn run_realtime(mut self, t0: f64, t_end: f64, h: f64) -> Result<(Trace, RealtimeStats), String> {
+        let steps = ((t_end - t0) / h).round() as usize;
+        let mut trace = Trace {
+            labels: self.probes.iter().map(|p| p.label.clone()).collect(),
+            columns: vec![Vec::with_capacity(steps + 1); self.probes.len()],
+            ..Trace::default()
+        };
+        let mut stats = RealtimeStats {
+            names: self.nodes.iter().map(|n| n.name.clone()).collect(),
+            lateness: Vec::with_capacity(steps),
+            cost: vec![Vec::with_capacity(steps); self.nodes.len()],
+            overruns: 0,
+        };
+        let result = (|| -> Result<(), FmiError> {
+            self.initialize(t0, t_end)?;
+            self.record(&mut trace, t0);
+            let start = std::time::Instant::now();
+            for k in 0..steps {
+                let deadline = start + std::time::Duration::from_secs_f64(k as f64 * h);
+                let now = std::time::Instant::now();
+                if deadline > now {
+                    let wait = deadline - now;
+                    if wait > std::time::Duration::from_micros(200) {
+                        std::thread::sleep(wait - std::time::Duration::from_micros(200));
+                    }
+                    while std::time::Instant::now() < deadline {
+                        std::hint::spin_loop();
+                    }
+                }
+                let late = std::time::Instant::now().saturating_duration_since(deadline).as_secs_f64();
+                stats.lateness.push(late);
+                if late > h {
+                    stats.overruns += 1;
+                }
+                self.step_all(t0 + k as f64 * h, h, Some(&mut stats.cost))?;
+                self.record(&mut trace, t0 + (k + 1) as f64 * h);
+            }
+            for n in &mut self.nodes {
+                n.instance.terminate()?;
+            }
+            Ok(())
+        })();
+        Ok((self.finish(trace, result)?, stats))
+    }
+}
+
+/// Timing of a real-time run, in seconds.
+#[derive(Clone, Debug, Default)]
+pub struct RealtimeStats {
+    pub names: Vec<String>,
+    /// How late each step started after its deadline.
+    pub lateness: Vec<f64>,
+    /// Per instance, the wall time of each doStep.
+    pub cost: Vec<Vec<f64>>,
+    /// Steps that started more than one period late.
+    pub overruns: usize,
+}
+
+/// The q-quantile (0..1) of samples.
+pub fn quantile(samples: &[f64], q: f64) -> f64 {
+    if samples.is_empty() {
+        return f64::NAN;
+    }
+    let mut s = samples.to_vec();
+    s.sort_by(f64::total_cmp);
+    s[((s.len() - 1) as f64 * q).round() as usize]
+}
+
+impl RealtimeStats {
+    pub fn report(&self) -> String {
+        let us = |x: f64| x * 1e6;
+        let mut out = format!(
+            "real time: {} steps, start lateness (jitter) median {:.1} us, p99 {:.1} us, p99.9 {:.1} us, max {:.1} us; overruns {}\n",
+            self.lateness.len(),
+            us(quantile(&self.lateness, 0.5)),
+            us(quantile(&self.lateness, 0.99)),
+            us(quantile(&self.lateness, 0.999)),
+            us(quantile(&self.lateness, 1.0)),
+            self.overruns
+        );
+        for (name, c) in self.names.iter().zip(&self.cost) {
+            out.push_str(&format!(
+                "doStep of {name}: median {:.2} us, p99.9 {:.2} us, max {:.2} us\n",
+                us(quantile(c, 0.5)),
+                us(quantile(c, 0.999)),
+                us(quantile(c, 1.0))
+            ));
+        }
+        out
     }
 }
 

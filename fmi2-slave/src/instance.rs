@@ -169,6 +169,10 @@ impl<M: Model> Instance<M> {
                 self.log(Status::Discard, Category::StatusDiscard, format_args!("{}: {m}", call.name()));
                 Ok(Status::Discard)
             }
+            ModelError::Warning(m) => {
+                self.log(Status::Warning, Category::StatusWarning, format_args!("{}: {m}", call.name()));
+                Ok(Status::Warning)
+            }
         }
     }
 
@@ -249,12 +253,15 @@ impl<M: Model> Instance<M> {
             return self.model_error(call, e).and(Err(Fail));
         }
         let experiment = Experiment { start_time: self.time, stop_time: self.stop_time, tolerance: self.tolerance };
-        if let Err(e) = self.model.initialize(&mut self.values, &experiment) {
-            return self.model_error(call, e).and(Err(Fail));
+        let mut status = Status::Ok;
+        match self.model.initialize(&mut self.values, &experiment) {
+            Ok(()) => {}
+            Err(ModelError::Warning(m)) => status = self.model_error(call, ModelError::Warning(m))?,
+            Err(e) => return self.model_error(call, e).and(Err(Fail)),
         }
         self.dirty = false;
         self.state = State::StepComplete;
-        Ok(Status::Ok)
+        Ok(status)
     }
 
     pub fn terminate(&mut self) -> Outcome {
@@ -365,7 +372,7 @@ impl<M: Model> Instance<M> {
                 if let Err(e) = self.model.validate(&self.values) {
                     self.values.reals_mut().copy_from_slice(&self.backup);
                     let msg = match e {
-                        ModelError::Error(m) | ModelError::Discard(m) => m,
+                        ModelError::Error(m) | ModelError::Discard(m) | ModelError::Warning(m) => m,
                     };
                     return Err(self.fail(call, format_args!("{msg}; the previous values are kept")));
                 }
@@ -510,6 +517,13 @@ impl<M: Model> Instance<M> {
                 self.last_successful_time = self.time;
                 self.values.clear_input_derivatives();
                 Ok(Status::Ok)
+            }
+            Err(ModelError::Warning(m)) => {
+                // The step was done; the master is told what to look at.
+                self.time = t + h;
+                self.last_successful_time = self.time;
+                self.values.clear_input_derivatives();
+                self.model_error(call, ModelError::Warning(m))
             }
             Err(e) => {
                 let out = self.model_error(call, e);

@@ -35,6 +35,10 @@ pub enum ModelError {
     Discard(String),
     /// Invalid parameters or another unrecoverable condition (fmi2Error).
     Error(String),
+    /// The call did its work but the master should know something
+    /// (fmi2Warning), for example a value held because a measurement was
+    /// missing.
+    Warning(String),
 }
 
 impl ModelError {

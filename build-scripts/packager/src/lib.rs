@@ -47,6 +47,12 @@ pub const FMUS: &[FmuSpec] = &[
         documentation: meller_reference::DOCUMENTATION,
         parameter_sets: meller_reference::SETS,
     },
+    FmuSpec {
+        info: &hydraulic_muscle_arm_proxy::INFO,
+        lib_name: "hydraulic_muscle_arm_proxy",
+        documentation: hydraulic_muscle_arm_proxy::DOCUMENTATION,
+        parameter_sets: &[],
+    },
 ];
 
 pub fn find(model_identifier: &str) -> Option<&'static FmuSpec> {

@@ -116,11 +116,13 @@ macro_rules! check_fmu {
 }
 
 use hydraulic_muscle_arm as plant;
+use hydraulic_muscle_arm_proxy as proxy;
 use meller_reference as reference;
 use muscle_arm_controller as controller;
 check_fmu!(controller);
 check_fmu!(plant);
 check_fmu!(reference);
+check_fmu!(proxy);
 
 #[cfg(test)]
 mod tests {
