@@ -206,6 +206,52 @@ def container(tmp_path_factory):
     return path
 
 
+@pytest.fixture(scope="module")
+def container2(tmp_path_factory):
+    """Built from the two FMUs alone: the reference enters as container
+    inputs, which fmpy drives."""
+    import json
+    import shutil
+    d = tmp_path_factory.mktemp("container2")
+    for m in ("MuscleArmController", "HydraulicMuscleArm"):
+        shutil.copy(ROOT / "dist" / f"{m}.fmu", d)
+    config = {
+        "name": "MuscleArmLoop2.fmu", "sequential": True, "step_size": 0.001,
+        "auto_link": False, "auto_input": False, "auto_output": False, "auto_parameter": True, "auto_local": False,
+        "fmu": ["MuscleArmController.fmu", "HydraulicMuscleArm.fmu"],
+        "input": [["theta_ref", "MuscleArmController.fmu", "theta_ref"],
+                  ["theta_ref_der", "MuscleArmController.fmu", "theta_ref_der"]],
+        "link": [["HydraulicMuscleArm.fmu", "theta_enc", "MuscleArmController.fmu", "theta"],
+                 ["HydraulicMuscleArm.fmu", "p_m", "MuscleArmController.fmu", "p_m"],
+                 ["MuscleArmController.fmu", "u_v", "HydraulicMuscleArm.fmu", "u_v"]],
+        "output": [["HydraulicMuscleArm.fmu", "theta", "theta"], ["MuscleArmController.fmu", "u_v", "u_v"]],
+    }
+    (d / "loop.json").write_text(json.dumps(config))
+    r = subprocess.run([str(ROOT / ".venv" / "bin" / "fmucontainer"), "-fmu-directory", str(d), "-container", "loop.json"],
+                       cwd=d, capture_output=True, text=True, timeout=300)
+    path = d / "MuscleArmLoop2.fmu"
+    assert r.returncode == 0 and path.exists(), r.stdout + r.stderr
+    return path
+
+
+@pytest.mark.parametrize("mode", [1, 3])
+def test_two_fmu_container_driven_by_fmpy_inputs(container2, rust, mode):
+    import numpy as np
+    from fmpy import simulate_fmu
+    from fmpy_master import eq9
+    t = np.arange(0.0, 20.0 + 5e-4, 1e-3)
+    ref = np.array([eq9(x) for x in t])
+    sig = np.array(list(zip(t, ref[:, 0], ref[:, 1])), dtype=[("time", float), ("theta_ref", float), ("theta_ref_der", float)])
+    r = simulate_fmu(str(container2), stop_time=20.0, step_size=1e-3, output_interval=1e-3, input=sig,
+                     start_values={"musclearmcontroller.mode": mode, "hydraulicmusclearm.theta_start": -15 * DEG},
+                     output=["theta", "u_v"])
+    got = step_metrics(r["time"], r["theta"])
+    row = rust[0][MODES[mode]]
+    want = (float(row["rise_0_100_s"]), float(row["delay_s"]), float(row["settling_5pct_s"]), float(row["overshoot_pct"]))
+    for g, w, name in zip(got, want, ("rise", "delay", "settling", "overshoot")):
+        assert float(g) == pytest.approx(w, rel=0.03), f"{name}: {g} vs cosim {w}"
+
+
 def container_run(path, mode, test):
     from fmpy import simulate_fmu
     start = {"musclearmcontroller.mode": mode}
