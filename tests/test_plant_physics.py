@@ -72,9 +72,11 @@ def test_parameters_are_validated_when_initialization_ends(new_plant):
 
 def test_nan_input_is_rejected(new_any):
     make, pkg = new_any
-    name = "u_v" if pkg.model == "HydraulicMuscleArm" else "theta"
+    # An input of each FMU; the reference FMU has none, so one of its parameters.
+    name = {"HydraulicMuscleArm": "u_v", "MuscleArmController": "theta", "MellerReference": "offset"}[pkg.model]
     inst = make()
-    inst.init()
+    if pkg.model != "MellerReference":
+        inst.init()
     assert inst.set_real([pkg.vr[name]], [math.nan]) == 3
     assert f"`{name}`" in inst.errors()[0] and "NaN" in inst.errors()[0]
 
