@@ -20,6 +20,21 @@ DIRECT = [libcosim_master.closed_loop, ecos_master.closed_loop]
 MODES = {1: "pi", 2: "piff", 3: "pipff"}
 
 
+def assert_step_agrees(got, row):
+    """Step metrics (rise, delay, settling, overshoot) within 3 % of cosim's CSV row."""
+    want = (float(row["rise_0_100_s"]), float(row["delay_s"]), float(row["settling_5pct_s"]), float(row["overshoot_pct"]))
+    for g, w, name in zip(got, want, ("rise", "delay", "settling", "overshoot")):
+        assert float(g) == pytest.approx(w, rel=0.03), f"{name}: {g}, cosim {w}"
+
+
+def assert_sine_agrees(point, row):
+    """Magnitude within 0.2 dB, phase within 2 deg, RMS within 3 % of cosim's CSV row."""
+    mag, phase, rms = point
+    assert abs(mag - float(row["magnitude_dB"])) <= 0.2
+    assert abs(phase - float(row["phase_deg"])) <= 2.0
+    assert rms == pytest.approx(float(row["rms_error_deg"]), rel=0.03)
+
+
 @pytest.fixture(scope="module")
 def rust(tmp_path_factory):
     out = tmp_path_factory.mktemp("rust")
@@ -38,9 +53,7 @@ def test_direct_step(reference, controller, plant, rust, mode, runner):
     T, Y, R, U = runner(reference, controller, plant, mode, "step", 20.0)
     got = step_metrics(T, Y)
     row = rust[0][MODES[mode]]
-    want = (float(row["rise_0_100_s"]), float(row["delay_s"]), float(row["settling_5pct_s"]), float(row["overshoot_pct"]))
-    for g, w, name in zip(got, want, ("rise", "delay", "settling", "overshoot")):
-        assert g == pytest.approx(w, rel=0.03), f"{name}: {g}, cosim {w}"
+    assert_step_agrees(got, row)
     assert max_abs(T, U, 5.0) == pytest.approx(float(row["max_u_V"]), rel=0.03)
 
 
@@ -49,11 +62,7 @@ def test_direct_step(reference, controller, plant, rust, mode, runner):
 @pytest.mark.parametrize("mode", [1, 2, 3])
 def test_direct_sine(reference, controller, plant, rust, mode, f, runner):
     T, Y, R, U = runner(reference, controller, plant, mode, f, 40.0)
-    mag, phase, rms = bode_point(T, Y, R, f)
-    row = rust[1][(MODES[mode], f)]
-    assert abs(mag - float(row["magnitude_dB"])) <= 0.2
-    assert abs(phase - float(row["phase_deg"])) <= 2.0
-    assert rms == pytest.approx(float(row["rms_error_deg"]), rel=0.03)
+    assert_sine_agrees(bode_point(T, Y, R, f), rust[1][(MODES[mode], f)])
 
 
 # ---------------------------------------------------------------- the .ssp
@@ -124,9 +133,7 @@ def test_ssp_step(runner, rust, mode):
     T, Y, R, U = runner(mode, "step")
     got = step_metrics(T, Y)
     row = rust[0][MODES[mode]]
-    want = (float(row["rise_0_100_s"]), float(row["delay_s"]), float(row["settling_5pct_s"]), float(row["overshoot_pct"]))
-    for g, w, name in zip(got, want, ("rise", "delay", "settling", "overshoot")):
-        assert g == pytest.approx(w, rel=0.03), f"{name}: {g} vs cosim {w}"
+    assert_step_agrees(got, row)
 
 
 @pytest.mark.parametrize("runner", [fmpy_ssp, libcosim_ssp], ids=["fmpy-ssp", "libcosim-ssp"])
@@ -134,11 +141,7 @@ def test_ssp_step(runner, rust, mode):
 @pytest.mark.parametrize("mode", [1, 2, 3])
 def test_ssp_sine(runner, rust, mode, f):
     T, Y, R, U = runner(mode, f)
-    mag, phase, rms = bode_point(T, Y, R, f)
-    row = rust[1][(MODES[mode], f)]
-    assert abs(mag - float(row["magnitude_dB"])) <= 0.2
-    assert abs(phase - float(row["phase_deg"])) <= 2.0
-    assert rms == pytest.approx(float(row["rms_error_deg"]), rel=0.03)
+    assert_sine_agrees(bode_point(T, Y, R, f), rust[1][(MODES[mode], f)])
 
 
 def test_ssp_structure_validates_and_lists_the_parameter_sets():
@@ -247,9 +250,7 @@ def test_two_fmu_container_driven_by_fmpy_inputs(container2, rust, mode):
                      output=["theta", "u_v"])
     got = step_metrics(r["time"], r["theta"])
     row = rust[0][MODES[mode]]
-    want = (float(row["rise_0_100_s"]), float(row["delay_s"]), float(row["settling_5pct_s"]), float(row["overshoot_pct"]))
-    for g, w, name in zip(got, want, ("rise", "delay", "settling", "overshoot")):
-        assert float(g) == pytest.approx(w, rel=0.03), f"{name}: {g} vs cosim {w}"
+    assert_step_agrees(got, row)
 
 
 def container_run(path, mode, test):
@@ -272,17 +273,11 @@ def test_container_step(container, rust, mode):
     T, Y, R, U = container_run(container, mode, "step")
     got = step_metrics(T, Y)
     row = rust[0][MODES[mode]]
-    want = (float(row["rise_0_100_s"]), float(row["delay_s"]), float(row["settling_5pct_s"]), float(row["overshoot_pct"]))
-    for g, w, name in zip(got, want, ("rise", "delay", "settling", "overshoot")):
-        assert float(g) == pytest.approx(w, rel=0.03), f"{name}: {g} vs cosim {w}"
+    assert_step_agrees(got, row)
 
 
 @pytest.mark.parametrize("f", [0.25, 1.0])
 @pytest.mark.parametrize("mode", [1, 2, 3])
 def test_container_sine(container, rust, mode, f):
     T, Y, R, U = container_run(container, mode, f)
-    mag, phase, rms = bode_point(T, Y, R, f)
-    row = rust[1][(MODES[mode], f)]
-    assert abs(mag - float(row["magnitude_dB"])) <= 0.2
-    assert abs(phase - float(row["phase_deg"])) <= 2.0
-    assert rms == pytest.approx(float(row["rms_error_deg"]), rel=0.03)
+    assert_sine_agrees(bode_point(T, Y, R, f), rust[1][(MODES[mode], f)])

@@ -22,8 +22,8 @@ type RealIo<P> = unsafe extern "C" fn(fmi2Component, *const u32, usize, P) -> fm
 type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status;
 type Free = unsafe extern "C" fn(fmi2Component);
 
-/// The functions a co-simulation master calls.
-pub(crate) struct Api {
+/// The functions a co-simulation master calls, from one loaded binary.
+pub struct Api {
     _lib: libloading::Library,
     instantiate: Instantiate,
     free: Free,
@@ -40,7 +40,9 @@ pub(crate) struct Api {
 }
 
 impl Api {
-    pub(crate) fn load(path: &Path) -> Result<Api, String> {
+    /// Loads an FMU's shared library (for example the release build of one
+    /// of this project's FMUs, as the benchmarks do).
+    pub fn load(path: &Path) -> Result<Api, String> {
         // SAFETY: loading an FMU binary runs its initialisers, which is what
         // loading an FMU means; the symbols are read with the FMI 2.0
         // signatures of fmi2FunctionTypes.h and used only while `_lib` lives.
@@ -68,6 +70,15 @@ impl Api {
             })
         }
     }
+}
+
+/// lib<name>.so of the workspace's release build (benchmarks load it after
+/// build-scripts/bench.sh has built it).
+pub fn release_library(manifest_dir: &str, lib_name: &str) -> std::path::PathBuf {
+    let dir = std::env::var_os("CARGO_TARGET_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| Path::new(manifest_dir).join("../target"));
+    dir.join(format!("release/lib{lib_name}.so"))
 }
 
 /// A message an FMU logged.
@@ -110,7 +121,7 @@ pub struct Instance {
 unsafe impl Send for Instance {}
 
 impl Instance {
-    pub(crate) fn new(api: Arc<Api>, name: &str, guid: &str, resources: &str, logging: bool) -> Result<Instance, String> {
+    pub fn new(api: Arc<Api>, name: &str, guid: &str, resources: &str, logging: bool) -> Result<Instance, String> {
         let log: Box<Log> = Box::default();
         let cb = Box::new(callbacks(&log));
         let (cname, cguid, cres) = (

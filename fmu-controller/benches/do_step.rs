@@ -3,21 +3,24 @@
 //! Run: bash build-scripts/bench.sh
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use fmi2_slave::abi::testing::{Loaded, release_library};
-use muscle_arm_controller::Controller;
+use cosim::ffi::{Api, Instance, release_library};
 use muscle_arm_controller::variables::*;
 use std::hint::black_box;
+use std::sync::Arc;
 
 fn bench(c: &mut Criterion) {
-    let path = release_library(env!("CARGO_MANIFEST_DIR"), "muscle_arm_controller");
+    let api = Arc::new(Api::load(&release_library(env!("CARGO_MANIFEST_DIR"), "muscle_arm_controller")).unwrap());
+    let guid = fmi2_slave::guid::guid(&muscle_arm_controller::model::INFO);
     for mode in [1, 3] {
-        let fmu = Loaded::new::<Controller>(&path);
-        assert_eq!(fmu.set_integer(&[MODE], &[mode]), 0);
-        fmu.init();
+        let mut fmu = Instance::new(Arc::clone(&api), "bench", &guid, "", false).unwrap();
+        fmu.set_integer(&[MODE], &[mode]).unwrap();
+        fmu.setup_experiment(0.0, None).unwrap();
+        fmu.enter_initialization_mode().unwrap();
+        fmu.exit_initialization_mode().unwrap();
         let mut t = 0.0;
         c.bench_function(&format!("controller mode {mode}: doStep 1 ms"), |b| {
             b.iter(|| {
-                let st = fmu.do_step(black_box(t), black_box(1e-3));
+                let st = fmu.do_step(black_box(t), black_box(1e-3)).is_ok();
                 t += 1e-3;
                 st
             })
@@ -29,9 +32,9 @@ fn bench(c: &mut Criterion) {
         c.bench_function(&format!("controller mode {mode}: set 4 inputs + doStep + get 3 outputs"), |b| {
             b.iter(|| {
                 vals[0] += 1e-7;
-                fmu.set_real(&inputs, &vals);
-                let st = fmu.do_step(black_box(t), black_box(1e-3));
-                fmu.get_real(&outputs, &mut out);
+                fmu.set_real(&inputs, &vals).unwrap();
+                let st = fmu.do_step(black_box(t), black_box(1e-3)).is_ok();
+                fmu.get_real(&outputs, &mut out).unwrap();
                 t += 1e-3;
                 black_box(out[0]);
                 st

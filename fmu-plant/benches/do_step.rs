@@ -5,13 +5,14 @@
 //! Run: bash build-scripts/bench.sh
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use fmi2_slave::abi::testing::{Loaded, release_library};
-use hydraulic_muscle_arm::Plant;
+use cosim::ffi::{Api, Instance, release_library};
 use hydraulic_muscle_arm::variables::*;
 use std::hint::black_box;
+use std::sync::Arc;
 
 fn bench(c: &mut Criterion) {
-    let path = release_library(env!("CARGO_MANIFEST_DIR"), "hydraulic_muscle_arm");
+    let api = Arc::new(Api::load(&release_library(env!("CARGO_MANIFEST_DIR"), "hydraulic_muscle_arm")).unwrap());
+    let guid = fmi2_slave::guid::guid(&hydraulic_muscle_arm::model::INFO);
     let cases: [(&str, bool, i32, f64); 4] = [
         ("M-CAL, Dormand-Prince adaptive", false, SOLVER_DOPRI5, 0.0),
         ("M-STIFF, RODAS adaptive", true, SOLVER_RODAS4, 0.0),
@@ -19,15 +20,17 @@ fn bench(c: &mut Criterion) {
         ("M-STIFF, RODAS fixed 0.1 ms", true, SOLVER_RODAS4_FIXED, 1e-4),
     ];
     for (label, stiff, solver, h_fixed) in cases {
-        let fmu = Loaded::new::<Plant>(&path);
+        let mut fmu = Instance::new(Arc::clone(&api), "bench", &guid, "", false).unwrap();
         if stiff {
-            assert_eq!(fmu.set_real(&[BETA_E, B_V, Q_SAT, TAU_C], &[1e9, 0.5, 15.1 / 6e4, 0.0]), 0);
+            fmu.set_real(&[BETA_E, B_V, Q_SAT, TAU_C], &[1e9, 0.5, 15.1 / 6e4, 0.0]).unwrap();
         }
         if h_fixed > 0.0 {
-            assert_eq!(fmu.set_real(&[H_FIXED], &[h_fixed]), 0);
+            fmu.set_real(&[H_FIXED], &[h_fixed]).unwrap();
         }
-        assert_eq!(fmu.set_integer(&[SOLVER], &[solver]), 0);
-        fmu.init();
+        fmu.set_integer(&[SOLVER], &[solver]).unwrap();
+        fmu.setup_experiment(0.0, None).unwrap();
+        fmu.enter_initialization_mode().unwrap();
+        fmu.exit_initialization_mode().unwrap();
         let mut k = 0u64;
         let mut out = [0.0; 2];
         c.bench_function(&format!("plant {label}: set u_v + doStep 1 ms + get 2"), |b| {
@@ -36,11 +39,10 @@ fn bench(c: &mut Criterion) {
                 // Periodic every 10 s so that the arm stays in its range.
                 let phase = (k % 10_000) as f64 * 1e-3;
                 let u = 0.4 * (2.0 * std::f64::consts::PI * phase).sin() + if k % 2000 < 30 { 2.0 } else { 0.0 };
-                fmu.set_real(&[U_V], &[u]);
-                let st = fmu.do_step(black_box(t), 1e-3);
-                fmu.get_real(&[THETA, P_M], &mut out);
+                fmu.set_real(&[U_V], &[u]).unwrap();
+                fmu.do_step(black_box(t), 1e-3).unwrap();
+                fmu.get_real(&[THETA, P_M], &mut out).unwrap();
                 k += 1;
-                assert_eq!(st, 0);
                 black_box(out[0])
             })
         });
