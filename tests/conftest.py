@@ -138,15 +138,15 @@ def new_plant(plant):
 
 @pytest.fixture
 def new_proxy_raw():
-    """Factory of raw instances of a given package (freed after the test)."""
+    """Factory of raw instances of a package given at the call (freed after the test)."""
     made = []
 
     def make(pkg, **kw):
-        kw.setdefault("guid", pkg.guid)
-        inst = Instance(pkg.lib, **kw)
-        made.append(inst)
-        return inst
+        factory, instances = _factory(pkg)
+        made.append(instances)
+        return factory(**kw)
 
     yield make
-    for inst in made:
-        inst.free()
+    for instances in made:
+        for inst in instances:
+            inst.free()

@@ -65,13 +65,7 @@ pub fn dopri5<S: System<N>, const N: usize>(
     stats.evaluations += 1;
     let mut control = StepControl::new(5.0, 10.0);
     while t < span {
-        if stats.accepted + stats.rejected >= limits.max_steps {
-            return Err(IntegrationError::TooManySteps { t, steps: limits.max_steps });
-        }
-        let (step, truncated) = next_step(*h, span - t);
-        if step < limits.h_min {
-            return Err(IntegrationError::StepTooSmall { t, h: step });
-        }
+        let (step, truncated) = next_step(&stats, &limits, *h, t, span)?;
         let k2 = sys.rhs(&combine(y, step, &[(A21, &k1)]));
         let k3 = sys.rhs(&combine(y, step, &[(A31, &k1), (A32, &k2)]));
         let k4 = sys.rhs(&combine(y, step, &[(A41, &k1), (A42, &k2), (A43, &k3)]));

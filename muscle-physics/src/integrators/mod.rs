@@ -137,10 +137,19 @@ impl StepControl {
     }
 }
 
-/// The next step to try when `span` is left to integrate: the proposal, or
-/// exactly the rest if that would (nearly) reach the end.
-fn next_step(h_proposal: f64, remaining: f64) -> (f64, bool) {
-    if h_proposal >= remaining * (1.0 - 1e-12) { (remaining, true) } else { (h_proposal, false) }
+/// The next step to try at `t` of `span`: the proposal, or exactly the rest
+/// if that would (nearly) reach the end (then `true`). Fails when the step
+/// budget is used up or the step has become too small.
+fn next_step(stats: &Stats, limits: &Limits, h_proposal: f64, t: f64, span: f64) -> Result<(f64, bool), IntegrationError> {
+    if stats.accepted + stats.rejected >= limits.max_steps {
+        return Err(IntegrationError::TooManySteps { t, steps: limits.max_steps });
+    }
+    let remaining = span - t;
+    let (h, truncated) = if h_proposal >= remaining * (1.0 - 1e-12) { (remaining, true) } else { (h_proposal, false) };
+    if h < limits.h_min {
+        return Err(IntegrationError::StepTooSmall { t, h });
+    }
+    Ok((h, truncated))
 }
 
 #[cfg(test)]

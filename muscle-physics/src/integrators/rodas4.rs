@@ -96,13 +96,7 @@ where
     let mut jac = sys.jacobian(y);
     stats.evaluations += 1;
     while t < span {
-        if stats.accepted + stats.rejected >= limits.max_steps {
-            return Err(IntegrationError::TooManySteps { t, steps: limits.max_steps });
-        }
-        let (h_step, truncated) = next_step(*h, span - t);
-        if h_step < limits.h_min {
-            return Err(IntegrationError::StepTooSmall { t, h: h_step });
-        }
+        let (h_step, truncated) = next_step(&stats, &limits, *h, t, span)?;
         stats.evaluations += 5;
         let Some((y_new, err)) = step(sys, y, &f0, &jac, h_step) else {
             stats.rejected += 1;
