@@ -26,6 +26,9 @@ struct Cli {
 enum Command {
     /// Meller et al. 2018: the step and frequency-response suite (default) or the tuning (`cosim meller tune`)
     Meller(meller2018::cli::Command),
+    /// Takosoglu 2020: identification, Ziegler-Nichols tuning, the black-box and the physical loops, the report (default),
+    /// or the identification alone (`cosim takosoglu identify`)
+    Takosoglu(takosoglu2020::cli::Command),
     /// Co-simulate FMUs (instances step in the order of --fmu) or an SSP system
     Run(RunArgs),
     /// Test-bench emulator: a plant FMU answering its proxy FMU (`<Plant>Proxy.fmu`) over UDP
@@ -266,6 +269,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Meller(c) => meller2018::cli::run(c),
+        Command::Takosoglu(c) => takosoglu2020::cli::run(c),
         Command::Run(a) => run(a),
         Command::Bench(a) => bench(a),
         Command::Fit(a) => fit::fit(a),

@@ -185,6 +185,11 @@ where
         if mu < 0.0 {
             mu = 1e-3;
         }
+        // A parameter on a bound that the descent direction −g pushes out
+        // of the box takes no part in the step (the active set): projecting
+        // a step that moves it would bend the others' part and stall the
+        // iteration short of the constrained minimum.
+        let held: Vec<bool> = (0..n).map(|k| (x[k] <= lower[k] && g[k] > 0.0) || (x[k] >= upper[k] && g[k] < 0.0)).collect();
         // Inner loop: raise the damping until a step lowers the sum of squares.
         let mut accepted = false;
         let mut small_step = false;
@@ -192,6 +197,15 @@ where
             let mut m = a.clone();
             for k in 0..n {
                 m[(k, k)] += mu * diag[k].max(1e-12 * dmax);
+            }
+            let mut g = g.clone();
+            for k in (0..n).filter(|&k| held[k]) {
+                for j in 0..n {
+                    m[(k, j)] = 0.0;
+                    m[(j, k)] = 0.0;
+                }
+                m[(k, k)] = 1.0;
+                g[k] = 0.0;
             }
             let Some(delta) = m.cholesky().map(|c| c.solve(&(-&g))) else {
                 mu *= nu;

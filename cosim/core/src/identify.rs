@@ -17,7 +17,6 @@
 //! 1942 form (PI: Ti = T0/0.3 = 3.33 T0). Gains keep the sign of k: a plant
 //! whose output falls when its input rises gets negative gains.
 
-use nalgebra::{Matrix3, Vector3};
 use std::fmt;
 
 /// A first-order-plus-dead-time model: gain `k` (output per input),
@@ -207,9 +206,10 @@ pub struct LeastSquares {
 }
 
 /// The FOPDT whose step response (from the pre-step mean y0) fits the
-/// samples from the step on best in the least-squares sense, T0 ≥ 0 and
-/// T > 0, by Levenberg–Marquardt from `start` (the tangent fit is a good
-/// start). At most 200 iterations.
+/// samples from the step on best in the least-squares sense, with
+/// 0 ≤ T0 ≤ the record's span and T > 0, by the project's bounded
+/// Levenberg–Marquardt ([`crate::fit`]) from `start` (the tangent fit is a
+/// good start).
 pub fn least_squares(t: &[f64], u: &[f64], y: &[f64], step: Step, start: Fopdt) -> Result<LeastSquares, IdentifyError> {
     check(t, u, y)?;
     let (y0, _) = levels(t, y, &step, 0.01);
@@ -220,57 +220,23 @@ pub fn least_squares(t: &[f64], u: &[f64], y: &[f64], step: Step, start: Fopdt) 
     }
     let du = step.size;
     let t_span = samples[samples.len() - 1].0.max(f64::MIN_POSITIVE);
-    let cost = |m: &Fopdt| samples.iter().map(|&(dt, dy)| (dy - m.step_response(du, dt)).powi(2)).sum::<f64>();
-    // T is varied as ln T (it stays positive without a clip that could trap
-    // the iteration at T = 0); T0 is clipped to [0, span].
-    let model = |x: &Vector3<f64>| Fopdt { k: x[0], t: x[1].exp(), t0: x[2].clamp(0.0, t_span) };
-    let mut x = Vector3::new(start.k, start.t.max(1e-6 * t_span).ln(), start.t0.clamp(0.0, t_span));
-    let mut c = cost(&model(&x));
-    let mut lambda = 1e-2;
-    let mut iterations = 0;
-    for _ in 0..200 {
-        iterations += 1;
-        let m = model(&x);
-        // Normal equations of the linearised residuals.
-        let (mut jtj, mut jtr) = (Matrix3::<f64>::zeros(), Vector3::<f64>::zeros());
-        for &(dt, dy) in &samples {
-            let tau = dt - m.t0;
-            if tau <= 0.0 {
-                continue;
-            }
-            let e = (-tau / m.t).exp();
-            let g = Vector3::new(du * (1.0 - e), -m.k * du * e * tau / m.t, -m.k * du * e / m.t);
-            jtj += g * g.transpose();
-            jtr += g * (dy - m.k * du * (1.0 - e));
-        }
-        let mut improved = false;
-        for _ in 0..30 {
-            let mut a = jtj;
-            for d in 0..3 {
-                a[(d, d)] += lambda * jtj[(d, d)].max(1e-300);
-            }
-            let Some(delta) = a.lu().solve(&jtr) else {
-                lambda *= 10.0;
-                continue;
-            };
-            let mut trial = x + delta;
-            trial[2] = trial[2].clamp(0.0, t_span);
-            let ct = cost(&model(&trial));
-            if ct.is_finite() && ct < c {
-                let moved = (trial - x).abs();
-                let small = moved[0] <= 1e-12 * x[0].abs() && moved[1] <= 1e-12 && moved[2] <= 1e-12 * t_span;
-                (x, c, lambda) = (trial, ct, (lambda / 10.0).max(1e-12));
-                improved = !small;
-                break;
-            }
-            lambda *= 10.0;
-        }
-        if !improved {
-            break;
-        }
-    }
-    let m = model(&x);
-    Ok(LeastSquares { model: m, rms: (c / samples.len() as f64).sqrt(), iterations })
+    // T is varied as ln T: steps in T are then relative, and the iteration
+    // from a slow start does not overshoot to a vanishing T, where the
+    // residuals no longer depend on T0 and the fit stalls.
+    let model = |x: &[f64]| Fopdt { k: x[0], t: x[1].exp(), t0: x[2] };
+    let residual = |x: &[f64]| -> Result<Vec<f64>, String> {
+        let m = model(x);
+        Ok(samples.iter().map(|&(dt, dy)| dy - m.step_response(du, dt)).collect())
+    };
+    // k within a hundred times its start either way; T from a millionth
+    // to a thousand times the span.
+    let k_range = 100.0 * start.k.abs().max(f64::MIN_POSITIVE);
+    let lower = [start.k - k_range, (1e-6 * t_span).ln(), 0.0];
+    let upper = [start.k + k_range, (1e3 * t_span).ln(), t_span];
+    let x0 = [start.k, start.t.max(f64::MIN_POSITIVE).ln().clamp(lower[1], upper[1]), start.t0.clamp(0.0, t_span)];
+    let s = crate::fit::levenberg_marquardt(residual, &x0, &lower, &upper, &crate::fit::Options::default())
+        .map_err(|_| IdentifyError::NoResponse)?;
+    Ok(LeastSquares { model: model(&s.x), rms: (s.sum_of_squares / samples.len() as f64).sqrt(), iterations: s.iterations as u32 })
 }
 
 /// The controller a tuning rule is asked for.

@@ -1,0 +1,143 @@
+//! The whole study of the report, its runs in parallel: the identification
+//! of both parameter sets, the Ziegler–Nichols gains, the black-box loop,
+//! the physical loops, the limit cycles and their detuning, the valve's
+//! characteristic.
+
+use crate::identification::{self, Identification};
+use crate::loops::{self, Detuning, LoopRun};
+use crate::{characteristic, paper};
+use cosim::Setup;
+use cosim::identify::{ControllerKind, PidSettings, ZnForm, ziegler_nichols};
+use cosim::system::Value;
+use system_spec::SystemSpec;
+
+/// The identification step the project uses: 5.0 -> 4.9 V at 1 s, 11 s.
+pub const STEP_FROM: f64 = 5.0;
+pub const STEP_TO: f64 = 4.9;
+pub const STEP_AT: f64 = 1.0;
+pub const STEP_END: f64 = 11.0;
+
+/// The parameter sets compared.
+pub const SETS: [&str; 2] = ["P-CAL", "P-NOM"];
+
+/// The P, PI and PID variants and their Ziegler–Nichols kinds.
+pub const VARIANTS: [(&str, ControllerKind); 3] = [("p", ControllerKind::P), ("pi", ControllerKind::Pi), ("pid", ControllerKind::Pid)];
+
+pub struct Study {
+    /// One per set of [`SETS`], in order.
+    pub identification: Vec<Identification>,
+    /// The paper-form Ziegler–Nichols gains of each set's tangent model,
+    /// per variant of [`VARIANTS`].
+    pub gains: Vec<Vec<PidSettings>>,
+    /// The black-box loop: derivative on the measurement, on the error.
+    pub blackbox: Vec<LoopRun>,
+    pub blackbox_gains: PidSettings,
+    /// P-CAL with its Ziegler–Nichols gains (the step and the ramp for P,
+    /// PI, PID) and the two-regulator variant with the FMU's defaults.
+    pub physical: Vec<LoopRun>,
+    /// Per set and variant: the limit cycle at the Ziegler–Nichols gains
+    /// on the step, and the detuning that removes it.
+    pub detuning: Vec<(String, String, Detuning)>,
+    /// Per set: the blocked-port pressures over 0–10 V.
+    pub characteristic: Vec<(String, Vec<(f64, f64, f64)>)>,
+    pub setups: Vec<Setup>,
+}
+
+fn settings(kind: ControllerKind, m: &cosim::identify::Fopdt) -> Result<PidSettings, String> {
+    ziegler_nichols(m, kind, ZnForm::AstromHagglund).ok_or_else(|| format!("no Ziegler-Nichols setting for {kind:?} of {m:?}"))
+}
+
+enum Job {
+    Physical { set: usize, experiment: &'static str, variant: &'static str, gains: Vec<(String, f64)> },
+    Detune { set: usize, variant: &'static str, gains: Vec<(String, f64)> },
+    Blackbox { variant: &'static str, gains: Vec<(String, f64)> },
+    Characteristic { set: usize },
+}
+
+enum Done {
+    Run(LoopRun),
+    Detuned(String, String, Detuning),
+    Characteristic(String, Vec<(f64, f64, f64)>),
+}
+
+/// Runs the study on `threads` threads; `progress(n, total, name)` after each job.
+pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Result<Study, String> {
+    let setups: Vec<Setup> = SETS.iter().map(|s| crate::setup(dist, s)).collect::<Result<_, _>>()?;
+    let blackbox_setup = crate::blackbox_setup(dist)?;
+    // 1. The open-loop step on each set.
+    let records = cosim::parallel::map(&setups, threads, &|s: &Setup| -> Result<Identification, String> {
+        let values: Vec<(String, Value)> = s.set("plant").map(|(_, v)| v.iter().map(|(n, x)| (n.clone(), cosim::setup::value_of_ssv(x))).collect()).unwrap_or_default();
+        let r = identification::valve_step(s.fmu("plant")?, &values, "phi_m", STEP_FROM, STEP_TO, STEP_AT, STEP_END, s.step_size)?;
+        identification::identify(r)
+    }, &|_, _| {});
+    let identification: Vec<Identification> = records.into_iter().collect::<Result<_, _>>()?;
+    // 2. Their Ziegler–Nichols gains.
+    let gains: Vec<Vec<PidSettings>> = identification
+        .iter()
+        .map(|i| VARIANTS.iter().map(|(_, k)| settings(*k, &i.tangent.model)).collect::<Result<Vec<_>, _>>())
+        .collect::<Result<_, _>>()?;
+    let blackbox_gains = settings(ControllerKind::Pid, &paper::FOPDT_LOOP)?;
+    // 3. Everything else.
+    let mut jobs = Vec::new();
+    for (v, (variant, _)) in VARIANTS.iter().enumerate() {
+        let g = identification::controller_gains(&gains[0][v]);
+        for experiment in ["step", "ramp"] {
+            jobs.push(Job::Physical { set: 0, experiment, variant, gains: g.clone() });
+        }
+        for (set, set_gains) in gains.iter().enumerate() {
+            jobs.push(Job::Detune { set, variant, gains: identification::controller_gains(&set_gains[v]) });
+        }
+    }
+    for experiment in ["step", "ramp"] {
+        jobs.push(Job::Physical { set: 0, experiment, variant: "regulators", gains: Vec::new() });
+    }
+    for variant in ["pid", "pid_error"] {
+        jobs.push(Job::Blackbox { variant, gains: identification::controller_gains(&blackbox_gains) });
+    }
+    for set in 0..SETS.len() {
+        jobs.push(Job::Characteristic { set });
+    }
+    let name = |j: &Job| match j {
+        Job::Physical { set, experiment, variant, .. } => format!("{} {variant} {experiment}", SETS[*set]),
+        Job::Detune { set, variant, .. } => format!("{} {variant} limit cycle", SETS[*set]),
+        Job::Blackbox { variant, .. } => format!("black box {variant}"),
+        Job::Characteristic { set } => format!("{} valve characteristic", SETS[*set]),
+    };
+    let total = jobs.len();
+    let done = cosim::parallel::map(
+        &jobs,
+        threads,
+        &|j: &Job| -> Result<Done, String> {
+            Ok(match j {
+                Job::Physical { set, experiment, variant, gains } => Done::Run(loops::physical(&setups[*set], experiment, variant, gains)?),
+                Job::Detune { set, variant, gains } => {
+                    Done::Detuned(SETS[*set].into(), (*variant).into(), loops::detune(&setups[*set], "step", variant, gains)?)
+                }
+                Job::Blackbox { variant, gains } => Done::Run(loops::blackbox(&blackbox_setup, variant, gains)?),
+                Job::Characteristic { set } => {
+                    Done::Characteristic(SETS[*set].into(), characteristic::blocked_port_pressures(&setups[*set], &characteristic::voltages())?)
+                }
+            })
+        },
+        &|n, j| progress(n, total, &name(j)),
+    );
+    let (mut physical, mut blackbox, mut detuning, mut characteristic) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for (j, d) in jobs.iter().zip(done) {
+        match (j, d?) {
+            (Job::Blackbox { .. }, Done::Run(r)) => blackbox.push(r),
+            (_, Done::Run(r)) => physical.push(r),
+            (_, Done::Detuned(s, v, d)) => detuning.push((s, v, d)),
+            (_, Done::Characteristic(s, c)) => characteristic.push((s, c)),
+        }
+    }
+    Ok(Study { identification, gains, blackbox, blackbox_gains, physical, detuning, characteristic, setups })
+}
+
+impl Study {
+    pub fn physical_run(&self, variant: &str, experiment: &str) -> Option<&LoopRun> {
+        self.physical.iter().find(|r| r.variant == variant && r.experiment == experiment)
+    }
+    pub fn spec(&self) -> &SystemSpec {
+        &self.setups[0].spec
+    }
+}

@@ -1,0 +1,108 @@
+//! `report.html` of the study (cosim::report): the identification beside
+//! the paper's, the Ziegler–Nichols gains, the black-box loop against its
+//! reference, the physical loop's indices, the limit cycles and their
+//! detuning, the two-regulator verdict, every plot, the parameters, the
+//! FMUs and the command.
+
+use crate::campaign::Study;
+use crate::paper;
+use crate::report::{self, Table};
+use cosim::format::sig;
+use cosim::report::{Cell, Page, command_line};
+use std::path::Path;
+
+fn put(page: &mut Page, t: &Table) {
+    let header: Vec<String> = t.header.iter().map(|(n, u)| if u.is_empty() { n.clone() } else { format!("{n} [{u}]") }).collect();
+    let header: Vec<&str> = header.iter().map(String::as_str).collect();
+    let rows: Vec<Vec<Cell>> = t
+        .rows
+        .iter()
+        .map(|r| r.iter().map(|c| if c.parse::<f64>().is_ok() { Cell::number(c.clone()) } else { Cell::text(c.clone()) }).collect())
+        .collect();
+    page.table(t.id, &t.caption, &header, &rows);
+}
+
+fn parameters(study: &Study, component: &str) -> Result<Vec<Vec<Cell>>, String> {
+    let setup = &study.setups[0];
+    let md = &setup.fmu(component)?.md;
+    let set = setup.set(component).map(|(_, v)| v.as_slice()).unwrap_or(&[]);
+    let mut rows = Vec::new();
+    for v in md.variables().iter().filter(|v| v.causality == "parameter") {
+        let from_set = set.iter().find(|(n, _)| *n == v.name).and_then(|(_, x)| x.as_f64());
+        let Some(si) = from_set.or(v.numeric_start()) else { continue };
+        let (shown, unit) = md.to_display(v, si);
+        let source = if from_set.is_some() { "P-CAL" } else { "FMU default" };
+        rows.push(vec![Cell::text(&v.name), Cell::number(sig(shown, 6)), Cell::text(unit), Cell::text(source), Cell::text(v.description.clone().unwrap_or_default())]);
+    }
+    Ok(rows)
+}
+
+pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf, String> {
+    let mut page = Page::new("Takosoglu 2020: the antagonistic pneumatic muscle pair, identified and tuned by Ziegler and Nichols");
+    page.paragraph(&format!("{}. Paper: {}.", study.spec().description, study.spec().paper));
+    page.note(&format!("Made by the command {} in {wall:.2} s of wall time, at a 1 ms communication step.", command_line()));
+
+    page.heading("Identification");
+    page.paragraph(
+        "The paper's experiment: the valve stepped open-loop, the angle recorded, a first-order-plus-dead-time model fitted by the \
+         tangent at the inflection point; here also by least squares. The paper applies the Ziegler-Nichols rule for 0.15 < T0/T < 0.6.",
+    );
+    put(&mut page, &report::identification(study));
+    put(&mut page, &report::ziegler_nichols(study));
+
+    page.heading("The black-box loop");
+    page.paragraph("The PID with the Ziegler-Nichols gains of the paper's model on that model (FirstOrderDeadTime): the loop of the paper's own tuning. The reference row was computed independently when the model was specified.");
+    put(&mut page, &report::blackbox(study));
+
+    page.heading("The physical loop");
+    page.paragraph("The controller on the pair (P-CAL) with the gains of the identification above: the 10 deg step and the ramp (0 to 20 deg in 10 s, then held 10 s); the error is the reference minus the angle the sensor reports.");
+    put(&mut page, &report::indices(study));
+    page.paragraph(paper::TABLE4_WHY);
+    page.heading("Limit cycles and detuning");
+    page.paragraph("Where the Ziegler-Nichols gains make the loop oscillate on the nonlinear pair, the table gives the cycle and the factor on kp that a practitioner lowering the gain by 10 % at a time reaches first without it. P-NOM, whose T0/T lies outside the rule's range, shows why the paper's ratio matters.");
+    put(&mut page, &report::limit_cycles(study));
+    page.heading("Beyond the paper: two pressure regulators");
+    page.paragraph(&report::regulators_verdict(study));
+
+    page.heading("Plots");
+    for (file, caption) in [
+        ("characteristic.svg", "Blocked-port pressures over the valve voltage (like Fig. 5)"),
+        ("identification.svg", "The open-loop step with the tangent construction (like Fig. 7)"),
+        ("ramp.svg", "Ramp and hold: angle and error (like Fig. 8)"),
+        ("step.svg", "The 10 deg step: P, PI, PID and the two regulators"),
+        ("blackbox.svg", "The black-box loop, derivative on the measurement and on the error"),
+        ("limit_cycles.svg", "PID at the Ziegler-Nichols gains of each set, and detuned"),
+    ] {
+        let path = out.join(file);
+        if path.exists() {
+            page.svg_file(caption, &path)?;
+        }
+    }
+
+    page.heading("Parameters");
+    let header = ["parameter", "value", "unit", "from", "description"];
+    page.table("plant-parameters", "Plant (P-CAL)", &header, &parameters(study, "plant")?);
+    page.table("controller-parameters", "Controller (defaults; the runs set kp, Ti, Td as above)", &header, &parameters(study, "controller")?);
+
+    page.heading("FMUs");
+    let setup = &study.setups[0];
+    let fmus: Vec<Vec<Cell>> = setup
+        .spec
+        .components
+        .iter()
+        .zip(&setup.fmus)
+        .map(|(c, f)| {
+            vec![
+                Cell::text(&c.name),
+                Cell::text(f.model_identifier()),
+                Cell::text(f.md.version.clone().unwrap_or_default()),
+                Cell::text(&f.md.guid),
+                Cell::text(f.md.generation_date_and_time.clone().unwrap_or_default()),
+            ]
+        })
+        .collect();
+    page.table("fmus", "The packaged FMUs of the physical loop", &["component", "modelIdentifier", "version", "GUID", "generated"], &fmus);
+    let path = out.join("report.html");
+    std::fs::write(&path, page.finish()).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
+}

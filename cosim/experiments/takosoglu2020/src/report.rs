@@ -1,0 +1,234 @@
+//! The study's numbers, formatted once for the terminal, the CSV files and
+//! report.html (angles in degrees, the paper's unit).
+
+use crate::campaign::{SETS, Study, VARIANTS};
+use crate::loops::LoopRun;
+use crate::paper;
+use cosim::format::{column, fixed, sig};
+use std::fmt::Write;
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+/// A table: a header of (name, unit) and rows of cells.
+pub struct Table {
+    pub id: &'static str,
+    pub caption: String,
+    pub header: Vec<(String, String)>,
+    pub rows: Vec<Vec<String>>,
+}
+
+impl Table {
+    fn new(id: &'static str, caption: &str, header: &[(&str, &str)]) -> Table {
+        Table { id, caption: caption.to_owned(), header: header.iter().map(|(n, u)| ((*n).to_owned(), (*u).to_owned())).collect(), rows: Vec::new() }
+    }
+
+    /// The CSV file: `name [unit]` headers (text columns without a unit).
+    pub fn csv(&self) -> String {
+        let mut s = self.header.iter().map(|(n, u)| if u.is_empty() { n.clone() } else { column(n, u) }).collect::<Vec<_>>().join(",");
+        s.push('\n');
+        for r in &self.rows {
+            s.push_str(&r.iter().map(|c| if c.contains(',') { format!("\"{c}\"") } else { c.clone() }).collect::<Vec<_>>().join(","));
+            s.push('\n');
+        }
+        s
+    }
+
+    /// Aligned columns for the terminal.
+    pub fn text(&self) -> String {
+        let heads: Vec<String> = self.header.iter().map(|(n, u)| if u.is_empty() { n.clone() } else { format!("{n} [{u}]") }).collect();
+        let widths: Vec<usize> = (0..heads.len()).map(|c| self.rows.iter().map(|r| r[c].chars().count()).chain([heads[c].chars().count()]).max().unwrap_or(0)).collect();
+        let mut s = format!("{}\n", self.caption);
+        let line = |cells: &[String]| {
+            let mut l = String::from("  ");
+            for (c, x) in cells.iter().enumerate() {
+                if c == 0 {
+                    let _ = write!(l, "{x:<w$}", w = widths[0]);
+                } else {
+                    let _ = write!(l, "  {x:>w$}", w = widths[c]);
+                }
+            }
+            l.trim_end().to_owned()
+        };
+        let _ = writeln!(s, "{}", line(&heads));
+        for r in &self.rows {
+            let _ = writeln!(s, "{}", line(r));
+        }
+        s
+    }
+}
+
+fn opt(v: Option<f64>, decimals: usize) -> String {
+    v.map_or("n/a".into(), |x| fixed(x, decimals))
+}
+
+pub fn identification(study: &Study) -> Table {
+    let mut t = Table::new(
+        "identification",
+        "Identification of the open-loop valve step 5.0 -> 4.9 V (angle as the sensor reports it)",
+        &[("set", ""), ("method", ""), ("k", "deg/V"), ("T", "s"), ("T0", "s"), ("T0/T", "1"), ("in 0.15-0.6", "")],
+    );
+    for (set, i) in SETS.iter().zip(&study.identification) {
+        for (method, m) in [("tangent", i.tangent.model), ("least squares", i.least_squares.model)] {
+            let r = m.t0 / m.t;
+            let inside = (paper::RATIO_RANGE.0..=paper::RATIO_RANGE.1).contains(&r);
+            t.rows.push(vec![(*set).into(), method.into(), fixed(m.k * DEG, 2), fixed(m.t, 3), fixed(m.t0, 3), fixed(r, 3), if inside { "yes" } else { "no" }.into()]);
+        }
+    }
+    let p = paper::FOPDT;
+    t.rows.push(vec!["paper".into(), "tangent".into(), format!("{} (no unit)", p.k), fixed(p.t, 2), fixed(p.t0, 2), fixed(p.t0 / p.t, 3), "yes".into()]);
+    t
+}
+
+pub fn ziegler_nichols(study: &Study) -> Table {
+    let mut t = Table::new(
+        "ziegler-nichols",
+        "Ziegler-Nichols step-response gains from the tangent models (a = k T0 / T)",
+        &[("set", ""), ("controller", ""), ("form", ""), ("kp", "V/deg"), ("Ti", "s"), ("Td", "s")],
+    );
+    for (set, i) in SETS.iter().zip(&study.identification) {
+        for (label, form, s) in crate::identification::tables(&i.tangent.model) {
+            t.rows.push(vec![(*set).into(), label.into(), form.into(), fixed(s.kp / DEG, 4), opt(s.ti, 4), opt(s.td, 4)]);
+        }
+    }
+    t
+}
+
+pub fn blackbox(study: &Study) -> Table {
+    let mut t = Table::new(
+        "blackbox",
+        "The paper's black-box loop: Ziegler-Nichols PID on G(s) = k e^(-T0 s)/(T s + 1), unit step, Ts = 1 ms, filter Td/10",
+        &[("derivative on", ""), ("overshoot", "%"), ("decay ratio", "1"), ("settling 5 %", "s"), ("IAE", "s"), ("ISE", "s"), ("ITSE", "s2"), ("max |u - 5 V|", "V")],
+    );
+    for r in &study.blackbox {
+        let m = r.step_metrics();
+        let i = r.indices(0.05);
+        let (lo, hi) = r.u_range();
+        let kick = (hi - 5.0).abs().max((lo - 5.0).abs());
+        let on = if r.variant == "pid_error" { "error" } else { "measurement" };
+        t.rows.push(vec![
+            on.into(),
+            opt(m.map(|m| m.overshoot), 1),
+            opt(r.decay_ratio(), 3),
+            opt(m.and_then(|m| m.settling), 3),
+            fixed(i.iae, 4),
+            fixed(i.ise, 4),
+            fixed(i.itse, 5),
+            fixed(kick, 3),
+        ]);
+    }
+    let b = paper::BLACKBOX;
+    t.rows.push(vec!["reference (measurement)".into(), fixed(b[0], 0), fixed(b[1], 2), fixed(b[2], 2), fixed(b[3], 3), fixed(b[4], 3), fixed(b[5], 4), String::new()]);
+    t
+}
+
+fn label(study: &Study, variant: &str) -> String {
+    study.spec().variant(variant).map_or(variant.to_owned(), |v| v.label.clone())
+}
+
+/// The paper's indices (Table 3's definitions) of a run, in degrees.
+pub fn index_cells(r: &LoopRun) -> Vec<String> {
+    let band = 0.5 / DEG; // settled within 0.5 deg
+    let i = r.indices(band);
+    let (lo, hi) = r.u_range();
+    vec![
+        opt(i.settling, 3),
+        fixed(i.e_st * DEG, 3),
+        fixed(i.iae * DEG, 3),
+        fixed(i.ise * DEG * DEG, 3),
+        fixed(i.itse * DEG * DEG, 3),
+        fixed(i.isc, 4),
+        fixed(r.hold_amplitude() * DEG, 3),
+        format!("{} - {}", fixed(lo, 2), fixed(hi, 2)),
+    ]
+}
+
+pub const INDEX_HEADER: [(&str, &str); 10] = [
+    ("controller", ""),
+    ("test", ""),
+    ("t_R (0.5 deg)", "s"),
+    ("e_st", "deg"),
+    ("IAE", "deg s"),
+    ("ISE", "deg2 s"),
+    ("ITSE", "deg2 s2"),
+    ("ISC (u - 5 V)", "V2 s"),
+    ("hold amplitude", "deg"),
+    ("u range", "V"),
+];
+
+pub fn indices(study: &Study) -> Table {
+    let mut t = Table::new("indices", "The paper's indices on the pair (P-CAL, Ziegler-Nichols gains; the two regulators with the FMU's gains)", &INDEX_HEADER);
+    for experiment in ["ramp", "step"] {
+        for variant in VARIANTS.iter().map(|(v, _)| *v).chain(["regulators"]) {
+            if let Some(r) = study.physical_run(variant, experiment) {
+                let mut row = vec![label(study, variant), experiment.to_owned()];
+                row.extend(index_cells(r));
+                t.rows.push(row);
+            }
+        }
+    }
+    t
+}
+
+pub fn limit_cycles(study: &Study) -> Table {
+    let mut t = Table::new(
+        "limit-cycles",
+        "Limit cycles at the Ziegler-Nichols gains (the 10 deg step, last 4 s), and the factor on kp that removes them",
+        &[("set", ""), ("controller", ""), ("cycle amplitude", "deg"), ("cycle period", "s"), ("kp factor without a cycle", "1")],
+    );
+    for (set, variant, d) in &study.detuning {
+        t.rows.push(vec![
+            set.clone(),
+            label(study, variant),
+            d.cycle.map_or("none".into(), |c| fixed(c.amplitude * DEG, 3)),
+            d.cycle.map_or(String::new(), |c| fixed(c.period, 3)),
+            d.factor.map_or("none found".into(), |f| fixed(f, 3)),
+        ]);
+    }
+    t
+}
+
+pub fn characteristic(study: &Study) -> Table {
+    let mut t = Table::new("characteristic", "Blocked-port pressures of the MPYE valve (the pair at rest)", &[("set", ""), ("u", "V"), ("p1", "bar"), ("p2", "bar")]);
+    for (set, pts) in &study.characteristic {
+        for (u, p1, p2) in pts {
+            t.rows.push(vec![set.clone(), fixed(*u, 2), fixed(p1 * 1e-5, 4), fixed(p2 * 1e-5, 4)]);
+        }
+    }
+    t
+}
+
+/// Whether the two regulators beat the single MPYE valve on the ramp, as
+/// the paper's conclusion expects, in one sentence with the numbers.
+pub fn regulators_verdict(study: &Study) -> String {
+    let (Some(pid), Some(reg)) = (study.physical_run("pid", "ramp"), study.physical_run("regulators", "ramp")) else {
+        return "The ramp was not run for both PID and the two regulators.".into();
+    };
+    let (a, b) = (pid.indices(0.5 / DEG), reg.indices(0.5 / DEG));
+    let ratio = b.iae / a.iae;
+    let holds = ratio < 1.0;
+    format!(
+        "On the ramp the two pressure regulators give an IAE of {} deg s against {} deg s for the single MPYE valve's PID ({} of it), \
+         and a hold amplitude of {} against {} deg: the paper's expectation that two proportional pressure valves improve the \
+         accuracy {} in the model.",
+        fixed(b.iae * DEG, 3),
+        fixed(a.iae * DEG, 3),
+        format!("{:.0} %", ratio * 100.0),
+        fixed(reg.hold_amplitude() * DEG, 3),
+        fixed(pid.hold_amplitude() * DEG, 3),
+        if holds { "holds" } else { "does not hold" }
+    )
+}
+
+/// Each time series, written with units.
+pub fn run_csv(r: &LoopRun) -> String {
+    r.trace.to_csv()
+}
+
+pub fn file_name(r: &LoopRun) -> String {
+    let set = if r.set.is_empty() { "blackbox".to_owned() } else { r.set.to_lowercase().replace('-', "_") };
+    format!("{set}_{}_{}.csv", r.variant, r.experiment)
+}
+
+pub fn sig6(x: f64) -> String {
+    sig(x, 6)
+}
