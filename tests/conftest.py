@@ -45,3 +45,20 @@ def new_raw():
     for instances in made:
         for inst in instances:
             inst.free()
+
+
+@pytest.fixture(scope="session")
+def browser():
+    """Debian's chromium, headless, through chromedriver: the reports are
+    checked in a real browser."""
+    from selenium import webdriver
+    from selenium.webdriver.chrome.options import Options
+    from selenium.webdriver.chrome.service import Service
+    options = Options()
+    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--window-size=1200,900"):
+        options.add_argument(a)
+    options.binary_location = "/usr/bin/chromium"
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
+    yield driver
+    driver.quit()

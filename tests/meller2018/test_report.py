@@ -5,42 +5,16 @@ renders with a non-zero size, and its tables hold the numbers of the
 metrics CSV files."""
 import csv
 
-import pytest
-
-
-@pytest.fixture(scope="module")
-def browser():
-    from selenium import webdriver
-    from selenium.webdriver.chrome.options import Options
-    from selenium.webdriver.chrome.service import Service
-    options = Options()
-    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--window-size=1200,900"):
-        options.add_argument(a)
-    options.binary_location = "/usr/bin/chromium"
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
-    yield driver
-    driver.quit()
-
-
-def table(driver, selector):
-    return driver.execute_script(
-        f"return [...document.querySelectorAll('{selector} tr')].map(r => [...r.cells].map(c => c.textContent))")
+from report_page import images, open_offline, table
 
 
 def test_the_report_loads_offline_with_every_plot_and_the_csv_numbers(rust_suite, browser):
     step, freq, stdout, out = rust_suite
     report = out / "report.html"
-    browser.get(report.as_uri())
-    errors = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
-    assert not errors, errors
-    fetched = browser.execute_script("return performance.getEntriesByType('resource').map(e => e.name)")
-    assert all(u.startswith(("data:", "file:")) for u in fetched), fetched
-    images = browser.execute_script(
-        "return [...document.images].map(i => [i.alt, i.complete, i.naturalWidth, i.getBoundingClientRect().width,"
-        " i.getBoundingClientRect().height])")
-    assert len(images) == 4, images
-    for alt, complete, natural, w, h in images:
+    open_offline(browser, report)
+    shown_images = images(browser)
+    assert len(shown_images) == 4, shown_images
+    for alt, complete, natural, w, h in shown_images:
         assert complete and natural > 0 and w > 100 and h > 100, (alt, natural, w, h)
     # The step metrics table equals step_metrics.csv, cell for cell.
     with open(out / "step_metrics.csv") as f:

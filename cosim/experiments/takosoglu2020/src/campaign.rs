@@ -17,6 +17,11 @@ pub const STEP_TO: f64 = 4.9;
 pub const STEP_AT: f64 = 1.0;
 pub const STEP_END: f64 = 11.0;
 
+/// The project's identification step from `from` to `to` V at steps `h`.
+pub fn valve_step(from: f64, to: f64, h: f64) -> identification::ValveStep {
+    identification::ValveStep { from, to, t_step: STEP_AT, t_end: STEP_END, h }
+}
+
 /// The parameter sets compared.
 pub const SETS: [&str; 2] = ["P-CAL", "P-NOM"];
 
@@ -39,7 +44,7 @@ pub struct Study {
     /// on the step, and the detuning that removes it.
     pub detuning: Vec<(String, String, Detuning)>,
     /// Per set: the blocked-port pressures over 0–10 V.
-    pub characteristic: Vec<(String, Vec<(f64, f64, f64)>)>,
+    pub characteristic: Vec<(String, characteristic::Pressures)>,
     pub setups: Vec<Setup>,
 }
 
@@ -55,9 +60,9 @@ enum Job {
 }
 
 enum Done {
-    Run(LoopRun),
-    Detuned(String, String, Detuning),
-    Characteristic(String, Vec<(f64, f64, f64)>),
+    Run(Box<LoopRun>),
+    Detuned(String, String, Box<Detuning>),
+    Characteristic(String, characteristic::Pressures),
 }
 
 /// Runs the study on `threads` threads; `progress(n, total, name)` after each job.
@@ -67,7 +72,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
     // 1. The open-loop step on each set.
     let records = cosim::parallel::map(&setups, threads, &|s: &Setup| -> Result<Identification, String> {
         let values: Vec<(String, Value)> = s.set("plant").map(|(_, v)| v.iter().map(|(n, x)| (n.clone(), cosim::setup::value_of_ssv(x))).collect()).unwrap_or_default();
-        let r = identification::valve_step(s.fmu("plant")?, &values, "phi_m", STEP_FROM, STEP_TO, STEP_AT, STEP_END, s.step_size)?;
+        let r = identification::valve_step(s.fmu("plant")?, &values, "phi_m", valve_step(STEP_FROM, STEP_TO, s.step_size))?;
         identification::identify(r)
     }, &|_, _| {});
     let identification: Vec<Identification> = records.into_iter().collect::<Result<_, _>>()?;
@@ -109,11 +114,11 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
         threads,
         &|j: &Job| -> Result<Done, String> {
             Ok(match j {
-                Job::Physical { set, experiment, variant, gains } => Done::Run(loops::physical(&setups[*set], experiment, variant, gains)?),
+                Job::Physical { set, experiment, variant, gains } => Done::Run(Box::new(loops::physical(&setups[*set], experiment, variant, gains)?)),
                 Job::Detune { set, variant, gains } => {
-                    Done::Detuned(SETS[*set].into(), (*variant).into(), loops::detune(&setups[*set], "step", variant, gains)?)
+                    Done::Detuned(SETS[*set].into(), (*variant).into(), Box::new(loops::detune(&setups[*set], "step", variant, gains)?))
                 }
-                Job::Blackbox { variant, gains } => Done::Run(loops::blackbox(&blackbox_setup, variant, gains)?),
+                Job::Blackbox { variant, gains } => Done::Run(Box::new(loops::blackbox(&blackbox_setup, variant, gains)?)),
                 Job::Characteristic { set } => {
                     Done::Characteristic(SETS[*set].into(), characteristic::blocked_port_pressures(&setups[*set], &characteristic::voltages())?)
                 }
@@ -124,9 +129,9 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
     let (mut physical, mut blackbox, mut detuning, mut characteristic) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (j, d) in jobs.iter().zip(done) {
         match (j, d?) {
-            (Job::Blackbox { .. }, Done::Run(r)) => blackbox.push(r),
-            (_, Done::Run(r)) => physical.push(r),
-            (_, Done::Detuned(s, v, d)) => detuning.push((s, v, d)),
+            (Job::Blackbox { .. }, Done::Run(r)) => blackbox.push(*r),
+            (_, Done::Run(r)) => physical.push(*r),
+            (_, Done::Detuned(s, v, d)) => detuning.push((s, v, *d)),
             (_, Done::Characteristic(s, c)) => characteristic.push((s, c)),
         }
     }

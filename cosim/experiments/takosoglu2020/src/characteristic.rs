@@ -8,7 +8,10 @@ use cosim::system::Value;
 
 /// (u [V], p1 [Pa gauge], p2 [Pa gauge]) at each u; a voltage at which the
 /// pair has no state of rest (the arm against its end) is left out.
-pub fn blocked_port_pressures(setup: &Setup, voltages: &[f64]) -> Result<Vec<(f64, f64, f64)>, String> {
+/// (u [V], p1 [Pa], p2 [Pa]) at each voltage.
+pub type Pressures = Vec<(f64, f64, f64)>;
+
+pub fn blocked_port_pressures(setup: &Setup, voltages: &[f64]) -> Result<Pressures, String> {
     let mut out = Vec::new();
     for &u in voltages {
         let mut sys = setup.alone("plant")?;

@@ -83,12 +83,12 @@ fn identify(a: IdentifyArgs) -> Result<(), String> {
         (None, Some(path)) => {
             let fmu = cosim::Fmu::load(path)?;
             let output = if fmu.md.variable("phi_m").is_some() { "phi_m" } else { "phi" };
-            identification::valve_step(&fmu, &[], output, a.from, a.to, campaign::STEP_AT, campaign::STEP_END, 1e-3)?
+            identification::valve_step(&fmu, &[], output, campaign::valve_step(a.from, a.to, 1e-3))?
         }
         (None, None) => {
             let setup = crate::setup(&a.dist, &a.set)?;
             let values: Vec<_> = setup.set("plant").map(|(_, v)| v.iter().map(|(n, x)| (n.clone(), cosim::setup::value_of_ssv(x))).collect()).unwrap_or_default();
-            identification::valve_step(setup.fmu("plant")?, &values, "phi_m", a.from, a.to, campaign::STEP_AT, campaign::STEP_END, setup.step_size)?
+            identification::valve_step(setup.fmu("plant")?, &values, "phi_m", campaign::valve_step(a.from, a.to, setup.step_size))?
         }
     };
     let i = identification::identify(record)?;
@@ -134,6 +134,7 @@ fn study(a: StudyArgs) -> Result<(), String> {
         report::ziegler_nichols(&study),
         report::blackbox(&study),
         report::indices(&study),
+        report::step_response(&study),
         report::limit_cycles(&study),
     ];
     for t in &tables {

@@ -57,6 +57,7 @@ pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf,
     page.heading("The physical loop");
     page.paragraph("The controller on the pair (P-CAL) with the gains of the identification above: the 10 deg step and the ramp (0 to 20 deg in 10 s, then held 10 s); the error is the reference minus the angle the sensor reports.");
     put(&mut page, &report::indices(study));
+    put(&mut page, &report::step_response(study));
     page.paragraph(paper::TABLE4_WHY);
     page.heading("Limit cycles and detuning");
     page.paragraph("Where the Ziegler-Nichols gains make the loop oscillate on the nonlinear pair, the table gives the cycle and the factor on kp that a practitioner lowering the gain by 10 % at a time reaches first without it. P-NOM, whose T0/T lies outside the rule's range, shows why the paper's ratio matters.");

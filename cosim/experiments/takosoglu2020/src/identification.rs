@@ -23,12 +23,23 @@ pub struct Record {
     pub source: String,
 }
 
+/// An open-loop valve step: at rest at `from` V, `to` V from `t_step` on,
+/// recorded up to `t_end` at communication steps `h` [V, V, s, s, s].
+#[derive(Clone, Copy, Debug)]
+pub struct ValveStep {
+    pub from: f64,
+    pub to: f64,
+    pub t_step: f64,
+    pub t_end: f64,
+    pub h: f64,
+}
+
 /// The open-loop step on one FMU with the plant's interface: at rest at
-/// `from` V (`u_start`, where the FMU has it), `to` V from `t_step` on,
-/// `output` (the sensor's `phi_m`) recorded at every communication step
-/// `h` up to `t_end`. `parameters` (name, value) are set where the FMU has
-/// them (a proxy has none of the plant's).
-pub fn valve_step(fmu: &Fmu, parameters: &[(String, Value)], output: &str, from: f64, to: f64, t_step: f64, t_end: f64, h: f64) -> Result<Record, String> {
+/// `from` V (`u_start`, where the FMU has it), `output` (the sensor's
+/// `phi_m`) recorded at every communication step. `parameters` (name,
+/// value) are set where the FMU has them (a proxy has none of the plant's).
+pub fn valve_step(fmu: &Fmu, parameters: &[(String, Value)], output: &str, test: ValveStep) -> Result<Record, String> {
+    let ValveStep { from, to, t_step, t_end, h } = test;
     let mut sys = System::new();
     sys.add("plant", fmu)?;
     for (name, v) in parameters {

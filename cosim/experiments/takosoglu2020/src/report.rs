@@ -87,7 +87,7 @@ pub fn ziegler_nichols(study: &Study) -> Table {
     );
     for (set, i) in SETS.iter().zip(&study.identification) {
         for (label, form, s) in crate::identification::tables(&i.tangent.model) {
-            t.rows.push(vec![(*set).into(), label.into(), form.into(), fixed(s.kp / DEG, 4), opt(s.ti, 4), opt(s.td, 4)]);
+            t.rows.push(vec![(*set).into(), label.into(), form.into(), sig6(s.kp / DEG), s.ti.map_or("n/a".into(), sig6), s.td.map_or("n/a".into(), sig6)]);
         }
     }
     t
@@ -169,6 +169,31 @@ pub fn indices(study: &Study) -> Table {
     t
 }
 
+/// The step response of the physical loop in control-engineering terms
+/// (the paper reports none; a user comparing controllers looks here first).
+pub fn step_response(study: &Study) -> Table {
+    let mut t = Table::new(
+        "step-response",
+        "The 10 deg step on the pair (P-CAL): overshoot, 5 % settling and decay ratio of the measured angle",
+        &[("controller", ""), ("overshoot", "%"), ("rise 10-90 %", "s"), ("settling 5 %", "s"), ("decay ratio", "1"), ("final", "deg")],
+    );
+    for variant in VARIANTS.iter().map(|(v, _)| *v).chain(["regulators"]) {
+        if let Some(r) = study.physical_run(variant, "step") {
+            let m = r.step_metrics();
+            let last = r.trace.column("phi_m").last().copied().unwrap_or(f64::NAN);
+            t.rows.push(vec![
+                label(study, variant),
+                opt(m.map(|m| m.overshoot), 1),
+                opt(m.and_then(|m| m.rise_10_90), 3),
+                opt(m.and_then(|m| m.settling), 3),
+                opt(r.decay_ratio(), 3),
+                fixed(last * DEG, 3),
+            ]);
+        }
+    }
+    t
+}
+
 pub fn limit_cycles(study: &Study) -> Table {
     let mut t = Table::new(
         "limit-cycles",
@@ -206,13 +231,14 @@ pub fn regulators_verdict(study: &Study) -> String {
     let (a, b) = (pid.indices(0.5 / DEG), reg.indices(0.5 / DEG));
     let ratio = b.iae / a.iae;
     let holds = ratio < 1.0;
+    let percent = format!("{:.0} %", ratio * 100.0);
     format!(
         "On the ramp the two pressure regulators give an IAE of {} deg s against {} deg s for the single MPYE valve's PID ({} of it), \
          and a hold amplitude of {} against {} deg: the paper's expectation that two proportional pressure valves improve the \
          accuracy {} in the model.",
         fixed(b.iae * DEG, 3),
         fixed(a.iae * DEG, 3),
-        format!("{:.0} %", ratio * 100.0),
+        percent,
         fixed(reg.hold_amplitude() * DEG, 3),
         fixed(pid.hold_amplitude() * DEG, 3),
         if holds { "holds" } else { "does not hold" }

@@ -1,0 +1,27 @@
+"""report.html of `cosim takosoglu` in the headless browser: it loads
+offline, shows its six plots, every table equals its CSV file cell for
+cell, and it names the FMUs it ran."""
+import csv
+
+from report_page import images, open_offline, table
+
+TABLES = ["identification", "ziegler-nichols", "blackbox", "indices", "step-response", "limit-cycles"]
+
+
+def test_the_report_shows_every_plot_and_the_csv_tables(study, browser):
+    out, _, wall = study
+    open_offline(browser, out / "report.html")
+    shown = images(browser)
+    assert len(shown) == 6, shown
+    for alt, complete, natural, w, h in shown:
+        assert complete and natural > 0 and w > 100 and h > 100, (alt, natural, w, h)
+    for name in TABLES:
+        with open(out / f"{name.replace('-', '_')}.csv") as f:
+            rows = list(csv.reader(f))
+        assert table(browser, f"#{name}") == rows, name
+    fmus = table(browser, "#fmus")
+    assert {r[1] for r in fmus[1:]} == {"PneumaticPairController", "PneumaticMusclePair"}
+    assert all(len(r[3]) == 38 and r[3].startswith("{") for r in fmus[1:])
+    plant = {r[0]: r for r in table(browser, "#plant-parameters")[1:]}
+    assert plant["g_v"][3] == "P-CAL" and float(plant["g_v"][1]) > 0
+    print(f"\ncosim takosoglu: {wall:.2f} s (a figure, not a check: timing belongs in the benchmarks)")

@@ -1,0 +1,155 @@
+"""The Takosoglu study as `cosim takosoglu` writes it, checked against the
+paper's claims and against computations done here: the identification's
+T0/T in the rule's range, PID better than P on the ramp, the valve command
+inside 0-10 V, the regulators' hold amplitude reported, and the indices
+of the PID step recomputed from an fmpy and a libcosim run of
+dist/PneumaticMusclePair.ssp."""
+import csv
+import math
+
+import numpy as np
+import pytest
+
+from packages import DIST
+from ssp_wiring import Wiring, gauss_seidel
+
+SSP = DIST / "PneumaticMusclePair.ssp"
+DEG = math.pi / 180
+
+
+def table(out, name):
+    """Rows of one of the study's CSV tables, keyed by the full header."""
+    with open(out / name) as f:
+        return list(csv.DictReader(f))
+
+
+def test_p_cal_identification_lies_in_the_rules_range_and_p_nom_outside(study):
+    out, _, _ = study
+    rows = {(r["set"], r["method"]): r for r in table(out, "identification.csv")}
+    tangent = rows[("P-CAL", "tangent")]
+    ratio = float(tangent["T0/T [1]"])
+    assert 0.15 <= ratio <= 0.6, ratio
+    # The model's T0/T follows from its own columns.
+    assert ratio == pytest.approx(float(tangent["T0 [s]"]) / float(tangent["T [s]"]), abs=2e-3)
+    # The angle falls when the voltage falls below 5 V: the gain is negative.
+    assert float(tangent["k [deg/V]"]) < 0
+    # The nominal set's muscles answer too fast for the rule.
+    assert float(rows[("P-NOM", "tangent")]["T0/T [1]"]) < 0.15
+
+
+def test_pid_beats_p_on_the_ramp_and_every_command_stays_in_0_to_10_v(study):
+    out, _, _ = study
+    rows = {(r["controller"], r["test"]): r for r in table(out, "indices.csv")}
+    assert float(rows[("PID", "ramp")]["IAE [deg s]"]) < float(rows[("P", "ramp")]["IAE [deg s]"])
+    assert float(rows[("PID", "ramp")]["ISE [deg2 s]"]) < float(rows[("P", "ramp")]["ISE [deg2 s]"])
+    for key, r in rows.items():
+        lo, hi = (float(x) for x in r["u range [V]"].split(" - "))
+        assert 0.0 <= lo <= hi <= 10.0, (key, lo, hi)
+        assert r["hold amplitude [deg]"] not in ("", "n/a"), key
+    # The integrating controllers remove the steady-state error, P keeps one.
+    assert abs(float(rows[("PID", "step")]["e_st [deg]"])) < 0.01
+    assert abs(float(rows[("P", "step")]["e_st [deg]"])) > 0.5
+
+
+def test_the_printed_verdict_on_the_regulators_quotes_the_table(study):
+    out, stdout, _ = study
+    rows = {(r["controller"], r["test"]): r for r in table(out, "indices.csv")}
+    reg, pid = rows[("2 regulators", "ramp")], rows[("PID", "ramp")]
+    assert f"IAE of {reg['IAE [deg s]']} deg s against {pid['IAE [deg s]']} deg s" in stdout
+    assert f"hold amplitude of {reg['hold amplitude [deg]']} against {pid['hold amplitude [deg]']} deg" in stdout
+
+
+def pid_gains(out):
+    row = next(r for r in table(out, "ziegler_nichols.csv")
+               if r["set"] == "P-CAL" and r["controller"] == "PID" and r["form"].startswith("paper"))
+    return {"kp": float(row["kp [V/deg]"]) / DEG, "Ti": float(row["Ti [s]"]), "Td": float(row["Td [s]"])}
+
+
+def indices(t, phi_ref, phi_m, t0=1.0):
+    """The paper's Table 3 integrals of e = phi_ref - phi_m from t0 on, in deg (trapezoids)."""
+    keep = t >= t0 - 1e-9
+    t, e = t[keep], (phi_ref[keep] - phi_m[keep]) / DEG
+    return {"IAE [deg s]": np.trapezoid(np.abs(e), t), "ISE [deg2 s]": np.trapezoid(e * e, t),
+            "ITSE [deg2 s2]": np.trapezoid((t - t0) * e * e, t)}
+
+
+def fmpy_ssp(gains, t_end):
+    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import Parameter, read_ssv
+    ps = read_ssv(str(SSP), resource="resources/PneumaticMusclePair.plant.P-CAL.step.ssv")
+    for f in ("reference.step", "variant.pid"):
+        ps.parameters += read_ssv(str(SSP), resource=f"resources/PneumaticMusclePair.{f}.ssv").parameters
+    ps.parameters += [Parameter(name=f"controller.{k}", type="Real", value=v) for k, v in gains.items()]
+    res = simulate_ssp(str(SSP), stop_time=t_end, step_size=1e-3, parameter_set=ps)
+    # fmpy labels the values after a step with the step's start time.
+    return res["time"] + 1e-3, res["reference.y1"], res["plant.phi_m"]
+
+
+def libcosim_ssp(gains, t_end):
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    ex = CosimExecution.from_ssp_file(ssp_path=str(SSP), step_size=1_000_000)
+    idx = {n: ex.slave_index_from_instance_name(n) for n in ("reference", "controller", "plant")}
+    vr = {n: {(v.name.decode() if isinstance(v.name, bytes) else v.name): v.reference for v in ex.slave_variables(i)}
+          for n, i in idx.items()}
+    # The bindings are P-CAL's step and the reference's step; the PID on top.
+    ex.integer_initial_value(idx["controller"], vr["controller"]["mode"], 3)
+    for k, v in gains.items():
+        ex.real_initial_value(idx["controller"], vr["controller"][k], v)
+    n = int(round(t_end / 1e-3))
+    obs = CosimObserver.create_time_series(buffer_size=n + 10)
+    ex.add_observer(obs)
+    probes = [("reference", "y1"), ("plant", "phi_m")]
+    for c, v in probes:
+        obs.start_time_series(idx[c], vr[c][v], CosimVariableType.REAL)
+    assert ex.simulate_until(target_time=int(round(t_end * 1e9)))
+    cols = []
+    for c, v in probes:
+        t, _, x = obs.time_series_real_samples(idx[c], vr[c][v], from_step=0, sample_count=n + 1)
+        cols.append(np.array(x))
+    return np.array(t) * 1e-9, cols[0], cols[1]
+
+
+def fmpy_gauss_seidel(gains, t_end, pair, pair_controller):
+    """A plain fmpy master in cosim's order (the .ssp's components, each
+    taking its sources' latest outputs), the reference a function of t."""
+    wiring = Wiring(SSP)
+    values = {}
+    for resource in ("plant.P-CAL.step", "variant.pid"):
+        values.update(wiring.parameters(f"resources/PneumaticMusclePair.{resource}.ssv"))
+    values.update({f"controller.{k}": v for k, v in gains.items()})
+    signals = {"y1": lambda t: 10 * DEG if t >= 1.0 - 1e-12 else 0.0, "y1_der": lambda t: 0.0}
+    packages = {"PneumaticMusclePair": pair, "PneumaticPairController": pair_controller}
+    trace = gauss_seidel(wiring, packages, values, signals, t_end, ["y1", "plant.phi_m"])
+    return trace["time"], trace["y1"], trace["plant.phi_m"]
+
+
+def pid_step_row(out):
+    return {(r["controller"], r["test"]): r for r in table(out, "indices.csv")}[("PID", "step")]
+
+
+def test_fmpy_in_cosims_order_gives_the_rust_indices_within_0_1_percent(study, pair, pair_controller):
+    out, _, _ = study
+    got = indices(*fmpy_gauss_seidel(pid_gains(out), 10.0, pair, pair_controller))
+    want = pid_step_row(out)
+    print("\nfmpy: " + ", ".join(f"{k} {v:.5f} (cosim {want[k]})" for k, v in got.items()))
+    for k, v in got.items():
+        # The CSV's 3 decimals are within 0.02 % of these values.
+        assert v == pytest.approx(float(want[k]), rel=1e-3), k
+
+
+@pytest.mark.parametrize("runner", [fmpy_ssp, libcosim_ssp], ids=["fmpy-ssp", "libcosim-ssp"])
+def test_the_ssp_runs_in_fmpy_and_libcosim_close_to_the_rust_indices(study, runner):
+    """These masters step the ReferenceSignals FMU as one more component
+    and pass the outputs of the previous communication point (libcosim
+    steps all at once): the controller sees the reference and the angle a
+    step later than in cosim, which costs about 1.3 % of IAE. 3 % bounds it."""
+    out, _, _ = study
+    t, ref, phi_m = runner(pid_gains(out), 10.0)
+    assert ref[0] == 0.0 and ref[-1] == pytest.approx(10 * DEG)
+    got = indices(t, ref, phi_m)
+    want = pid_step_row(out)
+    print(f"\n{runner.__name__}: " + ", ".join(f"{k} {v:.4f} (cosim {want[k]})" for k, v in got.items()))
+    for k, v in got.items():
+        assert v == pytest.approx(float(want[k]), rel=0.03), k
