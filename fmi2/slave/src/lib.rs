@@ -28,7 +28,7 @@ pub mod variables;
 pub use fmi2_schema::c_api as ffi;
 pub use instance::{Instance, LogSink, Status};
 pub use model::{Experiment, Model, ModelError, ModelInfo, ParameterSet, Restored};
-pub use snapshot::{SnapshotError, StateReader, StateWriter};
+pub use snapshot::{Integration, SnapshotError, StateReader, StateWriter};
 pub use fmi2_schema::units::{self, Unit, si};
 pub use values::{Values, Vr};
 pub use variables::Variable;

@@ -204,6 +204,53 @@ pub fn open<'a>(guid: &str, data: &'a [u8]) -> Result<&'a [u8], SnapshotError> {
     Ok(payload)
 }
 
+/// The integrator's part of an ODE model's state, written and checked the
+/// same way by every plant: the state vector, the step size the integrator
+/// proposes next, and the tolerance the master set in fmi2SetupExperiment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Integration<const N: usize> {
+    pub y: [f64; N],
+    pub h: f64,
+    pub master_tolerance: Option<f64>,
+}
+
+impl<const N: usize> Integration<N> {
+    pub fn save(&self, w: &mut StateWriter<'_>) {
+        for x in self.y {
+            w.f64(x);
+        }
+        w.f64(self.h);
+        w.bool(self.master_tolerance.is_some());
+        w.f64(self.master_tolerance.unwrap_or(0.0));
+    }
+
+    /// Reads what [`Integration::save`] wrote. With `check` (a state taken
+    /// after initialization, whose numbers the model will integrate) every
+    /// state must be finite, the step proposal and the tolerance positive;
+    /// `names` name the states in the message.
+    pub fn read(r: &mut StateReader<'_>, names: &[&str; N], check: bool) -> Result<Self, SnapshotError> {
+        let mut y = [0.0; N];
+        for x in y.iter_mut() {
+            *x = r.f64()?;
+        }
+        let h = r.f64()?;
+        let has = r.bool()?;
+        let tol = r.f64()?;
+        if check {
+            if let Some((x, name)) = y.iter().zip(names).find(|(x, _)| !x.is_finite()) {
+                return Err(SnapshotError::Rejected(format!("state {name} = {x} is not a finite number")));
+            }
+            if !(h.is_finite() && h > 0.0) {
+                return Err(SnapshotError::Rejected(format!("the integrator's step proposal {h} is not a positive number")));
+            }
+            if has && !(tol.is_finite() && tol > 0.0) {
+                return Err(SnapshotError::Rejected(format!("the master's tolerance {tol} is not a positive number")));
+            }
+        }
+        Ok(Integration { y, h, master_tolerance: has.then_some(tol) })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -3,7 +3,7 @@
 //! `hydraulics`; the integrators are `ode`.
 
 use crate::variables::*;
-use fmi2_slave::{Experiment, Model, ModelError, ModelInfo, Restored, SnapshotError, StateReader, StateWriter, Values};
+use fmi2_slave::{Experiment, Integration, Model, ModelError, ModelInfo, Restored, SnapshotError, StateReader, StateWriter, Values};
 use hydraulics::arm::{self as plant, Driven, HydraulicArm, PlantParameters, Ports, State};
 use mckibben::ALPHA_NEUTRAL;
 use ode::{IntegrationError, Limits, Tolerance};
@@ -217,36 +217,15 @@ impl Model for Plant {
     }
 
     fn save(&self, w: &mut StateWriter<'_>) {
-        for x in self.y {
-            w.f64(x);
-        }
-        w.f64(self.h);
-        w.bool(self.master_tolerance.is_some());
-        w.f64(self.master_tolerance.unwrap_or(0.0));
+        Integration { y: self.y, h: self.h, master_tolerance: self.master_tolerance }.save(w);
     }
 
     fn restore(&mut self, r: &mut StateReader<'_>, v: &Values, restored: Restored) -> Result<(), SnapshotError> {
         const NAMES: [&str; plant::N] = ["theta", "omega", "p_m", "x_v", "V_in"];
-        for x in self.y.iter_mut() {
-            *x = r.f64()?;
-        }
-        self.h = r.f64()?;
-        let has = r.bool()?;
-        let tol = r.f64()?;
-        self.master_tolerance = has.then_some(tol);
+        let i = Integration::read(r, &NAMES, restored.initialized)?;
+        (self.y, self.h, self.master_tolerance) = (i.y, i.h, i.master_tolerance);
         if !restored.initialized {
             return Ok(()); // initialization sets all of it again
-        }
-        for (x, name) in self.y.iter().zip(NAMES) {
-            if !x.is_finite() {
-                return Err(SnapshotError::Rejected(format!("state {name} = {x} is not a finite number")));
-            }
-        }
-        if !(self.h.is_finite() && self.h > 0.0) {
-            return Err(SnapshotError::Rejected(format!("the integrator's step proposal {} is not a positive number", self.h)));
-        }
-        if has && !(tol.is_finite() && tol > 0.0) {
-            return Err(SnapshotError::Rejected(format!("the master's tolerance {tol} is not a positive number")));
         }
         self.derive(v);
         Ok(())

@@ -3,7 +3,7 @@
 //! `pneumatic_robot`; the integrator is `ode`'s Dormand–Prince 5(4).
 
 use crate::variables::*;
-use fmi2_slave::{Experiment, Model, ModelError, ModelInfo, Restored, SnapshotError, StateReader, StateWriter, Values, Vr};
+use fmi2_slave::{Experiment, Integration, Model, ModelError, ModelInfo, Restored, SnapshotError, StateReader, StateWriter, Values, Vr};
 use ode::{IntegrationError, Limits, Tolerance};
 use pneumatic_robot::robot::{self as plant, Driven, Inputs, Robot, RobotParameters, State};
 use std::f64::consts::PI;
@@ -265,36 +265,15 @@ impl Model for Plant {
     }
 
     fn save(&self, w: &mut StateWriter<'_>) {
-        for x in self.y {
-            w.f64(x);
-        }
-        w.f64(self.h);
-        w.bool(self.master_tolerance.is_some());
-        w.f64(self.master_tolerance.unwrap_or(0.0));
+        Integration { y: self.y, h: self.h, master_tolerance: self.master_tolerance }.save(w);
     }
 
     fn restore(&mut self, r: &mut StateReader<'_>, v: &Values, restored: Restored) -> Result<(), SnapshotError> {
         const NAMES: [&str; plant::N] = ["q1", "q2", "dq1", "dq2", "p1", "p2", "p3", "p4", "s1", "s2", "s3", "s4"];
-        for x in self.y.iter_mut() {
-            *x = r.f64()?;
-        }
-        self.h = r.f64()?;
-        let has = r.bool()?;
-        let tol = r.f64()?;
-        self.master_tolerance = has.then_some(tol);
+        let i = Integration::read(r, &NAMES, restored.initialized)?;
+        (self.y, self.h, self.master_tolerance) = (i.y, i.h, i.master_tolerance);
         if !restored.initialized {
             return Ok(()); // initialization sets all of it again
-        }
-        for (x, name) in self.y.iter().zip(NAMES) {
-            if !x.is_finite() {
-                return Err(SnapshotError::Rejected(format!("state {name} = {x} is not a finite number")));
-            }
-        }
-        if !(self.h.is_finite() && self.h > 0.0) {
-            return Err(SnapshotError::Rejected(format!("the integrator's step proposal {} is not a positive number", self.h)));
-        }
-        if has && !(tol.is_finite() && tol > 0.0) {
-            return Err(SnapshotError::Rejected(format!("the master's tolerance {tol} is not a positive number")));
         }
         self.derive(v);
         if let Some(robot) = &self.robot {
