@@ -5,10 +5,11 @@
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// `f` of every item on `threads` threads (at least one); `done(n, item)`
-/// after each, with n the number finished so far. A panic in `f` is
+/// `f` of every item on `threads` threads (at least one); `done(n, item,
+/// result)` on the worker's thread after each, with n the number finished
+/// so far (a journal or a progress bar: it sees results as they come). A panic in `f` is
 /// raised again here once every thread has stopped.
-pub fn map<T: Sync, R: Send>(items: &[T], threads: usize, f: &(dyn Fn(&T) -> R + Sync), done: &(dyn Fn(usize, &T) + Sync)) -> Vec<R> {
+pub fn map<T: Sync, R: Send>(items: &[T], threads: usize, f: &(dyn Fn(&T) -> R + Sync), done: &(dyn Fn(usize, &T, &R) + Sync)) -> Vec<R> {
     let next = AtomicUsize::new(0);
     let finished = AtomicUsize::new(0);
     let slots: Vec<Mutex<Option<R>>> = items.iter().map(|_| Mutex::new(None)).collect();
@@ -19,8 +20,8 @@ pub fn map<T: Sync, R: Send>(items: &[T], threads: usize, f: &(dyn Fn(&T) -> R +
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(item) = items.get(i) else { break };
                     let r = f(item);
+                    done(finished.fetch_add(1, Ordering::Relaxed) + 1, item, &r);
                     *slots[i].lock().unwrap_or_else(|p| p.into_inner()) = Some(r);
-                    done(finished.fetch_add(1, Ordering::Relaxed) + 1, item);
                 }
             });
         }
@@ -34,13 +35,14 @@ mod tests {
     fn results_keep_the_items_order_on_any_number_of_threads() {
         let items: Vec<u64> = (0..100).collect();
         let square = |x: &u64| x * x;
-        let one = super::map(&items, 1, &square, &|_, _| {});
+        let one = super::map(&items, 1, &square, &|_, _, _| {});
         for threads in [2, 3, 8] {
-            assert_eq!(super::map(&items, threads, &square, &|_, _| {}), one);
+            assert_eq!(super::map(&items, threads, &square, &|_, _, _| {}), one);
         }
         assert_eq!(one[7], 49);
         let count = std::sync::atomic::AtomicUsize::new(0);
-        super::map(&items, 2, &square, &|_, _| {
+        super::map(&items, 2, &square, &|_, x, r| {
+            assert_eq!(*r, x * x);
             count.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         });
         assert_eq!(count.into_inner(), 100);

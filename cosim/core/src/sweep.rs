@@ -25,7 +25,6 @@ use rand_distr::Distribution as _;
 use std::io::Write;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// How a factor's values are chosen.
 #[derive(Clone, Debug, PartialEq)]
@@ -426,52 +425,34 @@ pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Res
     let done: std::collections::BTreeSet<usize> = lines.iter().map(|(p, _)| *p).collect();
     let pending: Vec<usize> = range.clone().filter(|p| !done.contains(p)).collect();
     let bar = options.progress.then(|| Progress::throttled(pending.len(), "points", 10.0));
-    let next = AtomicUsize::new(0);
-    let (tx, rx) = std::sync::mpsc::channel::<Result<(usize, String), String>>();
-    let mut written = Ok(());
-    std::thread::scope(|s| {
-        for _ in 0..options.threads.max(1).min(pending.len().max(1)) {
-            let tx = tx.clone();
-            let (next, pending) = (&next, &pending);
-            s.spawn(move || {
-                loop {
-                    let k = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(&p) = pending.get(k) else { break };
-                    let values = design.point(p);
-                    let assigned: Vec<(String, f64)> = design.factors.iter().map(|f| f.path.clone()).zip(values.iter().copied()).collect();
-                    let result = evaluator.evaluate(&assigned);
-                    if tx.send(row_line(p, &values, &result, n_out).map(|l| (p, l))).is_err() {
-                        break;
-                    }
-                }
-            });
-        }
-        drop(tx);
-        let mut count = 0;
-        for msg in rx {
-            let (p, line) = match msg {
-                Ok(x) => x,
-                Err(e) => {
-                    written = Err(e);
-                    continue;
-                }
-            };
-            if let Some((f, path, _)) = journal.as_mut() {
-                if let Err(e) = f.write_all(line.as_bytes()).and_then(|_| f.flush()) {
-                    written = Err(format!("{}: {e}", path.display()));
-                }
+    // Each finished point goes to the journal at once, so an interrupted
+    // sweep loses only the points still running.
+    let journal = std::sync::Mutex::new(journal);
+    let written = std::sync::Mutex::new(Ok(()));
+    let evaluate = |&p: &usize| -> Result<String, String> {
+        let values = design.point(p);
+        let assigned: Vec<(String, f64)> = design.factors.iter().map(|f| f.path.clone()).zip(values.iter().copied()).collect();
+        row_line(p, &values, &evaluator.evaluate(&assigned), n_out)
+    };
+    let record = |count: usize, p: &usize, line: &Result<String, String>| {
+        if let (Ok(line), Some((f, path, _))) = (line, journal.lock().unwrap_or_else(|e| e.into_inner()).as_mut()) {
+            if let Err(e) = f.write_all(line.as_bytes()).and_then(|_| f.flush()) {
+                *written.lock().unwrap_or_else(|e| e.into_inner()) = Err(format!("{}: {e}", path.display()));
             }
-            count += 1;
-            if let Some(b) = &bar {
-                b.finished(count, &format!("point {p}"));
-            }
-            lines.push((p, line));
         }
-    });
+        if let Some(b) = &bar {
+            b.finished(count, &format!("point {p}"));
+        }
+    };
+    let results = crate::parallel::map(&pending, options.threads, &evaluate, &record);
     if let Some(b) = &bar {
         b.finish();
     }
-    written?;
+    written.into_inner().unwrap_or_else(|e| e.into_inner())?;
+    for (p, line) in pending.iter().zip(results) {
+        lines.push((*p, line?));
+    }
+    let journal = journal.into_inner().unwrap_or_else(|e| e.into_inner());
     let text = table_text(&header, &mut lines)?;
     if let (Some(out), Some((_, partial, _))) = (&options.out, journal) {
         std::fs::write(out, &text).map_err(|e| format!("{}: {e}", out.display()))?;

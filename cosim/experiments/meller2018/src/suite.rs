@@ -147,7 +147,7 @@ pub fn suite(
     progress: &(dyn Fn(usize, &str) + Sync),
 ) -> Result<Vec<RunResult>, String> {
     let jobs: Vec<(&str, Test)> = controllers.iter().flat_map(|c| tests.iter().map(move |&t| (c.as_str(), t))).collect();
-    let results = cosim::parallel::map(&jobs, threads, &|&(c, t)| run(setup, c, t, gains), &|done, &(c, t)| {
+    let results = cosim::parallel::map(&jobs, threads, &|&(c, t)| run(setup, c, t, gains), &|done, &(c, t), _| {
         progress(done, &format!("{c} {}", t.key()))
     });
     results.into_iter().collect()

@@ -74,7 +74,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
         let values: Vec<(String, Value)> = s.set("plant").map(|(_, v)| v.iter().map(|(n, x)| (n.clone(), cosim::setup::value_of_ssv(x))).collect()).unwrap_or_default();
         let r = identification::valve_step(s.fmu("plant")?, &values, "phi_m", valve_step(STEP_FROM, STEP_TO, s.step_size))?;
         identification::identify(r)
-    }, &|_, _| {});
+    }, &|_, _, _| {});
     let identification: Vec<Identification> = records.into_iter().collect::<Result<_, _>>()?;
     // 2. Their Ziegler–Nichols gains.
     let gains: Vec<Vec<PidSettings>> = identification
@@ -124,7 +124,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
                 }
             })
         },
-        &|n, j| progress(n, total, &name(j)),
+        &|n, j, _| progress(n, total, &name(j)),
     );
     let (mut physical, mut blackbox, mut detuning, mut characteristic) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (j, d) in jobs.iter().zip(done) {
