@@ -38,5 +38,5 @@ def test_the_report_loads_offline_with_every_plot_and_the_csv_numbers(rust_suite
     assert all(len(r[3]) == 38 and r[3].startswith("{") for r in fmus[1:])
     plant = {r[0]: r for r in table(browser, "#plant-parameters")[1:]}
     assert plant["p_s"][2] == "bar" and plant["p_s"][3] == "FMU default"
-    assert plant["beta_e"][3] == "parameter set" and float(plant["beta_e"][1]) > 0
+    assert plant["beta_e"][3] == "M-CAL" and float(plant["beta_e"][1]) > 0
     assert "cosim" in browser.find_element("css selector", "p.note").text

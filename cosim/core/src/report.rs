@@ -125,6 +125,60 @@ impl Page {
     }
 }
 
+/// The columns of [`parameter_rows`].
+pub const PARAMETER_HEADER: [&str; 5] = ["parameter", "value", "unit", "from", "description"];
+
+/// A component's parameters as the run used them, in display units: the
+/// value `overrides` set ("this run"), else its parameter set's (named by
+/// the set), else the FMU's default.
+pub fn parameter_rows(setup: &crate::Setup, component: &str, overrides: &[(String, f64)]) -> Result<Vec<Vec<Cell>>, String> {
+    let md = &setup.fmu(component)?.md;
+    let (set_name, set) = setup.set(component).map_or(("", &[][..]), |(n, v)| (n.as_str(), v.as_slice()));
+    let mut rows = Vec::new();
+    for v in md.variables().iter().filter(|v| v.causality == "parameter") {
+        let from_set = set.iter().find(|(n, _)| *n == v.name).and_then(|(_, x)| x.as_f64());
+        let overridden = overrides.iter().find(|(n, _)| *n == v.name).map(|(_, x)| *x);
+        let (value, source) = match (overridden, from_set) {
+            (Some(x), _) => (Some(x), "this run"),
+            (None, Some(x)) => (Some(x), set_name),
+            (None, None) => (v.numeric_start(), "FMU default"),
+        };
+        let Some(si) = value else { continue };
+        let (shown, unit) = md.to_display(v, si);
+        rows.push(vec![
+            Cell::text(&v.name),
+            Cell::number(crate::format::sig(shown, 6)),
+            Cell::text(unit),
+            Cell::text(source),
+            Cell::text(v.description.clone().unwrap_or_default()),
+        ]);
+    }
+    Ok(rows)
+}
+
+/// The columns of [`fmu_rows`].
+pub const FMU_HEADER: [&str; 6] = ["component", "modelIdentifier", "version", "GUID", "generated", "file"];
+
+/// The packaged FMUs a setup loaded, one row per component.
+pub fn fmu_rows(setup: &crate::Setup) -> Vec<Vec<Cell>> {
+    setup
+        .spec
+        .components
+        .iter()
+        .zip(&setup.fmus)
+        .map(|(c, f)| {
+            vec![
+                Cell::text(&c.name),
+                Cell::text(f.model_identifier()),
+                Cell::text(f.md.version.clone().unwrap_or_default()),
+                Cell::text(&f.md.guid),
+                Cell::text(f.md.generation_date_and_time.clone().unwrap_or_default()),
+                Cell::text(f.path.display().to_string()),
+            ]
+        })
+        .collect()
+}
+
 /// The command line of this process, for the report's "made by" line.
 pub fn command_line() -> String {
     std::env::args().map(|a| if a.contains(' ') { format!("'{a}'") } else { a }).collect::<Vec<_>>().join(" ")

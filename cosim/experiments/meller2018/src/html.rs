@@ -9,7 +9,7 @@ use crate::report::{self, TABLE2_ROWS, controller, frequency_cells, pressure_ran
 use crate::suite::{RunResult, Test};
 use cosim::Setup;
 use cosim::format::sig;
-use cosim::report::{Cell, Page, command_line};
+use cosim::report::{Cell, FMU_HEADER, PARAMETER_HEADER, Page, command_line, fmu_rows, parameter_rows};
 use std::path::Path;
 
 /// What the report says about the run besides the results.
@@ -29,25 +29,6 @@ fn percent(ours: &str, paper: f64) -> String {
 
 /// Every parameter of a component with its value in display units: the
 /// set's value, else the run's override, else the FMU's start value.
-fn parameters(setup: &Setup, component: &str, overrides: &[(String, f64)]) -> Result<Vec<Vec<Cell>>, String> {
-    let md = &setup.fmu(component)?.md;
-    let set = setup.set(component).map(|(_, v)| v.as_slice()).unwrap_or(&[]);
-    let mut rows = Vec::new();
-    for v in md.variables().iter().filter(|v| v.causality == "parameter") {
-        let from_set = set.iter().find(|(n, _)| *n == v.name).and_then(|(_, x)| x.as_f64());
-        let overridden = overrides.iter().find(|(n, _)| *n == v.name).map(|(_, x)| *x);
-        let (value, source) = match (overridden, from_set) {
-            (Some(x), _) => (Some(x), "this run"),
-            (None, Some(x)) => (Some(x), "parameter set"),
-            (None, None) => (v.numeric_start(), "FMU default"),
-        };
-        let Some(si) = value else { continue };
-        let (shown, unit) = md.to_display(v, si);
-        rows.push(vec![Cell::text(&v.name), Cell::number(sig(shown, 6)), Cell::text(unit), Cell::text(source), Cell::text(v.description.clone().unwrap_or_default())]);
-    }
-    Ok(rows)
-}
-
 pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<std::path::PathBuf, String> {
     let set = setup.set("plant").map_or("defaults".to_owned(), |(n, _)| n.clone());
     let mut page = Page::new(&format!("Meller et al. 2018: the hydraulic McKibben arm in closed loop ({set})"));
@@ -134,9 +115,8 @@ pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<s
 
     page.heading("Parameters and gains");
     page.paragraph(&format!("Plant parameter set {set}. Controller gains: {}", cx.gains_note));
-    let header = ["parameter", "value", "unit", "from", "description"];
-    page.table("plant-parameters", &format!("Plant ({set})"), &header, &parameters(setup, "plant", &[])?);
-    page.table("controller-parameters", "Controller", &header, &parameters(setup, "controller", cx.gains)?);
+    page.table("plant-parameters", &format!("Plant ({set})"), &PARAMETER_HEADER, &parameter_rows(setup, "plant", &[])?);
+    page.table("controller-parameters", "Controller", &PARAMETER_HEADER, &parameter_rows(setup, "controller", cx.gains)?);
     let variants: Vec<Vec<Cell>> = setup
         .spec
         .variants
@@ -154,23 +134,7 @@ pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<s
     page.table("variants", "Controllers (variants of the system declaration)", &["key", "label", "parameters"], &variants);
 
     page.heading("FMUs");
-    let fmus: Vec<Vec<Cell>> = setup
-        .spec
-        .components
-        .iter()
-        .zip(&setup.fmus)
-        .map(|(c, f)| {
-            vec![
-                Cell::text(&c.name),
-                Cell::text(f.model_identifier()),
-                Cell::text(f.md.version.clone().unwrap_or_default()),
-                Cell::text(&f.md.guid),
-                Cell::text(f.md.generation_date_and_time.clone().unwrap_or_default()),
-                Cell::text(f.path.display().to_string()),
-            ]
-        })
-        .collect();
-    page.table("fmus", "The packaged FMUs of this run", &["component", "modelIdentifier", "version", "GUID", "generated", "file"], &fmus);
+    page.table("fmus", "The packaged FMUs of this run", &FMU_HEADER, &fmu_rows(setup));
 
     let messages: Vec<String> = results
         .iter()

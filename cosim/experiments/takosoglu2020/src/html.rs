@@ -7,8 +7,7 @@
 use crate::campaign::Study;
 use crate::paper;
 use crate::report::{self, Table};
-use cosim::format::sig;
-use cosim::report::{Cell, Page, command_line};
+use cosim::report::{Cell, FMU_HEADER, PARAMETER_HEADER, Page, command_line, fmu_rows, parameter_rows};
 use std::path::Path;
 
 fn put(page: &mut Page, t: &Table) {
@@ -20,21 +19,6 @@ fn put(page: &mut Page, t: &Table) {
         .map(|r| r.iter().map(|c| if c.parse::<f64>().is_ok() { Cell::number(c.clone()) } else { Cell::text(c.clone()) }).collect())
         .collect();
     page.table(t.id, &t.caption, &header, &rows);
-}
-
-fn parameters(study: &Study, component: &str) -> Result<Vec<Vec<Cell>>, String> {
-    let setup = &study.setups[0];
-    let md = &setup.fmu(component)?.md;
-    let set = setup.set(component).map(|(_, v)| v.as_slice()).unwrap_or(&[]);
-    let mut rows = Vec::new();
-    for v in md.variables().iter().filter(|v| v.causality == "parameter") {
-        let from_set = set.iter().find(|(n, _)| *n == v.name).and_then(|(_, x)| x.as_f64());
-        let Some(si) = from_set.or(v.numeric_start()) else { continue };
-        let (shown, unit) = md.to_display(v, si);
-        let source = if from_set.is_some() { "P-CAL" } else { "FMU default" };
-        rows.push(vec![Cell::text(&v.name), Cell::number(sig(shown, 6)), Cell::text(unit), Cell::text(source), Cell::text(v.description.clone().unwrap_or_default())]);
-    }
-    Ok(rows)
 }
 
 pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf, String> {
@@ -81,28 +65,12 @@ pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf,
     }
 
     page.heading("Parameters");
-    let header = ["parameter", "value", "unit", "from", "description"];
-    page.table("plant-parameters", "Plant (P-CAL)", &header, &parameters(study, "plant")?);
-    page.table("controller-parameters", "Controller (defaults; the runs set kp, Ti, Td as above)", &header, &parameters(study, "controller")?);
+    let setup = &study.setups[0];
+    page.table("plant-parameters", "Plant (P-CAL)", &PARAMETER_HEADER, &parameter_rows(setup, "plant", &[])?);
+    page.table("controller-parameters", "Controller (defaults; the runs set kp, Ti, Td as above)", &PARAMETER_HEADER, &parameter_rows(setup, "controller", &[])?);
 
     page.heading("FMUs");
-    let setup = &study.setups[0];
-    let fmus: Vec<Vec<Cell>> = setup
-        .spec
-        .components
-        .iter()
-        .zip(&setup.fmus)
-        .map(|(c, f)| {
-            vec![
-                Cell::text(&c.name),
-                Cell::text(f.model_identifier()),
-                Cell::text(f.md.version.clone().unwrap_or_default()),
-                Cell::text(&f.md.guid),
-                Cell::text(f.md.generation_date_and_time.clone().unwrap_or_default()),
-            ]
-        })
-        .collect();
-    page.table("fmus", "The packaged FMUs of the physical loop", &["component", "modelIdentifier", "version", "GUID", "generated"], &fmus);
+    page.table("fmus", "The packaged FMUs of the physical loop", &FMU_HEADER, &fmu_rows(setup));
     let path = out.join("report.html");
     std::fs::write(&path, page.finish()).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(path)
