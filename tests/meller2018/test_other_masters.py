@@ -16,6 +16,7 @@ import ecos_master
 import libcosim_master
 from fmpy_master import WIRING
 from libcosim_master import experiment_values
+from libcosim_ssp import run as libcosim_ssp_run
 
 DIRECT = [libcosim_master.closed_loop, ecos_master.closed_loop]
 
@@ -91,38 +92,14 @@ def fmpy_ssp(mode, test):
 
 def libcosim_ssp(mode, test):
     """libcosim's SSP loader: it applies the first ParameterBinding of each
-    component; other experiments set initial values on top."""
-    import numpy as np
-    from libcosimpy.CosimEnums import CosimVariableType
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimObserver import CosimObserver
-    ex = CosimExecution.from_ssp_file(ssp_path=str(SSP), step_size=1_000_000)
-    idx = {n: ex.slave_index_from_instance_name(n) for n in ("reference", "controller", "plant")}
-    vr = {n: {(v.name.decode() if isinstance(v.name, bytes) else v.name): v.reference for v in ex.slave_variables(i)}
-          for n, i in idx.items()}
-    ex.integer_initial_value(idx["controller"], vr["controller"]["mode"], mode)
+    component (the step's); other experiments set initial values on top."""
+    initial = {("controller", "mode"): mode}
     t_end = 20.0
     if test != "step":
-        # The bindings are the step's; the sine experiment's values on top.
         t_end = 40.0
-        for path, value in experiment_values(test).items():
-            c, name = path.split(".", 1)
-            if isinstance(value, int):
-                ex.integer_initial_value(idx[c], vr[c][name], value)
-            else:
-                ex.real_initial_value(idx[c], vr[c][name], float(value))
-    n = int(round(t_end / 1e-3))
-    obs = CosimObserver.create_time_series(buffer_size=n + 10)
-    ex.add_observer(obs)
-    probes = [("plant", "theta"), ("reference", "y1"), ("controller", "u_v")]
-    for c, v in probes:
-        obs.start_time_series(idx[c], vr[c][v], CosimVariableType.REAL)
-    assert ex.simulate_until(target_time=int(round(t_end * 1e9)))
-    cols = []
-    for c, v in probes:
-        t, _, x = obs.time_series_real_samples(idx[c], vr[c][v], from_step=0, sample_count=n + 1)
-        cols.append(np.array(x))
-    return np.array(t) * 1e-9, cols[0], cols[1], cols[2]
+        initial.update({tuple(path.split(".", 1)): value for path, value in experiment_values(test).items()})
+    t, (theta, y1, u_v) = libcosim_ssp_run(SSP, t_end, initial, [("plant", "theta"), ("reference", "y1"), ("controller", "u_v")])
+    return t, theta, y1, u_v
 
 
 @pytest.mark.parametrize("runner", [fmpy_ssp, libcosim_ssp], ids=["fmpy-ssp", "libcosim-ssp"])

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from packages import DIST
+from libcosim_ssp import run as libcosim_ssp_run
 from ssp_wiring import Wiring, gauss_seidel
 
 SSP = DIST / "PneumaticMusclePair.ssp"
@@ -86,29 +87,10 @@ def fmpy_ssp(gains, t_end):
 
 
 def libcosim_ssp(gains, t_end):
-    from libcosimpy.CosimEnums import CosimVariableType
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimObserver import CosimObserver
-    ex = CosimExecution.from_ssp_file(ssp_path=str(SSP), step_size=1_000_000)
-    idx = {n: ex.slave_index_from_instance_name(n) for n in ("reference", "controller", "plant")}
-    vr = {n: {(v.name.decode() if isinstance(v.name, bytes) else v.name): v.reference for v in ex.slave_variables(i)}
-          for n, i in idx.items()}
     # The bindings are P-CAL's step and the reference's step; the PID on top.
-    ex.integer_initial_value(idx["controller"], vr["controller"]["mode"], 3)
-    for k, v in gains.items():
-        ex.real_initial_value(idx["controller"], vr["controller"][k], v)
-    n = int(round(t_end / 1e-3))
-    obs = CosimObserver.create_time_series(buffer_size=n + 10)
-    ex.add_observer(obs)
-    probes = [("reference", "y1"), ("plant", "phi_m")]
-    for c, v in probes:
-        obs.start_time_series(idx[c], vr[c][v], CosimVariableType.REAL)
-    assert ex.simulate_until(target_time=int(round(t_end * 1e9)))
-    cols = []
-    for c, v in probes:
-        t, _, x = obs.time_series_real_samples(idx[c], vr[c][v], from_step=0, sample_count=n + 1)
-        cols.append(np.array(x))
-    return np.array(t) * 1e-9, cols[0], cols[1]
+    initial = {("controller", "mode"): 3, **{("controller", k): v for k, v in gains.items()}}
+    t, (ref, phi_m) = libcosim_ssp_run(SSP, t_end, initial, [("reference", "y1"), ("plant", "phi_m")])
+    return t, ref, phi_m
 
 
 def fmpy_gauss_seidel(gains, t_end, pair, pair_controller):
