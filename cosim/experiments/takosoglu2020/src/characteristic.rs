@@ -6,9 +6,9 @@
 use cosim::Setup;
 use cosim::system::Value;
 
-/// (u [V], p1 [Pa gauge], p2 [Pa gauge]) at each u; a voltage at which the
+/// (u (V), p1 [Pa gauge], p2 [Pa gauge]) at each u; a voltage at which the
 /// pair has no state of rest (the arm against its end) is left out.
-/// (u [V], p1 [Pa], p2 [Pa]) at each voltage.
+/// (u (V), p1 (Pa), p2 (Pa)) at each voltage.
 pub type Pressures = Vec<(f64, f64, f64)>;
 
 pub fn blocked_port_pressures(setup: &Setup, voltages: &[f64]) -> Result<Pressures, String> {

@@ -53,13 +53,13 @@ struct IdentifyArgs {
     /// Another FMU with the plant's interface instead of the plant FMU, e.g. dist/PneumaticMusclePairProxy.fmu with a bench
     #[arg(long)]
     fmu: Option<PathBuf>,
-    /// A recorded step response instead of a run: columns `time [s]`, `u [V]`, `phi [rad]` (or `phi [deg]`)
+    /// A recorded step response instead of a run: columns `time (s)`, `u (V)`, `phi (rad)` (or `phi (deg)`)
     #[arg(long, conflicts_with = "fmu")]
     csv: Option<PathBuf>,
-    /// Voltage before the step [V]
+    /// Voltage before the step (V)
     #[arg(long, default_value = "5.0", value_parser = voltage)]
     from: f64,
-    /// Voltage after the step [V]
+    /// Voltage after the step (V)
     #[arg(long, default_value = "4.9", value_parser = voltage)]
     to: f64,
 }

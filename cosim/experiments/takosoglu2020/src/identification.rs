@@ -5,7 +5,7 @@
 //!
 //! The record comes from the plant FMU (a virtual experiment), from any
 //! FMU with the plant's interface (its bench proxy: the rig itself), or
-//! from a user's CSV (`time [s]`, `u [V]`, `phi [rad]` or `phi [deg]`).
+//! from a user's CSV (`time (s)`, `u (V)`, `phi (rad)` or `phi (deg)`).
 
 use cosim::identify::{self, ControllerKind, Fopdt, LeastSquares, PidSettings, Tangent, TangentOptions, ZnForm};
 use cosim::system::{Order, Value};
@@ -13,7 +13,7 @@ use cosim::{Fmu, System};
 use signals::{Signal, Step};
 use std::sync::Arc;
 
-/// A step response: time [s], valve voltage [V], angle [rad].
+/// A step response: time (s), valve voltage (V), angle (rad).
 #[derive(Clone, Debug)]
 pub struct Record {
     pub t: Vec<f64>,
@@ -63,8 +63,8 @@ pub fn valve_step(fmu: &Fmu, parameters: &[(String, Value)], output: &str, test:
     })
 }
 
-/// A step response a user recorded: columns `time [s]`, `u [V]` and
-/// `phi [rad]` or `phi [deg]` (checked by `cosim::recorded`).
+/// A step response a user recorded: columns `time (s)`, `u (V)` and
+/// `phi (rad)` or `phi (deg)` (checked by `cosim::recorded`).
 pub fn from_csv(path: &std::path::Path) -> Result<Record, String> {
     let r = cosim::recorded::Recorded::read(path, Some(("time", "s")))?;
     let u = r.column("u")?.to_vec();

@@ -21,8 +21,8 @@ pub struct LoopRun {
     pub trace: Trace,
 }
 
-/// The window over which a hold is judged for a limit cycle [s], and the
-/// half peak-to-peak below which an oscillation does not count [rad]:
+/// The window over which a hold is judged for a limit cycle (s), and the
+/// half peak-to-peak below which an oscillation does not count (rad):
 /// 0.05 deg, ten times the sensor's quantisation of a typical rig.
 pub const CYCLE_WINDOW: f64 = 4.0;
 pub const CYCLE_THRESHOLD: f64 = 0.05 * std::f64::consts::PI / 180.0;

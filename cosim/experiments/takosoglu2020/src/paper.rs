@@ -16,12 +16,12 @@ pub const RATIO_RANGE: (f64, f64) = (0.15, 0.6);
 /// The black-box loop's reference (unit step, Ts = 1 ms, PID with the
 /// derivative on the measurement, filter Td/10), computed independently
 /// when the model was specified: overshoot [%], decay ratio, settling
-/// time (5 %) [s], IAE, ISE, ITSE.
+/// time (5 %) (s), IAE, ISE, ITSE.
 pub const BLACKBOX: [f64; 6] = [69.0, 0.36, 0.78, 0.303, 0.197, 0.0285];
 /// The overshoot of the same loop with the derivative on the error [%].
 pub const BLACKBOX_ERROR_OVERSHOOT: f64 = 92.0;
 
-/// Table 4 of the paper: t_R [s], e_st, IAE, ISE, ITSE, ISC, which cannot
+/// Table 4 of the paper: t_R (s), e_st, IAE, ISE, ITSE, ISC, which cannot
 /// be compared (see [`TABLE4_WHY`]).
 pub const TABLE4: [f64; 6] = [8.5, 5.129, 0.1927, 0.0055, -0.0716, 1.181];
 
