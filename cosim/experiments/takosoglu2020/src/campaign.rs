@@ -22,6 +22,12 @@ pub fn valve_step(from: f64, to: f64, h: f64) -> identification::ValveStep {
     identification::ValveStep { from, to, t_step: STEP_AT, t_end: STEP_END, h }
 }
 
+/// The regulators' identification step: 0 -> 0.2 bar of pressure
+/// difference around the controller's default mean of 2.5 bar (gauge),
+/// about as far in angle (2-3 deg) as a small valve step.
+pub const REGULATOR_P_MEAN: f64 = 2.5e5;
+pub const REGULATOR_DP: f64 = 2e4;
+
 /// The parameter sets compared.
 pub const SETS: [&str; 2] = ["P-CAL", "P-NOM"];
 
@@ -37,8 +43,13 @@ pub struct Study {
     /// The black-box loop: derivative on the measurement, on the error.
     pub blackbox: Vec<LoopRun>,
     pub blackbox_gains: PidSettings,
+    /// P-CAL's regulator step (input: the pressure difference (Pa)) and
+    /// the Ziegler–Nichols PID of its tangent model (kp in Pa/rad).
+    pub regulators: Identification,
+    pub regulator_gains: PidSettings,
     /// P-CAL with its Ziegler–Nichols gains (the step and the ramp for P,
-    /// PI, PID) and the two-regulator variant with the FMU's defaults.
+    /// PI, PID) and the two-regulator variant with the rule's gains of its
+    /// own step, detuned like the others where they cycle.
     pub physical: Vec<LoopRun>,
     /// Per set and variant: the limit cycle at the Ziegler–Nichols gains
     /// on the step, and the detuning that removes it.
@@ -46,6 +57,19 @@ pub struct Study {
     /// Per set: the blocked-port pressures over 0–10 V.
     pub characteristic: Vec<(String, characteristic::Pressures)>,
     pub setups: Vec<Setup>,
+}
+
+/// The plant's parameter set of a setup, as values to set.
+fn set_values(s: &Setup) -> Vec<(String, Value)> {
+    s.set("plant").map(|(_, v)| v.iter().map(|(n, x)| (n.clone(), cosim::setup::value_of_ssv(x))).collect()).unwrap_or_default()
+}
+
+/// The controller's mode-4 parameters for a PID setting: kp_p first.
+fn regulator_controller_gains(s: &PidSettings) -> Vec<(String, f64)> {
+    let mut g = vec![("kp_p".to_owned(), s.kp)];
+    g.extend(s.ti.map(|ti| ("Ti".to_owned(), ti)));
+    g.extend(s.td.map(|td| ("Td".to_owned(), td)));
+    g
 }
 
 fn settings(kind: ControllerKind, m: &cosim::identify::Fopdt) -> Result<PidSettings, String> {
@@ -71,8 +95,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
     let blackbox_setup = crate::blackbox_setup(dist)?;
     // 1. The open-loop step on each set.
     let records = cosim::parallel::map(&setups, threads, &|s: &Setup| -> Result<Identification, String> {
-        let values: Vec<(String, Value)> = s.set("plant").map(|(_, v)| v.iter().map(|(n, x)| (n.clone(), cosim::setup::value_of_ssv(x))).collect()).unwrap_or_default();
-        let r = identification::valve_step(s.fmu("plant")?, &values, "phi_m", valve_step(STEP_FROM, STEP_TO, s.step_size))?;
+        let r = identification::valve_step(s.fmu("plant")?, &set_values(s), "phi_m", valve_step(STEP_FROM, STEP_TO, s.step_size))?;
         identification::identify(r)
     }, &|_, _, _| {});
     let identification: Vec<Identification> = records.into_iter().collect::<Result<_, _>>()?;
@@ -82,6 +105,20 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
         .map(|i| VARIANTS.iter().map(|(_, k)| settings(*k, &i.tangent.model)).collect::<Result<Vec<_>, _>>())
         .collect::<Result<_, _>>()?;
     let blackbox_gains = settings(ControllerKind::Pid, &paper::FOPDT_LOOP)?;
+    // The regulators, tuned the same way on their own step: the rule's PID,
+    // then kp_p lowered by 10 % at a time while the 10 deg step cycles.
+    let p_cal = &setups[0];
+    let regulators = identification::identify(identification::regulator_step(
+        p_cal.fmu("plant")?,
+        &set_values(p_cal),
+        identification::RegulatorStep { p_mean: REGULATOR_P_MEAN, dp: REGULATOR_DP, t_step: STEP_AT, t_end: STEP_END, h: p_cal.step_size },
+    )?)?;
+    let regulator_gains = settings(ControllerKind::Pid, &regulators.tangent.model)?;
+    let mut regulator_set = regulator_controller_gains(&regulator_gains);
+    let regulator_detuning = loops::detune(p_cal, "step", "regulators", &regulator_set)?;
+    if let Some(f) = regulator_detuning.factor {
+        regulator_set[0].1 *= f;
+    }
     // 3. Everything else.
     let mut jobs = Vec::new();
     for (v, (variant, _)) in VARIANTS.iter().enumerate() {
@@ -94,7 +131,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
         }
     }
     for experiment in ["step", "ramp"] {
-        jobs.push(Job::Physical { set: 0, experiment, variant: "regulators", gains: Vec::new() });
+        jobs.push(Job::Physical { set: 0, experiment, variant: "regulators", gains: regulator_set.clone() });
     }
     for variant in ["pid", "pid_error"] {
         jobs.push(Job::Blackbox { variant, gains: identification::controller_gains(&blackbox_gains) });
@@ -127,6 +164,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
         &|n, j, _| progress(n, total, &name(j)),
     );
     let (mut physical, mut blackbox, mut detuning, mut characteristic) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    detuning.push((SETS[0].to_owned(), "regulators".to_owned(), regulator_detuning));
     for (j, d) in jobs.iter().zip(done) {
         match (j, d?) {
             (Job::Blackbox { .. }, Done::Run(r)) => blackbox.push(*r),
@@ -135,7 +173,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
             (_, Done::Characteristic(s, c)) => characteristic.push((s, c)),
         }
     }
-    Ok(Study { identification, gains, blackbox, blackbox_gains, physical, detuning, characteristic, setups })
+    Ok(Study { identification, gains, blackbox, blackbox_gains, regulators, regulator_gains, physical, detuning, characteristic, setups })
 }
 
 impl Study {

@@ -132,6 +132,7 @@ fn study(a: StudyArgs) -> Result<(), String> {
     let tables = [
         report::identification(&study),
         report::ziegler_nichols(&study),
+        report::regulator_tuning(&study),
         report::blackbox(&study),
         report::indices(&study),
         report::step_response(&study),

@@ -47,6 +47,8 @@ pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf,
     page.paragraph("Where the Ziegler-Nichols gains make the loop oscillate on the nonlinear pair, the table gives the cycle and the factor on kp that a practitioner lowering the gain by 10 % at a time reaches first without it. P-NOM, whose T0/T lies outside the rule's range, shows why the paper's ratio matters.");
     put(&mut page, &report::limit_cycles(study));
     page.heading("Beyond the paper: two pressure regulators");
+    page.paragraph("The variant the paper's conclusion proposes, tuned by the same procedure as the valve: an open-loop step of the pressure difference, the tangent model, the rule's PID, and the detuning that ends a limit cycle.");
+    put(&mut page, &report::regulator_tuning(study));
     page.paragraph(&report::regulators_verdict(study));
 
     page.heading("Plots");

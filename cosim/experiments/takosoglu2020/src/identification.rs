@@ -63,8 +63,47 @@ pub fn valve_step(fmu: &Fmu, parameters: &[(String, Value)], output: &str, test:
     })
 }
 
-/// A step response a user recorded: columns `time (s)`, `u (V)` and
-/// `phi (rad)` or `phi (deg)` (checked by `cosim::recorded`).
+/// The same experiment for the two pressure regulators (plant `valve` =
+/// 2): at rest with both muscles at `p_mean` (gauge), the commands
+/// p_mean ± dp/2 from `t_step` on, recorded up to `t_end` [Pa, Pa, s, s, s].
+#[derive(Clone, Copy, Debug)]
+pub struct RegulatorStep {
+    pub p_mean: f64,
+    pub dp: f64,
+    pub t_step: f64,
+    pub t_end: f64,
+    pub h: f64,
+}
+
+/// The regulators' open-loop step on the plant FMU; the record's input is
+/// the pressure difference p1_cmd − p2_cmd (Pa).
+pub fn regulator_step(fmu: &Fmu, parameters: &[(String, Value)], test: RegulatorStep) -> Result<Record, String> {
+    let RegulatorStep { p_mean, dp, t_step, t_end, h } = test;
+    let mut sys = System::new();
+    sys.add("plant", fmu)?;
+    for (name, v) in parameters {
+        sys.set(&format!("plant.{name}"), v)?;
+    }
+    sys.set("plant.valve", &Value::si(2.0))?;
+    // At rest at the mean pressure, so the record before the step is flat.
+    sys.set("plant.p_start", &Value::si(p_mean))?;
+    let p1: Arc<dyn Signal> = Arc::new(Step { from: p_mean, to: p_mean + 0.5 * dp, t0: t_step });
+    let p2: Arc<dyn Signal> = Arc::new(Step { from: p_mean, to: p_mean - 0.5 * dp, t0: t_step });
+    sys.drive("plant.p1_cmd", p1, Order::Value)?;
+    sys.drive("plant.p2_cmd", p2, Order::Value)?;
+    sys.log("plant.phi_m", "y")?;
+    sys.log_signal(Arc::new(Step { from: 0.0, to: dp, t0: t_step }), "dp", "Pa");
+    let trace = sys.run(0.0, t_end, h)?;
+    Ok(Record {
+        u: trace.column("dp").to_vec(),
+        y: trace.column("y").to_vec(),
+        t: trace.time,
+        source: format!("{} (two regulators), dp 0 -> {} bar around {} bar at {t_step} s", fmu.model_identifier(), dp * 1e-5, p_mean * 1e-5),
+    })
+}
+
+/// A step response a user recorded: columns `time [s]`, `u [V]` and
+/// `phi [rad]` or `phi [deg]` (checked by `cosim::recorded`).
 pub fn from_csv(path: &std::path::Path) -> Result<Record, String> {
     let r = cosim::recorded::Recorded::read(path, Some(("time", "s")))?;
     let u = r.column("u")?.to_vec();

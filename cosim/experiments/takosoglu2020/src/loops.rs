@@ -135,7 +135,10 @@ pub struct Detuning {
 }
 
 pub fn detune(setup: &Setup, experiment: &str, variant: &str, gains: &[(String, f64)]) -> Result<Detuning, String> {
-    let scaled = |f: f64| -> Vec<(String, f64)> { gains.iter().map(|(n, v)| (n.clone(), if n == "kp" { v * f } else { *v })).collect() };
+    // The proportional gain: kp on the valve voltage, kp_p on the pressure difference.
+    let scaled = |f: f64| -> Vec<(String, f64)> {
+        gains.iter().map(|(n, v)| (n.clone(), if n == "kp" || n == "kp_p" { v * f } else { *v })).collect()
+    };
     let first = physical(setup, experiment, variant, gains)?;
     let cycle = first.cycle();
     if cycle.is_none() {

@@ -79,6 +79,33 @@ pub fn identification(study: &Study) -> Table {
     t
 }
 
+/// The regulators' own step and the gains the study runs them with.
+pub fn regulator_tuning(study: &Study) -> Table {
+    let mut t = Table::new(
+        "regulator-tuning",
+        "The two regulators (P-CAL): their open-loop step of the pressure difference, its tangent model and Ziegler-Nichols PID, detuned where it cycles",
+        &[("method", ""), ("k", "deg/bar"), ("T", "s"), ("T0", "s"), ("T0/T", "1"), ("kp_p (rule)", "bar/deg"), ("Ti", "s"), ("Td", "s"), ("kp_p factor", "1")],
+    );
+    let r = &study.regulators;
+    let factor = study.detuning.iter().find(|(_, v, _)| v == "regulators").and_then(|(_, _, d)| d.factor);
+    let g = &study.regulator_gains;
+    for (method, m) in [("tangent", r.tangent.model), ("least squares", r.least_squares.model)] {
+        let tangent = method == "tangent";
+        t.rows.push(vec![
+            method.into(),
+            fixed(m.k * 1e5 * DEG, 3),
+            fixed(m.t, 3),
+            fixed(m.t0, 3),
+            fixed(m.t0 / m.t, 3),
+            if tangent { sig6(g.kp * 1e-5 / DEG) } else { String::new() },
+            if tangent { g.ti.map_or("n/a".into(), sig6) } else { String::new() },
+            if tangent { g.td.map_or("n/a".into(), sig6) } else { String::new() },
+            if tangent { opt(factor, 3) } else { String::new() },
+        ]);
+    }
+    t
+}
+
 pub fn ziegler_nichols(study: &Study) -> Table {
     let mut t = Table::new(
         "ziegler-nichols",
@@ -232,10 +259,16 @@ pub fn regulators_verdict(study: &Study) -> String {
     let ratio = b.iae / a.iae;
     let holds = ratio < 1.0;
     let percent = format!("{:.0} %", ratio * 100.0);
+    let factor = study.detuning.iter().find(|(_, v, _)| v == "regulators").and_then(|(_, _, d)| d.factor);
+    let tuning = match factor {
+        Some(f) if f < 1.0 => format!("the Ziegler-Nichols PID of their own step with kp_p at {} of the rule's (the full gain cycles)", fixed(f, 3)),
+        Some(_) => "the Ziegler-Nichols PID of their own step".to_owned(),
+        None => "the Ziegler-Nichols PID of their own step, which cycles at every gain tried".to_owned(),
+    };
     format!(
-        "On the ramp the two pressure regulators give an IAE of {} deg s against {} deg s for the single MPYE valve's PID ({} of it), \
-         and a hold amplitude of {} against {} deg: the paper's expectation that two proportional pressure valves improve the \
-         accuracy {} in the model.",
+        "Tuned like the valve ({tuning}), on the ramp the two pressure regulators give an IAE of {} deg s against {} deg s for the \
+         single MPYE valve's PID ({} of it), and a hold amplitude of {} against {} deg: the paper's expectation that two proportional \
+         pressure valves improve the accuracy {} in the model.",
         fixed(b.iae * DEG, 3),
         fixed(a.iae * DEG, 3),
         percent,
