@@ -54,3 +54,26 @@ def test_a_csv_without_units_is_refused_with_the_column_named(tmp_path):
     r = subprocess.run([str(COSIM), "takosoglu", "identify", "--csv", str(csv)], capture_output=True, text=True, timeout=60)
     assert r.returncode != 0
     assert "phi" in r.stderr and "mm" in r.stderr, r.stderr
+
+
+def fits_of(stdout):
+    return {m["method"]: (m["k"], m["T"], m["T0"]) for m in map(LINE.match, stdout.splitlines()) if m}
+
+
+def test_a_bench_behind_the_proxy_identifies_like_the_plant_itself():
+    """Hardware in the loop: the identification through the proxy FMU, the
+    plant answering in a bench process over UDP, prints what the plant FMU
+    gives in-process (its defaults are the P-CAL set)."""
+    from packages import DIST, Bench
+    direct = subprocess.run([str(COSIM), "takosoglu", "identify", "--dist", str(DIST), "--set", "P-CAL"],
+                            capture_output=True, text=True, timeout=60)
+    assert direct.returncode == 0, direct.stderr
+    bench = Bench(DIST / "PneumaticMusclePair.fmu")
+    try:
+        hil = subprocess.run([str(COSIM), "takosoglu", "identify", "--fmu", str(DIST / "PneumaticMusclePairProxy.fmu"),
+                              "--param", f"bench_port={bench.port}"], capture_output=True, text=True, timeout=120)
+    finally:
+        bench.stop()
+    assert hil.returncode == 0, hil.stderr
+    assert fits_of(hil.stdout) == fits_of(direct.stdout)
+    assert len(fits_of(hil.stdout)) == 2

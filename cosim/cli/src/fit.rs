@@ -1,7 +1,8 @@
 //! `cosim fit`: parameters of any system (an .ssp, or FMUs given one by
 //! one) fitted to a recorded run by least squares (`cosim::fit`).
 
-use crate::{pair, value_with_unit};
+use crate::pair;
+use cosim::system::number_with_unit as value_with_unit;
 use cosim::fit::{FitParameter, FitProblem, Options, fit_system};
 use cosim::format::{column, sig};
 use cosim::plot::{BLACK, PALETTE, Series, canvas, err, panel};

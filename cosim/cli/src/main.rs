@@ -121,24 +121,6 @@ struct BenchArgs {
     idle_exit: f64,
 }
 
-/// "−10deg" → (−10, "deg"); "7.6e5" → (7.6e5, "").
-fn value_with_unit(s: &str) -> Result<(f64, String), String> {
-    let s = s.trim();
-    let split = s
-        .char_indices()
-        .find(|&(i, c)| {
-            let exponent = (c == 'e' || c == 'E') && s[i + 1..].starts_with(|d: char| d.is_ascii_digit() || d == '-' || d == '+');
-            !(c.is_ascii_digit() || c == '.' || c == '-' || c == '+' || exponent)
-        })
-        .map_or(s.len(), |(i, _)| i);
-    let (num, unit) = s.split_at(split);
-    let v: f64 = num.trim().parse().map_err(|_| format!("`{s}` is not a number with an optional unit"))?;
-    if !v.is_finite() {
-        return Err(format!("`{s}` is not a finite number"));
-    }
-    Ok((v, unit.trim().to_owned()))
-}
-
 fn pair<'a>(s: &'a str, what: &str) -> Result<(&'a str, &'a str), String> {
     s.split_once('=').map(|(a, b)| (a.trim(), b.trim())).ok_or(format!("{what} `{s}`: expected A=B"))
 }
@@ -166,7 +148,7 @@ fn run(a: RunArgs) -> Result<(), String> {
     }
     for p in &a.params {
         let (var, value) = pair(p, "--param")?;
-        let v = match value_with_unit(value) {
+        let v = match cosim::system::number_with_unit(value) {
             Ok((v, unit)) => Value::Number { value: v, unit },
             Err(_) if value == "true" || value == "false" => Value::Boolean(value == "true"),
             Err(e) => return Err(format!("--param {p}: {e}")),
@@ -254,7 +236,7 @@ fn bench(a: BenchArgs) -> Result<(), String> {
     for p in &a.params {
         let (name, value) = pair(p, "--param")?;
         let var = fmu.md.variable(name).ok_or(format!("--param {p}: the bench FMU has no `{name}`"))?;
-        let (v, unit) = value_with_unit(value).map_err(|e| format!("--param {p}: {e}"))?;
+        let (v, unit) = cosim::system::number_with_unit(value).map_err(|e| format!("--param {p}: {e}"))?;
         values.push((var.value_reference, fmu.md.to_si(var, v, &unit)?));
     }
     let socket = std::net::UdpSocket::bind(&a.listen).map_err(|e| format!("{}: {e}", a.listen))?;

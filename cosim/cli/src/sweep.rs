@@ -2,7 +2,7 @@
 //! declared system, evaluated by that system's experiments (the one place
 //! that names systems is `evaluator` below: one line per paper).
 
-use crate::value_with_unit;
+use cosim::system::number_with_unit as value_with_unit;
 use cosim::sweep::{self, Design, Distribution, Evaluator, Factor, Kind};
 use std::path::PathBuf;
 

@@ -53,7 +53,10 @@ struct IdentifyArgs {
     /// Another FMU with the plant's interface instead of the plant FMU, e.g. dist/PneumaticMusclePairProxy.fmu with a bench
     #[arg(long)]
     fmu: Option<PathBuf>,
-    /// A recorded step response instead of a run: columns `time (s)`, `u (V)`, `phi (rad)` (or `phi (deg)`)
+    /// NAME=VALUE[unit] set on the --fmu before the step (repeat), e.g. bench_port=5005 for the proxy
+    #[arg(long = "param", requires = "fmu")]
+    params: Vec<String>,
+    /// A recorded step response instead of a run: columns `time [s]`, `u [V]`, `phi [rad]` (or `phi [deg]`)
     #[arg(long, conflicts_with = "fmu")]
     csv: Option<PathBuf>,
     /// Voltage before the step (V)
@@ -83,7 +86,16 @@ fn identify(a: IdentifyArgs) -> Result<(), String> {
         (None, Some(path)) => {
             let fmu = cosim::Fmu::load(path)?;
             let output = if fmu.md.variable("phi_m").is_some() { "phi_m" } else { "phi" };
-            identification::valve_step(&fmu, &[], output, campaign::valve_step(a.from, a.to, 1e-3))?
+            let mut values = Vec::new();
+            for p in &a.params {
+                let (name, value) = p.split_once('=').ok_or(format!("--param {p}: expected NAME=VALUE"))?;
+                if fmu.md.variable(name.trim()).is_none() {
+                    return Err(format!("--param {p}: {} has no variable `{}`", fmu.model_identifier(), name.trim()));
+                }
+                let (value, unit) = cosim::system::number_with_unit(value).map_err(|e| format!("--param {p}: {e}"))?;
+                values.push((name.trim().to_owned(), cosim::system::Value::Number { value, unit }));
+            }
+            identification::valve_step(&fmu, &values, output, campaign::valve_step(a.from, a.to, 1e-3))?
         }
         (None, None) => {
             let setup = crate::setup(&a.dist, &a.set)?;
