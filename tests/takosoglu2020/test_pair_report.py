@@ -5,7 +5,7 @@ import csv
 
 from report_page import images, open_offline, table
 
-TABLES = ["identification", "ziegler-nichols", "blackbox", "indices", "step-response", "limit-cycles"]
+TABLES = ["identification", "ziegler-nichols", "regulator-tuning", "blackbox", "indices", "step-response", "limit-cycles"]
 
 
 def test_the_report_shows_every_plot_and_the_csv_tables(study, browser):

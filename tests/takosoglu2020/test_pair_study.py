@@ -60,6 +60,27 @@ def test_the_printed_verdict_on_the_regulators_quotes_the_table(study):
     assert f"hold amplitude of {reg['hold amplitude [deg]']} against {pid['hold amplitude [deg]']} deg" in stdout
 
 
+def test_the_regulators_run_at_the_factor_that_ends_their_cycles(study):
+    """The regulators are tuned like the valve: the rule's PID of their own
+    step, kp_p lowered by 10 % steps while the step or the ramp's hold
+    cycles; their runs use the lower factor and hold without a cycle."""
+    out, _, _ = study
+    tuning = {r["method"]: r for r in table(out, "regulator_tuning.csv")}
+    factor = float(tuning["tangent"]["kp_p factor [1]"])
+    found = [float(r["kp factor without a cycle [1]"]) for r in table(out, "limit_cycles.csv") if r["controller"] == "2 regulators"]
+    assert sorted(r["test"] for r in table(out, "limit_cycles.csv") if r["controller"] == "2 regulators") == ["ramp", "step"]
+    assert factor == min(found)
+    # A factor is a power of 0.9 (the practitioner's 10 % steps), printed to 3 decimals.
+    assert math.log(factor) / math.log(0.9) == pytest.approx(round(math.log(factor) / math.log(0.9)), abs=0.02)
+    rows = {(r["controller"], r["test"]): r for r in table(out, "indices.csv")}
+    for test in ("step", "ramp"):
+        assert float(rows[("2 regulators", test)]["hold amplitude [deg]"]) < 0.05, test
+    # The model of their step: a positive gain (p1 above p2 turns the arm the
+    # positive way) and T0/T inside the rule's range.
+    assert float(tuning["tangent"]["k [deg/bar]"]) > 0
+    assert 0.15 <= float(tuning["tangent"]["T0/T [1]"]) <= 0.6
+
+
 def pid_gains(out):
     row = next(r for r in table(out, "ziegler_nichols.csv")
                if r["set"] == "P-CAL" and r["controller"] == "PID" and r["form"].startswith("paper"))

@@ -52,7 +52,8 @@ pub struct Study {
     /// own step, detuned like the others where they cycle.
     pub physical: Vec<LoopRun>,
     /// Per set and variant: the limit cycle at the Ziegler–Nichols gains
-    /// on the step, and the detuning that removes it.
+    /// on the step (and for the regulators on the ramp too), and the
+    /// detuning that removes it.
     pub detuning: Vec<(String, String, Detuning)>,
     /// Per set: the blocked-port pressures over 0–10 V.
     pub characteristic: Vec<(String, characteristic::Pressures)>,
@@ -78,7 +79,7 @@ fn settings(kind: ControllerKind, m: &cosim::identify::Fopdt) -> Result<PidSetti
 
 enum Job {
     Physical { set: usize, experiment: &'static str, variant: &'static str, gains: Vec<(String, f64)> },
-    Detune { set: usize, variant: &'static str, gains: Vec<(String, f64)> },
+    Detune { set: usize, experiment: &'static str, variant: &'static str, gains: Vec<(String, f64)> },
     Blackbox { variant: &'static str, gains: Vec<(String, f64)> },
     Characteristic { set: usize },
 }
@@ -93,33 +94,34 @@ enum Done {
 pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Result<Study, String> {
     let setups: Vec<Setup> = SETS.iter().map(|s| crate::setup(dist, s)).collect::<Result<_, _>>()?;
     let blackbox_setup = crate::blackbox_setup(dist)?;
-    // 1. The open-loop step on each set.
-    let records = cosim::parallel::map(&setups, threads, &|s: &Setup| -> Result<Identification, String> {
-        let r = identification::valve_step(s.fmu("plant")?, &set_values(s), "phi_m", valve_step(STEP_FROM, STEP_TO, s.step_size))?;
+    // 1. The open-loop step on each set, and the regulators' step on P-CAL.
+    let p_cal = &setups[0];
+    let steps: Vec<Option<&Setup>> = setups.iter().map(Some).chain([None]).collect();
+    let records = cosim::parallel::map(&steps, threads, &|s: &Option<&Setup>| -> Result<Identification, String> {
+        let r = match s {
+            Some(s) => identification::valve_step(s.fmu("plant")?, &set_values(s), "phi_m", valve_step(STEP_FROM, STEP_TO, s.step_size))?,
+            None => identification::regulator_step(
+                p_cal.fmu("plant")?,
+                &set_values(p_cal),
+                identification::RegulatorStep { p_mean: REGULATOR_P_MEAN, dp: REGULATOR_DP, t_step: STEP_AT, t_end: STEP_END, h: p_cal.step_size },
+            )?,
+        };
         identification::identify(r)
     }, &|_, _, _| {});
-    let identification: Vec<Identification> = records.into_iter().collect::<Result<_, _>>()?;
+    let mut identification: Vec<Identification> = records.into_iter().collect::<Result<_, _>>()?;
+    let regulators = identification.pop().ok_or("no regulator step")?;
     // 2. Their Ziegler–Nichols gains.
     let gains: Vec<Vec<PidSettings>> = identification
         .iter()
         .map(|i| VARIANTS.iter().map(|(_, k)| settings(*k, &i.tangent.model)).collect::<Result<Vec<_>, _>>())
         .collect::<Result<_, _>>()?;
     let blackbox_gains = settings(ControllerKind::Pid, &paper::FOPDT_LOOP)?;
-    // The regulators, tuned the same way on their own step: the rule's PID,
-    // then kp_p lowered by 10 % at a time while the 10 deg step cycles.
-    let p_cal = &setups[0];
-    let regulators = identification::identify(identification::regulator_step(
-        p_cal.fmu("plant")?,
-        &set_values(p_cal),
-        identification::RegulatorStep { p_mean: REGULATOR_P_MEAN, dp: REGULATOR_DP, t_step: STEP_AT, t_end: STEP_END, h: p_cal.step_size },
-    )?)?;
     let regulator_gains = settings(ControllerKind::Pid, &regulators.tangent.model)?;
-    let mut regulator_set = regulator_controller_gains(&regulator_gains);
-    let regulator_detuning = loops::detune(p_cal, "step", "regulators", &regulator_set)?;
-    if let Some(f) = regulator_detuning.factor {
-        regulator_set[0].1 *= f;
-    }
-    // 3. Everything else.
+    let regulator_set = regulator_controller_gains(&regulator_gains);
+    // 3. Everything else. The regulators are tuned like a practitioner
+    // tunes the valve where it cycles: the rule's PID, kp_p lowered by 10 %
+    // at a time until the step and, separately, the ramp's hold are free of
+    // a limit cycle; their loops then run at the lower factor (phase 4).
     let mut jobs = Vec::new();
     for (v, (variant, _)) in VARIANTS.iter().enumerate() {
         let g = identification::controller_gains(&gains[0][v]);
@@ -127,11 +129,11 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
             jobs.push(Job::Physical { set: 0, experiment, variant, gains: g.clone() });
         }
         for (set, set_gains) in gains.iter().enumerate() {
-            jobs.push(Job::Detune { set, variant, gains: identification::controller_gains(&set_gains[v]) });
+            jobs.push(Job::Detune { set, experiment: "step", variant, gains: identification::controller_gains(&set_gains[v]) });
         }
     }
     for experiment in ["step", "ramp"] {
-        jobs.push(Job::Physical { set: 0, experiment, variant: "regulators", gains: regulator_set.clone() });
+        jobs.push(Job::Detune { set: 0, experiment, variant: "regulators", gains: regulator_set.clone() });
     }
     for variant in ["pid", "pid_error"] {
         jobs.push(Job::Blackbox { variant, gains: identification::controller_gains(&blackbox_gains) });
@@ -139,32 +141,42 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
     for set in 0..SETS.len() {
         jobs.push(Job::Characteristic { set });
     }
+    let total = jobs.len() + 2;
     let name = |j: &Job| match j {
         Job::Physical { set, experiment, variant, .. } => format!("{} {variant} {experiment}", SETS[*set]),
-        Job::Detune { set, variant, .. } => format!("{} {variant} limit cycle", SETS[*set]),
+        Job::Detune { set, experiment, variant, .. } => format!("{} {variant} {experiment} limit cycle", SETS[*set]),
         Job::Blackbox { variant, .. } => format!("black box {variant}"),
         Job::Characteristic { set } => format!("{} valve characteristic", SETS[*set]),
     };
-    let total = jobs.len();
-    let done = cosim::parallel::map(
-        &jobs,
-        threads,
-        &|j: &Job| -> Result<Done, String> {
-            Ok(match j {
-                Job::Physical { set, experiment, variant, gains } => Done::Run(Box::new(loops::physical(&setups[*set], experiment, variant, gains)?)),
-                Job::Detune { set, variant, gains } => {
-                    Done::Detuned(SETS[*set].into(), (*variant).into(), Box::new(loops::detune(&setups[*set], "step", variant, gains)?))
-                }
-                Job::Blackbox { variant, gains } => Done::Run(Box::new(loops::blackbox(&blackbox_setup, variant, gains)?)),
-                Job::Characteristic { set } => {
-                    Done::Characteristic(SETS[*set].into(), characteristic::blocked_port_pressures(&setups[*set], &characteristic::voltages())?)
-                }
-            })
-        },
-        &|n, j, _| progress(n, total, &name(j)),
-    );
+    let execute = |j: &Job| -> Result<Done, String> {
+        Ok(match j {
+            Job::Physical { set, experiment, variant, gains } => Done::Run(Box::new(loops::physical(&setups[*set], experiment, variant, gains)?)),
+            Job::Detune { set, experiment, variant, gains } => {
+                Done::Detuned(SETS[*set].into(), (*variant).into(), Box::new(loops::detune(&setups[*set], experiment, variant, gains)?))
+            }
+            Job::Blackbox { variant, gains } => Done::Run(Box::new(loops::blackbox(&blackbox_setup, variant, gains)?)),
+            Job::Characteristic { set } => {
+                Done::Characteristic(SETS[*set].into(), characteristic::blocked_port_pressures(&setups[*set], &characteristic::voltages())?)
+            }
+        })
+    };
+    let mut done: Vec<Result<Done, String>> = cosim::parallel::map(&jobs, threads, &execute, &|n, j, _| progress(n, total, &name(j)));
+    // 4. The regulators' loops at the factor found.
+    let factor = jobs
+        .iter()
+        .zip(&done)
+        .filter_map(|(j, d)| match (j, d) {
+            (Job::Detune { variant: "regulators", .. }, Ok(Done::Detuned(_, _, d))) => Some(d.factor.unwrap_or(0.9f64.powi(40))),
+            _ => None,
+        })
+        .fold(1.0, f64::min);
+    let mut tuned = regulator_set.clone();
+    tuned[0].1 *= factor;
+    let last: Vec<Job> = ["step", "ramp"].map(|experiment| Job::Physical { set: 0, experiment, variant: "regulators", gains: tuned.clone() }).into();
+    let n_first = jobs.len();
+    done.extend(cosim::parallel::map(&last, threads, &execute, &|n, j, _| progress(n_first + n, total, &name(j))));
+    jobs.extend(last);
     let (mut physical, mut blackbox, mut detuning, mut characteristic) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    detuning.push((SETS[0].to_owned(), "regulators".to_owned(), regulator_detuning));
     for (j, d) in jobs.iter().zip(done) {
         match (j, d?) {
             (Job::Blackbox { .. }, Done::Run(r)) => blackbox.push(*r),
@@ -179,6 +191,13 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
 impl Study {
     pub fn physical_run(&self, variant: &str, experiment: &str) -> Option<&LoopRun> {
         self.physical.iter().find(|r| r.variant == variant && r.experiment == experiment)
+    }
+    /// The factor on the regulators' kp_p their loops run with: the lower
+    /// of those found on the step and on the ramp (None: no factor tried
+    /// ended the cycle).
+    pub fn regulator_factor(&self) -> Option<f64> {
+        let found: Vec<Option<f64>> = self.detuning.iter().filter(|(_, v, _)| v == "regulators").map(|(_, _, d)| d.factor).collect();
+        found.iter().copied().collect::<Option<Vec<f64>>>().map(|f| f.into_iter().fold(1.0, f64::min))
     }
     pub fn spec(&self) -> &SystemSpec {
         &self.setups[0].spec

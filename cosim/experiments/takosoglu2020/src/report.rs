@@ -87,7 +87,7 @@ pub fn regulator_tuning(study: &Study) -> Table {
         &[("method", ""), ("k", "deg/bar"), ("T", "s"), ("T0", "s"), ("T0/T", "1"), ("kp_p (rule)", "bar/deg"), ("Ti", "s"), ("Td", "s"), ("kp_p factor", "1")],
     );
     let r = &study.regulators;
-    let factor = study.detuning.iter().find(|(_, v, _)| v == "regulators").and_then(|(_, _, d)| d.factor);
+    let factor = study.regulator_factor();
     let g = &study.regulator_gains;
     for (method, m) in [("tangent", r.tangent.model), ("least squares", r.least_squares.model)] {
         let tangent = method == "tangent";
@@ -183,7 +183,7 @@ pub const INDEX_HEADER: [(&str, &str); 10] = [
 ];
 
 pub fn indices(study: &Study) -> Table {
-    let mut t = Table::new("indices", "The paper's indices on the pair (P-CAL, Ziegler-Nichols gains; the two regulators with the FMU's gains)", &INDEX_HEADER);
+    let mut t = Table::new("indices", "The paper's indices on the pair (P-CAL, Ziegler-Nichols gains; the two regulators tuned on their own step)", &INDEX_HEADER);
     for experiment in ["ramp", "step"] {
         for variant in VARIANTS.iter().map(|(v, _)| *v).chain(["regulators"]) {
             if let Some(r) = study.physical_run(variant, experiment) {
@@ -224,13 +224,14 @@ pub fn step_response(study: &Study) -> Table {
 pub fn limit_cycles(study: &Study) -> Table {
     let mut t = Table::new(
         "limit-cycles",
-        "Limit cycles at the Ziegler-Nichols gains (the 10 deg step, last 4 s), and the factor on kp that removes them",
-        &[("set", ""), ("controller", ""), ("cycle amplitude", "deg"), ("cycle period", "s"), ("kp factor without a cycle", "1")],
+        "Limit cycles at the Ziegler-Nichols gains (the last 4 s of the run), and the factor on kp that removes them",
+        &[("set", ""), ("controller", ""), ("test", ""), ("cycle amplitude", "deg"), ("cycle period", "s"), ("kp factor without a cycle", "1")],
     );
     for (set, variant, d) in &study.detuning {
         t.rows.push(vec![
             set.clone(),
             label(study, variant),
+            d.run.experiment.clone(),
             d.cycle.map_or("none".into(), |c| fixed(c.amplitude * DEG, 3)),
             d.cycle.map_or(String::new(), |c| fixed(c.period, 3)),
             d.factor.map_or("none found".into(), |f| fixed(f, 3)),
@@ -259,7 +260,7 @@ pub fn regulators_verdict(study: &Study) -> String {
     let ratio = b.iae / a.iae;
     let holds = ratio < 1.0;
     let percent = format!("{:.0} %", ratio * 100.0);
-    let factor = study.detuning.iter().find(|(_, v, _)| v == "regulators").and_then(|(_, _, d)| d.factor);
+    let factor = study.regulator_factor();
     let tuning = match factor {
         Some(f) if f < 1.0 => format!("the Ziegler-Nichols PID of their own step with kp_p at {} of the rule's (the full gain cycles)", fixed(f, 3)),
         Some(_) => "the Ziegler-Nichols PID of their own step".to_owned(),
