@@ -29,6 +29,9 @@ enum Command {
     /// Takosoglu 2020: identification, Ziegler-Nichols tuning, the black-box and the physical loops, the report (default),
     /// or the identification alone (`cosim takosoglu identify`)
     Takosoglu(takosoglu2020::cli::Command),
+    /// Hildebrandt et al. 2005: the torque loop's bandwidth, joint and TCP tracking, the stiffness of the mean-pressure
+    /// choices, the modelling point of a force proportional to the pressure, and the report
+    Hildebrandt(hildebrandt2005::cli::Command),
     /// Co-simulate FMUs (instances step in the order of --fmu) or an SSP system
     Run(RunArgs),
     /// Test-bench emulator: a plant FMU answering its proxy FMU (`<Plant>Proxy.fmu`) over UDP
@@ -270,6 +273,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Meller(c) => meller2018::cli::run(c),
         Command::Takosoglu(c) => takosoglu2020::cli::run(c),
+        Command::Hildebrandt(c) => hildebrandt2005::cli::run(c),
         Command::Run(a) => run(a),
         Command::Bench(a) => bench(a),
         Command::Fit(a) => fit::fit(a),

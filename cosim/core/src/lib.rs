@@ -20,6 +20,7 @@
 //! - [`format`](mod@format): how numbers and CSV columns are written (`name [unit]`)
 //! - [`plot`]: SVG panels in one style for every system
 //! - [`report`]: a system's report as one self-contained HTML page
+//! - [`table`]: a table of results for the terminal, a CSV file and a page
 //! - [`progress`]: a progress bar in a terminal, one line per run in a log
 //! - [`parallel`]: independent runs on threads, results in order
 //! - [`bench`](mod@bench): a test-bench emulator that answers a plant's proxy FMU
@@ -43,6 +44,7 @@ pub mod ssp;
 pub mod stats;
 pub mod sweep;
 pub mod system;
+pub mod table;
 
 pub use fmi2_host::{Fmu, Instance};
 pub use setup::{Run, Setup};

@@ -95,6 +95,21 @@ pub fn frequency_point(t: &[f64], reference: &[f64], response: &[f64], frequency
     FrequencyPoint { frequency, magnitude_db: 20.0 * (a / a_ref).log10(), phase_deg: phase, rms_error: rms }
 }
 
+/// The bandwidth of a measured frequency response: the first frequency at
+/// which the magnitude has fallen `drop_db` (3 for the usual -3 dB) below
+/// that of the lowest frequency, interpolated linearly over log f between
+/// the points (sorted by frequency). None if it never falls that far.
+pub fn bandwidth(points: &[FrequencyPoint], drop_db: f64) -> Option<f64> {
+    let mut p: Vec<&FrequencyPoint> = points.iter().collect();
+    p.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
+    let level = p.first()?.magnitude_db - drop_db;
+    p.windows(2).find(|w| w[1].magnitude_db < level).map(|w| {
+        let (a, b) = (w[0], w[1]);
+        let x = ((level - a.magnitude_db) / (b.magnitude_db - a.magnitude_db)).clamp(0.0, 1.0);
+        (a.frequency.ln() + x * (b.frequency.ln() - a.frequency.ln())).exp()
+    })
+}
+
 /// max |x| over the window of a sine test (or over t ≥ from).
 pub fn max_abs_from(t: &[f64], x: &[f64], from: f64) -> f64 {
     let s = t.partition_point(|&v| v < from);
@@ -200,6 +215,18 @@ pub fn oscillation(t: &[f64], y: &[f64], window: f64, threshold: f64) -> Option<
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_bandwidth_of_a_first_order_lag_is_its_corner() {
+        // |H| of 1/(1 + j f/20) at 1 ... 100 Hz: -3.01 dB at the corner.
+        let points: Vec<FrequencyPoint> = [1.0, 5.0, 10.0, 19.0, 21.0, 50.0, 100.0]
+            .iter()
+            .map(|&f: &f64| FrequencyPoint { frequency: f, magnitude_db: -10.0 * (1.0 + (f / 20.0).powi(2)).log10(), phase_deg: 0.0, rms_error: 0.0 })
+            .collect();
+        let b = bandwidth(&points, 3.0).unwrap();
+        assert!((b - 20.0).abs() < 0.1, "{b}");
+        assert_eq!(bandwidth(&points[..3], 3.0), None);
+    }
 
     #[test]
     fn a_limit_cycle_is_told_from_a_decaying_oscillation() {

@@ -109,6 +109,7 @@ impl Setup {
             variant: None,
             overrides: Vec::new(),
             shapes: Vec::new(),
+            custom: Vec::new(),
             logs: Vec::new(),
             log_every: 1,
         })
@@ -122,6 +123,7 @@ pub struct Run<'a> {
     variant: Option<&'a VariantSpec>,
     overrides: Vec<(String, Value)>,
     shapes: Vec<(String, Shape)>,
+    custom: Vec<(String, Arc<dyn Signal>)>,
     logs: Vec<(String, String)>,
     stop_time: f64,
     log_every: usize,
@@ -150,6 +152,13 @@ impl<'a> Run<'a> {
     /// Replaces the experiment's shape of a signal.
     pub fn shape(mut self, signal: &str, shape: Shape) -> Run<'a> {
         self.shapes.push((signal.to_owned(), shape));
+        self
+    }
+
+    /// Drives a declared signal's inputs by any signal instead of its
+    /// shape (one a declaration cannot express, such as a pulse).
+    pub fn signal(mut self, name: &str, signal: Arc<dyn Signal>) -> Run<'a> {
+        self.custom.push((name.to_owned(), signal));
         self
     }
 
@@ -201,12 +210,17 @@ impl<'a> Run<'a> {
         for (path, v) in &self.overrides {
             sys.set(path, v)?;
         }
+        if let Some((n, _)) = self.custom.iter().find(|(n, _)| !s.spec.signals.iter().any(|g| g.name == *n)) {
+            return Err(format!("{} declares no signal `{n}`", s.spec.name));
+        }
         let mut built: Vec<(String, Arc<dyn Signal>)> = Vec::new();
         let dist = s.dist.clone();
         let resolve = move |file: &str| std::fs::read_to_string(dist.join(file)).map_err(|e| format!("{file}: {e}"));
         for sig in &s.spec.signals {
-            let shape = self.shape_of(&sig.name).ok_or(format!("no shape for signal `{}`", sig.name))?;
-            let w: Arc<dyn Signal> = Arc::new(shape.build(&resolve)?);
+            let w: Arc<dyn Signal> = match self.custom.iter().rev().find(|(n, _)| *n == sig.name) {
+                Some((_, w)) => Arc::clone(w),
+                None => Arc::new(self.shape_of(&sig.name).ok_or(format!("no shape for signal `{}`", sig.name))?.build(&resolve)?),
+            };
             sys.drive(&sig.value, Arc::clone(&w), Order::Value)?;
             if let Some(d) = &sig.derivative {
                 sys.drive(d, Arc::clone(&w), Order::Derivative)?;

@@ -5,7 +5,8 @@
 //!
 //! - [`Signal`]: value, derivative and second derivative at t
 //! - the kinds: [`Constant`], [`Step`], [`SmoothStep`] (tanh),
-//!   [`Ramp`], [`Sine`], [`Chirp`], [`Table`]
+//!   [`Ramp`], [`Sine`], [`Chirp`], [`Table`], and [`Pulse`] (for a master
+//!   only: it has no [`Shape`])
 //! - [`Shape`]: a signal as data (a declaration in a system file, or the
 //!   parameters of a reference channel), and [`Waveform`], a built shape
 #![forbid(unsafe_code)]
@@ -100,6 +101,27 @@ pub struct Step {
 impl Signal for Step {
     fn value(&self, t: f64) -> f64 {
         if t >= self.t0 { self.to } else { self.from }
+    }
+    fn derivative(&self, _t: f64) -> f64 {
+        0.0
+    }
+    fn second_derivative(&self, _t: f64) -> f64 {
+        0.0
+    }
+}
+
+/// `height` over [t0, t0 + width), 0 elsewhere: a rectangular pulse, such
+/// as a short disturbance torque.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pulse {
+    pub height: f64,
+    pub t0: f64,
+    pub width: f64,
+}
+
+impl Signal for Pulse {
+    fn value(&self, t: f64) -> f64 {
+        if t >= self.t0 && t < self.t0 + self.width { self.height } else { 0.0 }
     }
     fn derivative(&self, _t: f64) -> f64 {
         0.0
@@ -304,6 +326,14 @@ impl Signal for Table {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_pulse_is_its_height_over_its_width_only() {
+        use super::{Pulse, Signal};
+        let p = Pulse { height: 5.0, t0: 1.0, width: 0.02 };
+        assert_eq!([p.value(0.999), p.value(1.0), p.value(1.019), p.value(1.02)], [0.0, 5.0, 5.0, 0.0]);
+        assert_eq!(p.derivative(1.01), 0.0);
+    }
+
     use super::*;
 
     fn check_derivatives(s: &dyn Signal, t: f64) {

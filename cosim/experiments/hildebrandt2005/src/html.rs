@@ -1,0 +1,153 @@
+//! `report.html` of the study (cosim::report): the torque loop, tracking,
+//! the modelling point, the stiffness, every plot, the parameters, the
+//! FMUs and the command.
+
+use crate::campaign::Study;
+use crate::{paper, plots, report};
+use cosim::Setup;
+use cosim::format::{fixed, sig};
+use cosim::report::{Cell, Page, command_line};
+use cosim::table::Table;
+use std::path::Path;
+
+fn parameters(setup: &Setup, component: &str) -> Result<Vec<Vec<Cell>>, String> {
+    let md = &setup.fmu(component)?.md;
+    let set = setup.set(component);
+    let values = set.map(|(_, v)| v.as_slice()).unwrap_or(&[]);
+    let mut rows = Vec::new();
+    for v in md.variables().iter().filter(|v| v.causality == "parameter") {
+        let from_set = values
+            .iter()
+            .find(|(n, _)| *n == v.name)
+            .and_then(|(_, x)| x.as_f64());
+        let Some(si) = from_set.or(v.numeric_start()) else {
+            continue;
+        };
+        let (shown, unit) = md.to_display(v, si);
+        let source = match (from_set, set) {
+            (Some(_), Some((name, _))) => name.clone(),
+            _ => "FMU default".into(),
+        };
+        rows.push(vec![
+            Cell::text(&v.name),
+            Cell::number(sig(shown, 6)),
+            Cell::text(unit),
+            Cell::text(source),
+            Cell::text(v.description.clone().unwrap_or_default()),
+        ]);
+    }
+    Ok(rows)
+}
+
+fn find<'a>(tables: &'a [Table], id: &str) -> Option<&'a Table> {
+    tables.iter().find(|t| t.id == id)
+}
+
+pub fn write(
+    study: &Study,
+    out: &Path,
+    tables: &[Table],
+    simulated: f64,
+    wall: f64,
+) -> Result<std::path::PathBuf, String> {
+    let mut page = Page::new(
+        "Hildebrandt 2005: a two-axis robot on four pneumatic muscles, cascaded torque control",
+    );
+    page.paragraph(&format!(
+        "{}. Paper: {}.",
+        study.tcp.spec.description, study.tcp.spec.paper
+    ));
+    page.note(&format!(
+        "Made by the command {} in {wall:.2} s of wall time ({simulated:.2} s for the runs), at a 1 ms communication step, from the declarations systems/hildebrandt2005.toml and systems/hildebrandt2005-joints.toml.",
+        command_line()
+    ));
+    let put = |page: &mut Page, id: &str| {
+        if let Some(t) = find(tables, id) {
+            t.put(page);
+        }
+    };
+
+    page.heading("The torque loop");
+    page.paragraph(&format!(
+        "The paper designs its torque loop for about {} Hz and neglects the valve's dynamics of about {} Hz. A sine on one joint's reference gives, at rest, a sinusoidal torque demand tau_d; the muscles' torque tau = r (F_a - F_b) follows it through the pressure allocation, the pressure loops (k_p = 2 pi 20 rad/s), the valves and the air. With the joints clamped tau is what a torque sensor on the blocked joint reads; free, the position loop stays closed and the same ratio is taken between the two signals. The last row per joint removes the spool's first-order lag.",
+        paper::TORQUE_BANDWIDTH_AIM,
+        paper::VALVE_BANDWIDTH
+    ));
+    put(&mut page, "torque-bandwidth");
+
+    page.heading("Tracking");
+    page.paragraph("Joint 2 over 10 deg in 0 to 6 s with joint 1 held, as in the paper's measured plot; the TCP on circles of 5 cm radius at 0.25 and 0.5 Hz around the neutral pose's TCP, and on a straight line of 7.1 cm; all inside the +-15 deg of the joints. Errors are distances of the TCP from its reference and the joints' reference minus angle, from the end of a circle's spin-up on.");
+    put(&mut page, "tracking");
+
+    page.heading("The modelling point: a force proportional to the pressure");
+    page.paragraph("The paper's argument for its force law F = p A(z) - F(z) is that a force proportional to the pressure misses the pressure-dependent free contraction. The plant and the controller both offer F = p A(z) (force_model = 2). A wrong plant under the paper's controller, the paper's plant under a controller that assumes the simpler law, and both simple (a controller whose model matches) are set against the paper's law in both.");
+    put(&mut page, "modelling");
+
+    page.heading("Stiffness");
+    page.paragraph("Computed torque settles at M(q)^-1 tau_ext/K_P whatever the mean pressure; the mean pressure shows in the drive's own stiffness, before the position loop answers and when it is opened. Mode 1 chooses the highest mean pressure the bounds allow; mode 2 holds a fixed mean.");
+    put(&mut page, "stiffness");
+    page.paragraph(&report::stiffness_verdict(study));
+
+    page.heading("Plots");
+    for (file, caption) in plots::FILES {
+        let path = out.join(file);
+        if path.exists() {
+            page.svg_file(caption, &path)?;
+        }
+    }
+
+    page.heading("Torque loop: every frequency");
+    put(&mut page, "torque-frequency-response");
+
+    page.heading("Parameters");
+    let header = ["parameter", "value", "unit", "from", "description"];
+    page.table(
+        "plant-parameters",
+        "Plant",
+        &header,
+        &parameters(&study.tcp, "plant")?,
+    );
+    page.table(
+        "controller-parameters",
+        "Controller (the runs set mode, p_mean, freeze_at and force_model as above)",
+        &header,
+        &parameters(&study.tcp, "controller")?,
+    );
+    page.paragraph(&format!(
+        "K_P = {} 1/s2 (omega_n^2 of the controller's defaults).",
+        fixed(study.k_p, 2)
+    ));
+
+    page.heading("FMUs");
+    let fmus: Vec<Vec<Cell>> = study
+        .tcp
+        .spec
+        .components
+        .iter()
+        .zip(&study.tcp.fmus)
+        .map(|(c, f)| {
+            vec![
+                Cell::text(&c.name),
+                Cell::text(f.model_identifier()),
+                Cell::text(f.md.version.clone().unwrap_or_default()),
+                Cell::text(&f.md.guid),
+                Cell::text(f.md.generation_date_and_time.clone().unwrap_or_default()),
+            ]
+        })
+        .collect();
+    page.table(
+        "fmus",
+        "The packaged FMUs",
+        &[
+            "component",
+            "modelIdentifier",
+            "version",
+            "GUID",
+            "generated",
+        ],
+        &fmus,
+    );
+    let path = out.join("report.html");
+    std::fs::write(&path, page.finish()).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
+}
