@@ -6,7 +6,7 @@ import io
 import re
 
 HEADER = re.compile(r"^(?P<name>.+) \[(?P<unit>[^\]]+)\]$")
-TEXT_COLUMNS = {"controller"}
+TEXT_COLUMNS = {"controller", "joint", "condition", "experiment", "variant", "mean pressure"}
 
 
 def rows(source):

@@ -22,3 +22,28 @@ def robot_controller(tmp_path_factory):
 @pytest.fixture(scope="session")
 def tcp_path(tmp_path_factory):
     return packaged(PATH, tmp_path_factory)
+
+
+@pytest.fixture(scope="session")
+def robot_packages(robot, robot_controller, tcp_path):
+    """{modelIdentifier: package} for the masters that wire the .ssp."""
+    return {PLANT: robot, CONTROLLER: robot_controller, PATH: tcp_path}
+
+
+@pytest.fixture(scope="session")
+def robot_study(tmp_path_factory):
+    """`cosim hildebrandt` once per session, the binary built first so that
+    it is the source's: (output folder, stdout, wall time of the command [s])."""
+    import subprocess
+    import time
+    from packages import COSIM, DIST, ROOT
+    build = subprocess.run(["cargo", "build", "--release", "--locked", "-q", "-p", "cosim-cli"], cwd=ROOT,
+                           capture_output=True, text=True, timeout=900)
+    assert build.returncode == 0, build.stderr
+    out = tmp_path_factory.mktemp("hildebrandt")
+    started = time.perf_counter()
+    r = subprocess.run([str(COSIM), "hildebrandt", "--dist", str(DIST), "--out", str(out)],
+                       capture_output=True, text=True, timeout=120)
+    wall = time.perf_counter() - started
+    assert r.returncode == 0, r.stderr
+    return out, r.stdout, wall

@@ -1,0 +1,36 @@
+"""dist/PneumaticRobotArm.ssp, the TCP loop as declared in
+systems/hildebrandt2005.toml, runs in masters other than cosim: its wiring
+is the declaration's, and fmpy (Gauss-Seidel) and libcosim (Jacobi) both
+track the 0.5 Hz circle of 5 cm."""
+import numpy as np
+
+import robot_ssp_master as ssp
+
+
+def test_the_ssp_wires_path_controller_and_plant_in_the_declared_order():
+    w = ssp.wiring()
+    assert w.name == "PneumaticRobotArm"
+    assert w.components == [("controller", "PneumaticRobotController"), ("plant", "PneumaticRobotArm"),
+                            ("path", "TcpPath")]
+    ends = {(a, b) for a, _, b, _ in w.connections}
+    assert ends == {("path", "controller"), ("plant", "controller"), ("controller", "plant")}
+    assert len(w.connections) == 16
+    v = ssp.values(w, "circle_05", "fixed_mean")
+    assert v["path.radius"] == 0.05 and v["path.path"] == 3 and v["controller.mode"] == 2
+
+
+def test_the_ssp_tracks_the_circle_in_fmpy_and_in_libcosim(robot_packages):
+    fm = ssp.fmpy_run(robot_packages, "circle_05", "max_stiffness", 5.0)
+    lc = ssp.libcosim_run(robot_packages, "circle_05", "max_stiffness", 5.0)
+    e_fm, e_lc = ssp.tcp_error(fm, 1.0), ssp.tcp_error(lc, 1.0)
+    print(f"TCP RMS / max error: fmpy {1e3 * e_fm[0]:.4f} / {1e3 * e_fm[1]:.4f} mm, "
+          f"libcosim {1e3 * e_lc[0]:.4f} / {1e3 * e_lc[1]:.4f} mm")
+    for rms, peak in (e_fm, e_lc):
+        assert rms < 2e-3 and peak < 3e-3
+    # libcosim applies each output one step later (Jacobi): a little worse,
+    # within 5 % of the Gauss-Seidel loop.
+    assert abs(e_lc[0] - e_fm[0]) <= 0.05 * e_fm[0]
+    # Both really go round: 10 cm across in x.
+    for tr in (fm, lc):
+        late = tr["time"] >= 1.0
+        assert np.ptp(tr["plant.x_tcp"][late]) > 0.095
