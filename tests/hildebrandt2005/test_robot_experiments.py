@@ -43,7 +43,7 @@ def fmpy_stiffness(robot, controller, path, mode, p_mean):
     early = out["q1"][-1] - out["q1"][k0]
     t, out = closed_loop(robot, controller, path, T_STEP + 0.4, controller_values=c, tau_ext=pulse)
     peak = (out["q1"] - out["q1"][k0]).max()
-    t, out = closed_loop(robot, controller, path, T_STEP + 3.0, plant_values={"b_j": 5.0},
+    t, out = closed_loop(robot, controller, path, T_STEP + 2.5, plant_values={"b_j": 5.0},
                          controller_values={**c, "freeze_at": T_STEP}, tau_ext=step)
     frozen = np.mean(out["q1"][t >= t[-1] - 0.5] - out["q1"][k0])
     return early, peak, frozen

@@ -4,12 +4,15 @@
 //! against the mean pressure, and the modelling point's error traces.
 
 use crate::campaign::Study;
-use crate::stiffness::{Mean, Measure};
+use crate::stiffness::{Mean, Stiffness};
 use crate::tracking::TrackRun;
 use cosim::plot::{BLACK, PALETTE, RGBColor, Series, Style, canvas, err, panel, panel_styled};
 use std::path::Path;
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
+/// One stiffness measure of a result.
+type KOf = fn(&Stiffness) -> f64;
+
 const GREY: RGBColor = RGBColor(150, 150, 150);
 
 /// The files and captions, in the report's order.
@@ -238,19 +241,12 @@ fn stiffness(study: &Study, path: &Path) -> Result<(), String> {
             .filter(|s| s.joint == joint)
             .collect();
         let mut s: Vec<Series> = Vec::new();
-        for (k, (name, m)) in [
-            ("static (loop opened)", Measure::Static),
-            ("under a 20 ms pulse", Measure::Pulse),
-            ("early (50 ms)", Measure::Early),
-        ]
-        .iter()
-        .enumerate()
-        {
-            let k_of = |x: &crate::stiffness::Stiffness| match m {
-                Measure::Static => x.k_static(),
-                Measure::Pulse => x.k_pulse(),
-                _ => x.k_early(),
-            };
+        let measures: [(&str, KOf); 3] = [
+            ("static (loop opened)", Stiffness::k_static),
+            ("under a 20 ms pulse", Stiffness::k_pulse),
+            ("early (50 ms)", Stiffness::k_early),
+        ];
+        for (k, (name, k_of)) in measures.iter().enumerate() {
             let mut fixed: Vec<(f64, f64)> = of
                 .iter()
                 .filter(|x| x.mean != Mean::MaxStiffness)

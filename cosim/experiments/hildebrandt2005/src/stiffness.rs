@@ -4,7 +4,7 @@
 //! the mean pressure shows only where the position loop has not acted yet,
 //! or where it is opened:
 //! - early: the deflection EARLY after a step of TAU (the loop's
-//!   omega_n = 2 pi 3 rad/s has barely answered);
+//!   omega_n = 2 pi 3 rad/s has barely answered), read in the settled run;
 //! - pulse: the peak deflection under TAU for PULSE;
 //! - static: K = TAU/dq with the pressure references frozen at the step
 //!   (`freeze_at`), the joint damping raised to B_FROZEN so that it settles;
@@ -51,19 +51,13 @@ impl Mean {
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Measure {
-    Early,
     Pulse,
     Static,
     Settled,
 }
 
 impl Measure {
-    pub const ALL: [Measure; 4] = [
-        Measure::Early,
-        Measure::Pulse,
-        Measure::Static,
-        Measure::Settled,
-    ];
+    pub const ALL: [Measure; 3] = [Measure::Pulse, Measure::Static, Measure::Settled];
 }
 
 /// The traces of one joint and choice, by measure.
@@ -92,7 +86,6 @@ pub fn run(setup: &Setup, joint: usize, mean: Mean, measure: Measure) -> Result<
         },
     );
     r = match measure {
-        Measure::Early => r.stop_time(T_STEP + EARLY),
         Measure::Pulse => r
             .signal(
                 on,
@@ -106,8 +99,8 @@ pub fn run(setup: &Setup, joint: usize, mean: Mean, measure: Measure) -> Result<
         Measure::Static => r
             .set("controller.freeze_at", T_STEP)
             .set("plant.b_j", B_FROZEN)
-            .stop_time(T_STEP + 3.0),
-        Measure::Settled => r.stop_time(T_STEP + 2.0),
+            .stop_time(T_STEP + 2.5),
+        Measure::Settled => r.stop_time(T_STEP + 1.5),
     };
     r.log("plant.q1", "q1")
         .log("plant.q2", "q2")
@@ -156,7 +149,7 @@ fn deflection(trace: &Trace, joint: usize) -> Vec<f64> {
     q.iter().map(|v| v - q[k0]).collect()
 }
 
-/// Evaluates the four runs of one joint and choice.
+/// Evaluates the three runs of one joint and choice.
 pub fn measure(joint: usize, mean: Mean, traces: Runs) -> Result<Stiffness, String> {
     let get = |m: Measure| {
         traces
@@ -165,9 +158,6 @@ pub fn measure(joint: usize, mean: Mean, traces: Runs) -> Result<Stiffness, Stri
             .map(|(_, t)| t)
             .ok_or(format!("no {m:?} run"))
     };
-    let early = *deflection(get(Measure::Early)?, joint)
-        .last()
-        .ok_or("an empty run")?;
     let pulse_peak = deflection(get(Measure::Pulse)?, joint)
         .iter()
         .fold(0.0f64, |m, v| m.max(*v));
@@ -178,12 +168,13 @@ pub fn measure(joint: usize, mean: Mean, traces: Runs) -> Result<Stiffness, Stri
         .partition_point(|&t| t < frozen_trace.time.last().copied().unwrap_or(0.0) - 0.5);
     let frozen = d[tail..].iter().sum::<f64>() / (d.len() - tail).max(1) as f64;
     let s = get(Measure::Settled)?;
-    let settled = *deflection(s, joint).last().ok_or("an empty run")?;
+    let d = deflection(s, joint);
+    let settled = *d.last().ok_or("an empty run")?;
+    let early = d[s.time.partition_point(|&t| t < T_STEP + EARLY - 1e-9)];
     let last = |n: &str| s.column(n).last().copied().unwrap_or(f64::NAN);
     let settled_q = [last("q1"), last("q2")];
-    let e = get(Measure::Early)?;
-    let k0 = e.time.partition_point(|&t| t < T_STEP - 1e-9);
-    let p_mean = e.column(&format!("p_mean{joint}"))[k0];
+    let k0 = s.time.partition_point(|&t| t < T_STEP - 1e-9);
+    let p_mean = s.column(&format!("p_mean{joint}"))[k0];
     Ok(Stiffness {
         joint,
         mean,

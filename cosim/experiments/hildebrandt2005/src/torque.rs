@@ -19,9 +19,12 @@ pub const FREQUENCIES: [f64; 12] = [
 /// The torque demand's amplitude [N m]: small against what the pressure
 /// bounds allow (about 80 N m at the neutral pose), so that the loop stays linear.
 pub const TAU_AMPLITUDE: f64 = 2.0;
-/// Settling before the analysis window [s]: several time constants of the
-/// position loop (omega_n = 2 pi 3 rad/s, critically damped).
-pub const SETTLE: f64 = 0.5;
+/// Settling before the analysis window [s]: free joints, several time
+/// constants of the position loop (omega_n = 2 pi 3 rad/s, critically
+/// damped); clamped ones, the pressure loops' fill from the plant's 3 bar
+/// start to the maximum-stiffness pressures.
+pub const SETTLE_FREE: f64 = 0.5;
+pub const SETTLE_CLAMPED: f64 = 0.25;
 /// A spool time constant small enough to stand for no valve dynamics [s] (1.6 kHz, the FMU's lowest).
 pub const IDEAL_SPOOL: f64 = 1e-4;
 
@@ -91,7 +94,8 @@ pub fn point(
     f: f64,
 ) -> Result<FrequencyPoint, String> {
     let (k_p, k_d) = gains(setup)?;
-    let stop = SETTLE + window(f);
+    let settle = if condition == Condition::Free { SETTLE_FREE } else { SETTLE_CLAMPED };
+    let stop = settle + window(f);
     let sine = Shape::Sine {
         offset: 0.0,
         amplitude: amplitude(joint, f, k_p, k_d),
