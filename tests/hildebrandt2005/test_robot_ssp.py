@@ -21,7 +21,7 @@ def test_the_ssp_wires_path_controller_and_plant_in_the_declared_order():
 
 def test_the_ssp_tracks_the_circle_in_fmpy_and_in_libcosim(robot_packages):
     fm = ssp.fmpy_run(robot_packages, "circle_05", "max_stiffness", 5.0)
-    lc = ssp.libcosim_run(robot_packages, "circle_05", "max_stiffness", 5.0)
+    lc = ssp.libcosim_run("circle_05", "max_stiffness", 5.0)
     e_fm, e_lc = ssp.tcp_error(fm, 1.0), ssp.tcp_error(lc, 1.0)
     print(f"TCP RMS / max error: fmpy {1e3 * e_fm[0]:.4f} / {1e3 * e_fm[1]:.4f} mm, "
           f"libcosim {1e3 * e_lc[0]:.4f} / {1e3 * e_lc[1]:.4f} mm")

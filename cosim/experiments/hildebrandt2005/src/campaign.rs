@@ -128,7 +128,7 @@ pub fn run(
                 } => Done::Stiffness(stiffness::run(&joints, *joint, *mean, *measure)?),
             })
         },
-        &|n, j| progress(n, total, &name(j)),
+        &|n, j, _| progress(n, total, &name(j)),
     );
     let mut sweeps: Vec<Sweep> = Vec::new();
     let mut tracks = Vec::new();

@@ -71,7 +71,7 @@ fn write_all(
     write(
         "timing.csv",
         format!(
-            "{},{},{}\n{simulated:.3},{wall:.3},{total:.3}\n",
+            "{},{},{}\n{simulated:.2},{wall:.2},{total:.2}\n",
             cosim::format::column("runs", "s"),
             cosim::format::column("runs and files", "s"),
             cosim::format::column("all", "s")

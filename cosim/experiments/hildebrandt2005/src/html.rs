@@ -4,40 +4,10 @@
 
 use crate::campaign::Study;
 use crate::{paper, plots, report};
-use cosim::Setup;
-use cosim::format::{fixed, sig};
-use cosim::report::{Cell, Page, command_line};
+use cosim::format::fixed;
+use cosim::report::{FMU_HEADER, PARAMETER_HEADER, Page, command_line, fmu_rows, parameter_rows};
 use cosim::table::Table;
 use std::path::Path;
-
-fn parameters(setup: &Setup, component: &str) -> Result<Vec<Vec<Cell>>, String> {
-    let md = &setup.fmu(component)?.md;
-    let set = setup.set(component);
-    let values = set.map(|(_, v)| v.as_slice()).unwrap_or(&[]);
-    let mut rows = Vec::new();
-    for v in md.variables().iter().filter(|v| v.causality == "parameter") {
-        let from_set = values
-            .iter()
-            .find(|(n, _)| *n == v.name)
-            .and_then(|(_, x)| x.as_f64());
-        let Some(si) = from_set.or(v.numeric_start()) else {
-            continue;
-        };
-        let (shown, unit) = md.to_display(v, si);
-        let source = match (from_set, set) {
-            (Some(_), Some((name, _))) => name.clone(),
-            _ => "FMU default".into(),
-        };
-        rows.push(vec![
-            Cell::text(&v.name),
-            Cell::number(sig(shown, 6)),
-            Cell::text(unit),
-            Cell::text(source),
-            Cell::text(v.description.clone().unwrap_or_default()),
-        ]);
-    }
-    Ok(rows)
-}
 
 fn find<'a>(tables: &'a [Table], id: &str) -> Option<&'a Table> {
     tables.iter().find(|t| t.id == id)
@@ -100,18 +70,17 @@ pub fn write(
     put(&mut page, "torque-frequency-response");
 
     page.heading("Parameters");
-    let header = ["parameter", "value", "unit", "from", "description"];
     page.table(
         "plant-parameters",
-        "Plant",
-        &header,
-        &parameters(&study.tcp, "plant")?,
+        "Plant (the runs set force_model, clamp, b_j, tau_v and the start angles as the tables say)",
+        &PARAMETER_HEADER,
+        &parameter_rows(&study.tcp, "plant", &[])?,
     );
     page.table(
         "controller-parameters",
-        "Controller (the runs set mode, p_mean, freeze_at and force_model as above)",
-        &header,
-        &parameters(&study.tcp, "controller")?,
+        "Controller (the runs set mode, p_mean, freeze_at and force_model as the tables say)",
+        &PARAMETER_HEADER,
+        &parameter_rows(&study.tcp, "controller", &[])?,
     );
     page.paragraph(&format!(
         "K_P = {} 1/s2 (omega_n^2 of the controller's defaults).",
@@ -119,34 +88,7 @@ pub fn write(
     ));
 
     page.heading("FMUs");
-    let fmus: Vec<Vec<Cell>> = study
-        .tcp
-        .spec
-        .components
-        .iter()
-        .zip(&study.tcp.fmus)
-        .map(|(c, f)| {
-            vec![
-                Cell::text(&c.name),
-                Cell::text(f.model_identifier()),
-                Cell::text(f.md.version.clone().unwrap_or_default()),
-                Cell::text(&f.md.guid),
-                Cell::text(f.md.generation_date_and_time.clone().unwrap_or_default()),
-            ]
-        })
-        .collect();
-    page.table(
-        "fmus",
-        "The packaged FMUs",
-        &[
-            "component",
-            "modelIdentifier",
-            "version",
-            "GUID",
-            "generated",
-        ],
-        &fmus,
-    );
+    page.table("fmus", "The packaged FMUs", &FMU_HEADER, &fmu_rows(&study.tcp));
     let path = out.join("report.html");
     std::fs::write(&path, page.finish()).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(path)
