@@ -34,3 +34,30 @@ def test_the_ssp_tracks_the_circle_in_fmpy_and_in_libcosim(robot_packages):
     for tr in (fm, lc):
         late = tr["time"] >= 1.0
         assert np.ptp(tr["plant.x_tcp"][late]) > 0.095
+
+
+def test_the_joint_space_ssp_moves_joint_2_in_libcosim_as_in_cosim(robot_study):
+    """dist/PneumaticRobotJoints.ssp: the ReferenceSignals component drives
+    the joint references; libcosim runs its default experiment (joint 2
+    over 10 deg) and ends where cosim's run ends."""
+    import math
+    import libcosim_ssp
+    import unit_csv
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from packages import DIST
+    from ssp_wiring import Wiring
+    log_output_level(CosimLogLevel.ERROR)
+    ssp_path = DIST / "PneumaticRobotJoints.ssp"
+    w = Wiring(ssp_path)
+    assert [c for c, _ in w.components] == ["controller", "plant", "reference"]
+    source = {(b, bc): (a, ac) for a, ac, b, bc in w.connections}
+    assert source[("controller", "q2_ref")] == ("reference", "y2")
+    t, (q1, q2, q2_ref) = libcosim_ssp.run(ssp_path, 6.0, {}, [("plant", "q1"), ("plant", "q2"), ("reference", "y2")])
+    out, _, _ = robot_study
+    rust = unit_csv.rows(out / "joint2_max_stiffness.csv")
+    deg = math.pi / 180
+    print(f"libcosim: q2 {q2[-1] / deg:.4f} deg at {t[-1]:.3f} s (reference {q2_ref[-1] / deg:.4f}), "
+          f"cosim {float(rust[-1]['q2']) / deg:.4f} deg; max |q1| {np.abs(q1).max() / deg:.4f} deg")
+    assert abs(q2_ref[-1] - 10 * deg) < 0.01 * deg
+    assert abs(q2[-1] - q2_ref[-1]) < 0.1 * deg and abs(q2[-1] - float(rust[-1]["q2"])) < 0.05 * deg
+    assert np.abs(q1).max() < 0.05 * deg  # joint 1 held
