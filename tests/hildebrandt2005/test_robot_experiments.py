@@ -136,3 +136,53 @@ def test_the_rust_master_and_fmpy_agree_on_the_tracking_metrics(fmpy_circle, tra
               f"cosim {row['TCP RMS error']}, {row['TCP max error']} mm")
         for mine, key in ((rms, "TCP RMS error"), (peak, "TCP max error")):
             assert abs(1e3 * mine - float(row[key])) <= 5e-3 * float(row[key]), (experiment, key)
+
+
+@pytest.fixture(scope="module")
+def modelling_csv(robot_study):
+    out, _, _ = robot_study
+    return unit_csv.rows(out / "modelling.csv")
+
+
+def membrane_stiffness():
+    """The passive stiffness of a pair from the linear membrane force
+    F(z) = f1 z: d(r (F(z_a) - F(z_b)))/dq = 2 r^2 f1 / l_n [N m/rad]."""
+    d = oracle.DEFAULTS
+    assert d["f2"] == d["f3"] == d["f4"] == 0  # linear, so the stiffness is one number
+    return 2 * d["r"] ** 2 * d["f1"] / d["l_n"]
+
+
+def test_a_matching_force_law_tracks_and_a_mismatched_one_does_not(modelling_csv):
+    by = {(r["experiment"], r["variant"]): r for r in modelling_csv}
+    experiments = {e for e, _ in by}
+    assert experiments == {"joint2", "circle_025", "circle_05", "line"}
+    for e in experiments:
+        # Both with F = p A: within 10 % of the paper's law in both.
+        assert float(by[(e, "both_proportional")]["RMS against the paper's law"]) < 1.1, e
+        # Either one alone: at least ten times worse.
+        for v in ("plant_proportional", "controller_proportional"):
+            assert float(by[(e, v)]["RMS against the paper's law"]) > 10, (e, v)
+
+
+def test_a_controller_without_the_membrane_settles_where_the_stiffnesses_balance(robot_study):
+    # At rest M K_P (q_ref - q) = k_m q: the plant's membrane stiffness k_m,
+    # which the controller leaves out, against the position loop.
+    out, _, _ = robot_study
+    last = unit_csv.rows(out / "joint2_controller_proportional.csv")[-1]
+    q = np.array([float(last["q1"]), float(last["q2"])])
+    q_ref = np.array([float(last["q1_ref"]), float(last["q2_ref"])])
+    m = oracle.mass_matrix(oracle.DEFAULTS, q)
+    want = np.linalg.solve(K_P * m + membrane_stiffness() * np.eye(2), K_P * m @ q_ref)
+    print(f"controller F = p A: q = {np.degrees(q)} deg, balance {np.degrees(want)} deg of the 10 deg")
+    assert np.abs(q - want).max() < math.radians(0.02)
+    assert q[1] < 0.4 * q_ref[1]
+
+
+def test_a_controller_compensating_a_membrane_the_plant_lacks_drives_joint_2_into_its_stop(robot_study):
+    # The extra -k_m outweighs joint 2's K_P M22: K_P M - k_m I is indefinite.
+    out, _, _ = robot_study
+    rows = unit_csv.rows(out / "joint2_plant_proportional.csv")
+    m = oracle.mass_matrix(oracle.DEFAULTS, np.zeros(2))
+    assert np.linalg.eigvalsh(K_P * (m + m.T) / 2 - membrane_stiffness() * np.eye(2)).min() < 0
+    q2 = np.array([float(r["q2"]) for r in rows])
+    assert q2.max() > oracle.DEFAULTS["q_max"]
