@@ -136,19 +136,20 @@ fn pressures(study: &Study, path: &Path) -> Result<(), String> {
         let Some(r) = study.track("circle_05", v) else {
             continue;
         };
+        // The references first, in grey, so that the pressures are drawn over them.
         let mut s: Vec<Series> = Vec::new();
-        for i in 1..=4 {
-            s.push((
-                format!("p{i}"),
-                PALETTE[i - 1],
-                timed(r, r.trace.column(&format!("p{i}")), 1e-5),
-            ));
-        }
         for i in 1..=4 {
             s.push((
                 format!("p{i}_d"),
                 GREY,
                 timed(r, r.trace.column(&format!("p{i}_d")), 1e-5),
+            ));
+        }
+        for i in 1..=4 {
+            s.push((
+                format!("p{i}"),
+                PALETTE[i - 1],
+                timed(r, r.trace.column(&format!("p{i}")), 1e-5),
             ));
         }
         panel(
