@@ -116,6 +116,13 @@ pub fn max_abs_from(t: &[f64], x: &[f64], from: f64) -> f64 {
     x[s..].iter().fold(0.0, |m, v| m.max(v.abs()))
 }
 
+/// The RMS of x over the samples with t ≥ from (0 if there are none).
+pub fn rms_from(t: &[f64], x: &[f64], from: f64) -> f64 {
+    let s = t.partition_point(|&v| v < from);
+    let n = x.len().saturating_sub(s);
+    if n == 0 { 0.0 } else { (x[s..].iter().map(|v| v * v).sum::<f64>() / n as f64).sqrt() }
+}
+
 /// The integral performance indices of a control run (Takosoglu 2020,
 /// Table 3), over the window `[from, end of the trace]`:
 /// - `iae` = ∫|e| dt, `ise` = ∫e² dt, `itse` = ∫(t − from)·e² dt,
@@ -215,6 +222,14 @@ pub fn oscillation(t: &[f64], y: &[f64], window: f64, threshold: f64) -> Option<
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_rms_from_an_instant_counts_only_the_samples_after_it() {
+        let t = [0.0, 1.0, 2.0, 3.0];
+        let x = [100.0, 3.0, -4.0, 0.0];
+        assert!((rms_from(&t, &x, 1.0) - (25.0f64 / 3.0).sqrt()).abs() < 1e-15);
+        assert_eq!(rms_from(&t, &x, 4.0), 0.0);
+    }
 
     #[test]
     fn the_bandwidth_of_a_first_order_lag_is_its_corner() {

@@ -4,6 +4,7 @@
 //! proportional to the pressure into the loop. Errors: the TCP's distance
 //! from its reference [m], the joints' reference minus angle [rad].
 
+use cosim::metrics;
 use cosim::{Setup, Trace};
 use two_link::{Elbow, Kinematics};
 
@@ -98,19 +99,6 @@ pub struct Errors {
     pub max: f64,
 }
 
-fn errors(e: impl Iterator<Item = f64>) -> Errors {
-    let (mut n, mut sq, mut max) = (0usize, 0.0, 0.0f64);
-    for x in e {
-        n += 1;
-        sq += x * x;
-        max = max.max(x.abs());
-    }
-    Errors {
-        rms: (sq / n.max(1) as f64).sqrt(),
-        max,
-    }
-}
-
 impl TrackRun {
     /// Where the errors are judged from: after a circle's spin-up, else from 0.
     pub fn from(&self) -> f64 {
@@ -121,9 +109,9 @@ impl TrackRun {
         }
     }
 
-    fn start(&self) -> usize {
-        let from = self.from();
-        self.trace.time.partition_point(|&t| t < from - 1e-9)
+    fn errors(&self, e: &[f64]) -> Errors {
+        let (t, from) = (&self.trace.time, self.from());
+        Errors { rms: metrics::rms_from(t, e, from), max: metrics::max_abs_from(t, e, from) }
     }
 
     /// The TCP's distance from its reference at every sample [m].
@@ -144,11 +132,11 @@ impl TrackRun {
     }
 
     pub fn tcp_errors(&self) -> Errors {
-        errors(self.tcp_error().into_iter().skip(self.start()))
+        self.errors(&self.tcp_error())
     }
 
     pub fn joint_errors(&self, j: usize) -> Errors {
-        errors(self.joint_error(j).into_iter().skip(self.start()))
+        self.errors(&self.joint_error(j))
     }
 
     /// The lowest and the highest pressure reference of the run [Pa].
