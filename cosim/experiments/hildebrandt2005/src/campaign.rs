@@ -13,7 +13,7 @@ pub struct Study {
     pub tracking: Vec<TrackRun>,
     /// Per joint, mode 1 and then mode 2 at each fixed mean.
     pub stiffness: Vec<Stiffness>,
-    /// K_P of the controller's defaults [1/s^2].
+    /// K_P of the controller's defaults (1/s^2).
     pub k_p: f64,
     /// The TCP loop and the joint-space loop.
     pub tcp: Setup,

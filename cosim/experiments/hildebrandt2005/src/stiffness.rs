@@ -15,15 +15,15 @@ use cosim::{Setup, Trace};
 use signals::{Pulse, Shape};
 use std::sync::Arc;
 
-/// The external torque [N m], its instant [s], the early instant after it
-/// [s], the pulse's width [s].
+/// The external torque (N m), its instant (s), the early instant after it
+/// (s), the pulse's width (s).
 pub const TAU: f64 = 5.0;
 pub const T_STEP: f64 = 0.5;
 pub const EARLY: f64 = 0.05;
 pub const PULSE: f64 = 0.02;
-/// The fixed mean pressures of mode 2 [Pa].
+/// The fixed mean pressures of mode 2 (Pa).
 pub const MEANS: [f64; 4] = [1e5, 2e5, 3e5, 4e5];
-/// The joint damping of the frozen runs [N m s/rad] (H-SPEC's 0.5 leaves
+/// The joint damping of the frozen runs (N m s/rad) (H-SPEC's 0.5 leaves
 /// the opened loop ringing for seconds).
 pub const B_FROZEN: f64 = 5.0;
 
@@ -114,23 +114,23 @@ pub fn run(setup: &Setup, joint: usize, mean: Mean, measure: Measure) -> Result<
 pub struct Stiffness {
     pub joint: usize,
     pub mean: Mean,
-    /// The mean pressure of the loaded joint's pair at the step [Pa].
+    /// The mean pressure of the loaded joint's pair at the step (Pa).
     pub p_mean: f64,
-    /// Deflection EARLY after the step [rad].
+    /// Deflection EARLY after the step (rad).
     pub early: f64,
-    /// Peak deflection under the pulse [rad].
+    /// Peak deflection under the pulse (rad).
     pub pulse_peak: f64,
-    /// Static deflection with the position loop opened [rad], the mean of the last 0.5 s.
+    /// Static deflection with the position loop opened (rad), the mean of the last 0.5 s.
     pub frozen: f64,
-    /// Settled deflection with the position loop closed [rad], the last sample.
+    /// Settled deflection with the position loop closed (rad), the last sample.
     pub settled: f64,
-    /// Both joints' angles at the end of the settled run [rad].
+    /// Both joints' angles at the end of the settled run (rad).
     pub settled_q: [f64; 2],
     pub traces: Runs,
 }
 
 impl Stiffness {
-    /// The three stiffness measures as TAU over the deflection [N m/rad].
+    /// The three stiffness measures as TAU over the deflection (N m/rad).
     pub fn k_early(&self) -> f64 {
         TAU / self.early
     }

@@ -12,20 +12,20 @@ use cosim::{Setup, Trace};
 use signals::Shape;
 use two_link::Dynamics;
 
-/// The test frequencies [Hz].
+/// The test frequencies (Hz).
 pub const FREQUENCIES: [f64; 12] = [
     1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 70.0, 100.0,
 ];
-/// The torque demand's amplitude [N m]: small against what the pressure
+/// The torque demand's amplitude (N m): small against what the pressure
 /// bounds allow (about 80 N m at the neutral pose), so that the loop stays linear.
 pub const TAU_AMPLITUDE: f64 = 2.0;
-/// Settling before the analysis window [s]: free joints, several time
+/// Settling before the analysis window (s): free joints, several time
 /// constants of the position loop (omega_n = 2 pi 3 rad/s, critically
 /// damped); clamped ones, the pressure loops' fill from the plant's 3 bar
 /// start to the maximum-stiffness pressures.
 pub const SETTLE_FREE: f64 = 0.5;
 pub const SETTLE_CLAMPED: f64 = 0.25;
-/// A spool time constant small enough to stand for no valve dynamics [s] (1.6 kHz, the FMU's lowest).
+/// A spool time constant small enough to stand for no valve dynamics (s) (1.6 kHz, the FMU's lowest).
 pub const IDEAL_SPOOL: f64 = 1e-4;
 
 /// What the joints do during a sweep.
@@ -78,7 +78,7 @@ pub fn gains(setup: &Setup) -> Result<(f64, f64), String> {
     Ok((w * w, 2.0 * zeta * w))
 }
 
-/// The reference amplitude [rad] whose torque demand at rest has
+/// The reference amplitude (rad) whose torque demand at rest has
 /// TAU_AMPLITUDE at `f` on `joint` (1 or 2).
 pub fn amplitude(joint: usize, f: f64, k_p: f64, k_d: f64) -> f64 {
     let m = Dynamics::new(&crate::H.links).mass_matrix([0.0, 0.0]);
@@ -138,7 +138,7 @@ pub struct Sweep {
 }
 
 impl Sweep {
-    /// The -3 dB bandwidth [Hz] (None: above the highest test frequency).
+    /// The -3 dB bandwidth (Hz) (None: above the highest test frequency).
     pub fn bandwidth(&self) -> Option<f64> {
         metrics::bandwidth(&self.points, 3.0)
     }

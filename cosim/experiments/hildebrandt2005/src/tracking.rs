@@ -2,7 +2,7 @@
 //! on circles and a line (the TCP loop), each under a declared variant:
 //! the two mean-pressure choices and the three ways of putting a force
 //! proportional to the pressure into the loop. Errors: the TCP's distance
-//! from its reference [m], the joints' reference minus angle [rad].
+//! from its reference (m), the joints' reference minus angle (rad).
 
 use cosim::metrics;
 use cosim::{Setup, Trace};
@@ -114,7 +114,7 @@ impl TrackRun {
         Errors { rms: metrics::rms_from(t, e, from), max: metrics::max_abs_from(t, e, from) }
     }
 
-    /// The TCP's distance from its reference at every sample [m].
+    /// The TCP's distance from its reference at every sample (m).
     pub fn tcp_error(&self) -> Vec<f64> {
         let c = |n| self.trace.column(n);
         (0..self.trace.time.len())
@@ -122,7 +122,7 @@ impl TrackRun {
             .collect()
     }
 
-    /// Joint j's reference minus angle at every sample [rad].
+    /// Joint j's reference minus angle at every sample (rad).
     pub fn joint_error(&self, j: usize) -> Vec<f64> {
         let (r, q) = (
             self.trace.column(&format!("q{j}_ref")),
@@ -139,7 +139,7 @@ impl TrackRun {
         self.errors(&self.joint_error(j))
     }
 
-    /// The lowest and the highest pressure reference of the run [Pa].
+    /// The lowest and the highest pressure reference of the run (Pa).
     pub fn p_d_range(&self) -> (f64, f64) {
         (1..=4)
             .flat_map(|i| self.trace.column(&format!("p{i}_d")).iter().copied())
