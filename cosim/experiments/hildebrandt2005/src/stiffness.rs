@@ -23,7 +23,7 @@ pub const EARLY: f64 = 0.05;
 pub const PULSE: f64 = 0.02;
 /// The fixed mean pressures of mode 2 (Pa).
 pub const MEANS: [f64; 4] = [1e5, 2e5, 3e5, 4e5];
-/// The joint damping of the frozen runs (N m s/rad) (H-SPEC's 0.5 leaves
+/// The joint damping of the frozen runs (N m s/rad; H-SPEC's 0.5 leaves
 /// the opened loop ringing for seconds).
 pub const B_FROZEN: f64 = 5.0;
 

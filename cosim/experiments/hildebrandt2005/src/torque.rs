@@ -25,7 +25,7 @@ pub const TAU_AMPLITUDE: f64 = 2.0;
 /// start to the maximum-stiffness pressures.
 pub const SETTLE_FREE: f64 = 0.5;
 pub const SETTLE_CLAMPED: f64 = 0.25;
-/// A spool time constant small enough to stand for no valve dynamics (s) (1.6 kHz, the FMU's lowest).
+/// A spool time constant small enough to stand for no valve dynamics (s; 1.6 kHz, the FMU's lowest).
 pub const IDEAL_SPOOL: f64 = 1e-4;
 
 /// What the joints do during a sweep.
