@@ -21,8 +21,8 @@ pub struct LoopRun {
     pub trace: Trace,
 }
 
-/// The window over which a hold is judged for a limit cycle [s], and the
-/// half peak-to-peak below which an oscillation does not count [rad]:
+/// The window over which a hold is judged for a limit cycle (s), and the
+/// half peak-to-peak below which an oscillation does not count (rad):
 /// 0.05 deg, ten times the sensor's quantisation of a typical rig.
 pub const CYCLE_WINDOW: f64 = 4.0;
 pub const CYCLE_THRESHOLD: f64 = 0.05 * std::f64::consts::PI / 180.0;
@@ -135,7 +135,10 @@ pub struct Detuning {
 }
 
 pub fn detune(setup: &Setup, experiment: &str, variant: &str, gains: &[(String, f64)]) -> Result<Detuning, String> {
-    let scaled = |f: f64| -> Vec<(String, f64)> { gains.iter().map(|(n, v)| (n.clone(), if n == "kp" { v * f } else { *v })).collect() };
+    // The proportional gain: kp on the valve voltage, kp_p on the pressure difference.
+    let scaled = |f: f64| -> Vec<(String, f64)> {
+        gains.iter().map(|(n, v)| (n.clone(), if n == "kp" || n == "kp_p" { v * f } else { *v })).collect()
+    };
     let first = physical(setup, experiment, variant, gains)?;
     let cycle = first.cycle();
     if cycle.is_none() {
