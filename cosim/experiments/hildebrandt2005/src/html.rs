@@ -25,7 +25,9 @@ pub fn write(
     );
     page.paragraph(&format!(
         "{}. Paper: {}.",
-        study.tcp.spec.description, study.tcp.spec.paper
+        study.tcp.spec.description,
+        // The citation may end in an abbreviation's full stop ("ff.").
+        study.tcp.spec.paper.trim_end_matches('.')
     ));
     page.note(&format!(
         "Made by the command {} in {wall:.2} s of wall time ({simulated:.2} s for the runs), at a 1 ms communication step, from the declarations systems/hildebrandt2005.toml and systems/hildebrandt2005-joints.toml.",
