@@ -6,20 +6,9 @@
 
 use crate::campaign::Study;
 use crate::paper;
-use crate::report::{self, Table};
-use cosim::report::{Cell, FMU_HEADER, PARAMETER_HEADER, Page, command_line, fmu_rows, parameter_rows};
+use crate::report;
+use cosim::report::{FMU_HEADER, PARAMETER_HEADER, Page, command_line, fmu_rows, parameter_rows};
 use std::path::Path;
-
-fn put(page: &mut Page, t: &Table) {
-    let header: Vec<String> = t.header.iter().map(|(n, u)| if u.is_empty() { n.clone() } else { format!("{n} [{u}]") }).collect();
-    let header: Vec<&str> = header.iter().map(String::as_str).collect();
-    let rows: Vec<Vec<Cell>> = t
-        .rows
-        .iter()
-        .map(|r| r.iter().map(|c| if c.parse::<f64>().is_ok() { Cell::number(c.clone()) } else { Cell::text(c.clone()) }).collect())
-        .collect();
-    page.table(t.id, &t.caption, &header, &rows);
-}
 
 pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf, String> {
     let mut page = Page::new("Takosoglu 2020: the antagonistic pneumatic muscle pair, identified and tuned by Ziegler and Nichols");
@@ -31,24 +20,24 @@ pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf,
         "The paper's experiment: the valve stepped open-loop, the angle recorded, a first-order-plus-dead-time model fitted by the \
          tangent at the inflection point; here also by least squares. The paper applies the Ziegler-Nichols rule for 0.15 < T0/T < 0.6.",
     );
-    put(&mut page, &report::identification(study));
-    put(&mut page, &report::ziegler_nichols(study));
+    report::identification(study).put(&mut page);
+    report::ziegler_nichols(study).put(&mut page);
 
     page.heading("The black-box loop");
     page.paragraph("The PID with the Ziegler-Nichols gains of the paper's model on that model (FirstOrderDeadTime): the loop of the paper's own tuning. The reference row was computed independently when the model was specified.");
-    put(&mut page, &report::blackbox(study));
+    report::blackbox(study).put(&mut page);
 
     page.heading("The physical loop");
     page.paragraph("The controller on the pair (P-CAL) with the gains of the identification above: the 10 deg step and the ramp (0 to 20 deg in 10 s, then held 10 s); the error is the reference minus the angle the sensor reports.");
-    put(&mut page, &report::indices(study));
-    put(&mut page, &report::step_response(study));
+    report::indices(study).put(&mut page);
+    report::step_response(study).put(&mut page);
     page.paragraph(paper::TABLE4_WHY);
     page.heading("Limit cycles and detuning");
     page.paragraph("Where the Ziegler-Nichols gains make the loop oscillate on the nonlinear pair, the table gives the cycle and the factor on kp that a practitioner lowering the gain by 10 % at a time reaches first without it. P-NOM, whose T0/T lies outside the rule's range, shows why the paper's ratio matters.");
-    put(&mut page, &report::limit_cycles(study));
+    report::limit_cycles(study).put(&mut page);
     page.heading("Beyond the paper: two pressure regulators");
     page.paragraph("The variant the paper's conclusion proposes, tuned by the same procedure as the valve: an open-loop step of the pressure difference, the tangent model, the rule's PID, and the detuning that ends a limit cycle.");
-    put(&mut page, &report::regulator_tuning(study));
+    report::regulator_tuning(study).put(&mut page);
     page.paragraph(&report::regulators_verdict(study));
 
     page.heading("Plots");

@@ -4,58 +4,10 @@
 use crate::campaign::{SETS, Study, VARIANTS};
 use crate::loops::LoopRun;
 use crate::paper;
-use cosim::format::{column, fixed, sig};
-use std::fmt::Write;
+pub use cosim::table::Table;
+use cosim::format::{fixed, sig};
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
-
-/// A table: a header of (name, unit) and rows of cells.
-pub struct Table {
-    pub id: &'static str,
-    pub caption: String,
-    pub header: Vec<(String, String)>,
-    pub rows: Vec<Vec<String>>,
-}
-
-impl Table {
-    fn new(id: &'static str, caption: &str, header: &[(&str, &str)]) -> Table {
-        Table { id, caption: caption.to_owned(), header: header.iter().map(|(n, u)| ((*n).to_owned(), (*u).to_owned())).collect(), rows: Vec::new() }
-    }
-
-    /// The CSV file: `name [unit]` headers (text columns without a unit).
-    pub fn csv(&self) -> String {
-        let mut s = self.header.iter().map(|(n, u)| if u.is_empty() { n.clone() } else { column(n, u) }).collect::<Vec<_>>().join(",");
-        s.push('\n');
-        for r in &self.rows {
-            s.push_str(&r.iter().map(|c| if c.contains(',') { format!("\"{c}\"") } else { c.clone() }).collect::<Vec<_>>().join(","));
-            s.push('\n');
-        }
-        s
-    }
-
-    /// Aligned columns for the terminal.
-    pub fn text(&self) -> String {
-        let heads: Vec<String> = self.header.iter().map(|(n, u)| if u.is_empty() { n.clone() } else { format!("{n} [{u}]") }).collect();
-        let widths: Vec<usize> = (0..heads.len()).map(|c| self.rows.iter().map(|r| r[c].chars().count()).chain([heads[c].chars().count()]).max().unwrap_or(0)).collect();
-        let mut s = format!("{}\n", self.caption);
-        let line = |cells: &[String]| {
-            let mut l = String::from("  ");
-            for (c, x) in cells.iter().enumerate() {
-                if c == 0 {
-                    let _ = write!(l, "{x:<w$}", w = widths[0]);
-                } else {
-                    let _ = write!(l, "  {x:>w$}", w = widths[c]);
-                }
-            }
-            l.trim_end().to_owned()
-        };
-        let _ = writeln!(s, "{}", line(&heads));
-        for r in &self.rows {
-            let _ = writeln!(s, "{}", line(r));
-        }
-        s
-    }
-}
 
 fn opt(v: Option<f64>, decimals: usize) -> String {
     v.map_or("n/a".into(), |x| fixed(x, decimals))
