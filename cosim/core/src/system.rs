@@ -141,20 +141,11 @@ impl Value {
 /// A number with an optional unit, as a command line gives it:
 /// "−10deg" → (−10, "deg"); "7.6e5" → (7.6e5, "").
 pub fn number_with_unit(s: &str) -> Result<(f64, String), String> {
-    let s = s.trim();
-    let split = s
-        .char_indices()
-        .find(|&(i, c)| {
-            let exponent = (c == 'e' || c == 'E') && s[i + 1..].starts_with(|d: char| d.is_ascii_digit() || d == '-' || d == '+');
-            !(c.is_ascii_digit() || c == '.' || c == '-' || c == '+' || exponent)
-        })
-        .map_or(s.len(), |(i, _)| i);
-    let (num, unit) = s.split_at(split);
-    let v: f64 = num.trim().parse().map_err(|_| format!("`{s}` is not a number with an optional unit"))?;
+    let (v, unit) = fmi2_schema::units::split_quantity(s)?;
     if !v.is_finite() {
-        return Err(format!("`{s}` is not a finite number"));
+        return Err(format!("`{}` is not a finite number", s.trim()));
     }
-    Ok((v, unit.trim().to_owned()))
+    Ok((v, unit.to_owned()))
 }
 
 fn split(path: &str) -> Result<(&str, &str), String> {

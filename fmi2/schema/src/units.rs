@@ -109,10 +109,9 @@ pub fn display_to_si(display: f64, factor: f64, offset: f64) -> f64 {
     if whole != 0.0 && (inverse - whole).abs() <= 1e-9 * whole.abs() { (display - offset) * whole } else { (display - offset) / factor }
 }
 
-/// Parses a quantity such as `-15 deg`, `7.6 bar`, `40 ms` or `0.04` (SI)
-/// into its SI value, with the units of `units` (a model's list, or
-/// [`si::ALL`]). The unit may follow the number with or without a space.
-pub fn parse_quantity(text: &str, units: &[Unit]) -> Result<f64, String> {
+/// Splits `-15 deg`, `7.6bar` or `0.04` into the number and the unit
+/// after it ("" for none), without checking the unit.
+pub fn split_quantity(text: &str) -> Result<(f64, &str), String> {
     let s = text.trim();
     let split = s
         .char_indices()
@@ -123,6 +122,15 @@ pub fn parse_quantity(text: &str, units: &[Unit]) -> Result<f64, String> {
         .map_or(s.len(), |(i, _)| i);
     let (number, unit) = (s[..split].trim(), s[split..].trim());
     let value: f64 = number.parse().map_err(|_| format!("`{s}` is not a number with an optional unit"))?;
+    Ok((value, unit))
+}
+
+/// Parses a quantity such as `-15 deg`, `7.6 bar`, `40 ms` or `0.04` (SI)
+/// into its SI value, with the units of `units` (a model's list, or
+/// [`si::ALL`]). The unit may follow the number with or without a space.
+pub fn parse_quantity(text: &str, units: &[Unit]) -> Result<f64, String> {
+    let s = text.trim();
+    let (value, unit) = split_quantity(s)?;
     if unit.is_empty() || units.iter().any(|u| u.name == unit) {
         return Ok(value);
     }
