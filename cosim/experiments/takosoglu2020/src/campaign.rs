@@ -122,7 +122,10 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
     // tunes the valve where it cycles: the rule's PID, kp_p lowered by 10 %
     // at a time until the step and, separately, the ramp's hold are free of
     // a limit cycle; their loops then run at the lower factor (phase 4).
-    let mut jobs = Vec::new();
+    // The longest jobs first (the regulators' ramp takes six 20 s runs),
+    // so that the threads finish together.
+    let mut jobs: Vec<Job> =
+        ["ramp", "step"].map(|experiment| Job::Detune { set: 0, experiment, variant: "regulators", gains: regulator_set.clone() }).into();
     for (v, (variant, _)) in VARIANTS.iter().enumerate() {
         let g = identification::controller_gains(&gains[0][v]);
         for experiment in ["step", "ramp"] {
@@ -132,16 +135,13 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
             jobs.push(Job::Detune { set, experiment: "step", variant, gains: identification::controller_gains(&set_gains[v]) });
         }
     }
-    for experiment in ["step", "ramp"] {
-        jobs.push(Job::Detune { set: 0, experiment, variant: "regulators", gains: regulator_set.clone() });
-    }
     for variant in ["pid", "pid_error"] {
         jobs.push(Job::Blackbox { variant, gains: identification::controller_gains(&blackbox_gains) });
     }
     for set in 0..SETS.len() {
         jobs.push(Job::Characteristic { set });
     }
-    let total = jobs.len() + 2;
+    let total = jobs.len() + 2; // at most two regulator runs after the detuning
     let name = |j: &Job| match j {
         Job::Physical { set, experiment, variant, .. } => format!("{} {variant} {experiment}", SETS[*set]),
         Job::Detune { set, experiment, variant, .. } => format!("{} {variant} {experiment} limit cycle", SETS[*set]),
@@ -172,10 +172,28 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
         .fold(1.0, f64::min);
     let mut tuned = regulator_set.clone();
     tuned[0].1 *= factor;
-    let last: Vec<Job> = ["step", "ramp"].map(|experiment| Job::Physical { set: 0, experiment, variant: "regulators", gains: tuned.clone() }).into();
+    // A detuning that ended at this factor has made the run already.
+    let made = |experiment: &str| {
+        jobs.iter().zip(&done).find_map(|(j, d)| match (j, d) {
+            (Job::Detune { variant: "regulators", .. }, Ok(Done::Detuned(_, _, d))) if d.run.experiment == experiment && d.factor == Some(factor) => {
+                Some(d.run.clone())
+            }
+            _ => None,
+        })
+    };
+    let reused: Vec<LoopRun> = ["step", "ramp"].into_iter().filter_map(made).collect();
+    let last: Vec<Job> = ["step", "ramp"]
+        .into_iter()
+        .filter(|e| !reused.iter().any(|r| r.experiment == *e))
+        .map(|experiment| Job::Physical { set: 0, experiment, variant: "regulators", gains: tuned.clone() })
+        .collect();
     let n_first = jobs.len();
     done.extend(cosim::parallel::map(&last, threads, &execute, &|n, j, _| progress(n_first + n, total, &name(j))));
     jobs.extend(last);
+    for r in reused {
+        jobs.push(Job::Physical { set: 0, experiment: if r.experiment == "step" { "step" } else { "ramp" }, variant: "regulators", gains: tuned.clone() });
+        done.push(Ok(Done::Run(Box::new(r))));
+    }
     let (mut physical, mut blackbox, mut detuning, mut characteristic) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (j, d) in jobs.iter().zip(done) {
         match (j, d?) {
