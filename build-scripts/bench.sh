@@ -8,7 +8,7 @@ cargo bench --locked -p muscle-arm-controller -p hydraulic-muscle-arm -p pneumat
   -p first-order-dead-time -p pneumatic-robot-controller -p pneumatic-robot-arm --bench do_step "$@"
 # Each system's whole report (`cosim <system>`), wall time of the process:
 # the median of five runs.
-for system in meller takosoglu; do
+for system in meller takosoglu hildebrandt; do
   runs=()
   for _ in 1 2 3 4 5; do
     start=$(date +%s%N)
