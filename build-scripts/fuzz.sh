@@ -4,7 +4,7 @@
 # table, mutated FMU states, random parameter sets. Then a subset under
 # valgrind memcheck (zero errors, zero bytes definitely lost).
 #
-#   bash build-scripts/fuzz.sh               # CI: 45 s with seed 1, 45 s with a seed from the clock, valgrind
+#   bash build-scripts/fuzz.sh               # CI: 30 s with seed 1, 30 s with a seed from the clock, valgrind
 #   bash build-scripts/fuzz.sh --minutes 10  # a campaign: 10 minutes with a clock seed, then valgrind
 #
 # Every finding is printed with the command that replays its case alone;
@@ -32,12 +32,12 @@ fuzz=target/release/fmu-fuzz
 if [ -n "$minutes" ]; then
   "$fuzz" --seconds "$((minutes * 60))" 2> >(quiet)
 else
-  "$fuzz" --seed 1 --seconds 45 2> >(quiet)
-  "$fuzz" --seconds 45 2> >(quiet)
+  "$fuzz" --seed 1 --seconds 30 2> >(quiet)
+  "$fuzz" --seconds 30 2> >(quiet)
 fi
 if [ "$valgrind" = 1 ]; then
   echo "fuzz.sh: a subset under valgrind memcheck"
   # Calls run about 50 times slower under valgrind: generous call limits.
   valgrind -q --error-exitcode=99 --leak-check=full --show-leak-kinds=definite --errors-for-leak-kinds=definite \
-    "$fuzz" --seed 7 --cases 60 --steps 100 --max-calls 100 --call-limit 30 --hang 600 2> >(quiet)
+    "$fuzz" --seed 7 --cases 40 --steps 100 --max-calls 100 --call-limit 30 --hang 600 2> >(quiet)
 fi

@@ -23,6 +23,6 @@ stage "FMUs into dist/" bash build-scripts/build-fmus.sh
 stage "clippy" cargo clippy --workspace --all-targets --locked -- -D warnings
 stage "API docs" env RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --workspace --locked
 stage "Rust tests" cargo test --workspace --locked
-stage "fuzzers (90 s and a valgrind subset)" bash build-scripts/fuzz.sh
+stage "fuzzers (60 s and a valgrind subset)" bash build-scripts/fuzz.sh
 stage "Python tests" .venv/bin/python -m pytest -q tests "$@"
 echo "== all tests passed in $(( (SECONDS - start) / 60 )) min $(( (SECONDS - start) % 60 )) s"

@@ -32,14 +32,11 @@ def robot_packages(robot, robot_controller, tcp_path):
 
 @pytest.fixture(scope="session")
 def robot_study(tmp_path_factory):
-    """`cosim hildebrandt` once per session, the binary built first so that
-    it is the source's: (output folder, stdout, wall time of the command [s])."""
+    """`cosim hildebrandt` once per session (build-fmus.sh built the binary):
+    (output folder, stdout, wall time of the command [s])."""
     import subprocess
     import time
-    from packages import COSIM, DIST, ROOT
-    build = subprocess.run(["cargo", "build", "--release", "--locked", "-q", "-p", "cosim-cli"], cwd=ROOT,
-                           capture_output=True, text=True, timeout=900)
-    assert build.returncode == 0, build.stderr
+    from packages import COSIM, DIST
     out = tmp_path_factory.mktemp("hildebrandt")
     started = time.perf_counter()
     r = subprocess.run([str(COSIM), "hildebrandt", "--dist", str(DIST), "--out", str(out)],
