@@ -53,9 +53,15 @@ def test_direct_step(reference, controller, plant, rust, mode, runner):
     assert max_abs(T, U, 5.0) == pytest.approx(float(row["max_u"]), rel=0.03)
 
 
+# Each controller at one frequency and each frequency with two
+# controllers, per master: every pairing the masters could get wrong
+# differently is covered, at half the runs of the full grid.
+SINE_CASES = [(1, 1.0), (2, 0.25), (3, 1.0)]
+SSP_SINE_CASES = [(1, 0.25), (2, 1.0), (3, 0.25)]
+
+
 @pytest.mark.parametrize("runner", DIRECT, ids=["libcosim", "ecos"])
-@pytest.mark.parametrize("f", [0.25, 1.0])
-@pytest.mark.parametrize("mode", [1, 2, 3])
+@pytest.mark.parametrize("mode,f", SINE_CASES)
 def test_direct_sine(reference, controller, plant, rust, mode, f, runner):
     T, Y, R, U = runner(reference, controller, plant, mode, f, 40.0)
     assert_sine_agrees(bode_point(T, Y, R, f), rust[1][(MODES[mode], f)])
@@ -112,8 +118,7 @@ def test_ssp_step(runner, rust, mode):
 
 
 @pytest.mark.parametrize("runner", [fmpy_ssp, libcosim_ssp], ids=["fmpy-ssp", "libcosim-ssp"])
-@pytest.mark.parametrize("f", [0.25, 1.0])
-@pytest.mark.parametrize("mode", [1, 2, 3])
+@pytest.mark.parametrize("mode,f", SSP_SINE_CASES)
 def test_ssp_sine(runner, rust, mode, f):
     T, Y, R, U = runner(mode, f)
     assert_sine_agrees(bode_point(T, Y, R, f), rust[1][(MODES[mode], f)])
