@@ -4,9 +4,9 @@
 # crates, including the ABI check against fmi-sys), the fuzzers over every
 # FMU (with a valgrind subset) and the Python tests that drive the packaged
 # FMUs.
-# Each stage says how long it took, and the whole run at the end (about 6
-# minutes on the 2-core CI machine once the toolchain's caches are warm;
-# the first run also installs the environment and builds everything).
+# Each stage says how long it took, and the whole run at the end (the
+# README gives the figures on the 2-core CI machine; the first run also
+# installs the environment and builds everything).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
