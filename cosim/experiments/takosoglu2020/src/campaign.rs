@@ -60,6 +60,13 @@ pub struct Study {
     pub setups: Vec<Setup>,
 }
 
+/// The lower of the factors the regulators' detunings found on the step
+/// and on the ramp (None: one of them ended no cycle).
+fn regulator_factor(detuning: &[(String, String, Detuning)]) -> Option<f64> {
+    let found: Option<Vec<f64>> = detuning.iter().filter(|(_, v, _)| v == "regulators").map(|(_, _, d)| d.factor).collect();
+    found.map(|f| f.into_iter().fold(1.0, f64::min))
+}
+
 /// The plant's parameter set of a setup, as values to set.
 fn set_values(s: &Setup) -> Vec<(String, Value)> {
     s.set("plant").map(|(_, v)| v.iter().map(|(n, x)| (n.clone(), cosim::setup::value_of_ssv(x))).collect()).unwrap_or_default()
@@ -141,7 +148,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
     for set in 0..SETS.len() {
         jobs.push(Job::Characteristic { set });
     }
-    let total = jobs.len() + 2; // at most two regulator runs after the detuning
+    let total = jobs.len() + 2; // and the two regulator runs after the detuning
     let name = |j: &Job| match j {
         Job::Physical { set, experiment, variant, .. } => format!("{} {variant} {experiment}", SETS[*set]),
         Job::Detune { set, experiment, variant, .. } => format!("{} {variant} {experiment} limit cycle", SETS[*set]),
@@ -160,40 +167,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
             }
         })
     };
-    let mut done: Vec<Result<Done, String>> = cosim::parallel::map(&jobs, threads, &execute, &|n, j, _| progress(n, total, &name(j)));
-    // 4. The regulators' loops at the factor found.
-    let factor = jobs
-        .iter()
-        .zip(&done)
-        .filter_map(|(j, d)| match (j, d) {
-            (Job::Detune { variant: "regulators", .. }, Ok(Done::Detuned(_, _, d))) => Some(d.factor.unwrap_or(0.9f64.powi(40))),
-            _ => None,
-        })
-        .fold(1.0, f64::min);
-    let mut tuned = regulator_set.clone();
-    tuned[0].1 *= factor;
-    // A detuning that ended at this factor has made the run already.
-    let made = |experiment: &str| {
-        jobs.iter().zip(&done).find_map(|(j, d)| match (j, d) {
-            (Job::Detune { variant: "regulators", .. }, Ok(Done::Detuned(_, _, d))) if d.run.experiment == experiment && d.factor == Some(factor) => {
-                Some(d.run.clone())
-            }
-            _ => None,
-        })
-    };
-    let reused: Vec<LoopRun> = ["step", "ramp"].into_iter().filter_map(made).collect();
-    let last: Vec<Job> = ["step", "ramp"]
-        .into_iter()
-        .filter(|e| !reused.iter().any(|r| r.experiment == *e))
-        .map(|experiment| Job::Physical { set: 0, experiment, variant: "regulators", gains: tuned.clone() })
-        .collect();
-    let n_first = jobs.len();
-    done.extend(cosim::parallel::map(&last, threads, &execute, &|n, j, _| progress(n_first + n, total, &name(j))));
-    jobs.extend(last);
-    for r in reused {
-        jobs.push(Job::Physical { set: 0, experiment: if r.experiment == "step" { "step" } else { "ramp" }, variant: "regulators", gains: tuned.clone() });
-        done.push(Ok(Done::Run(Box::new(r))));
-    }
+    let done = cosim::parallel::map(&jobs, threads, &execute, &|n, j, _| progress(n, total, &name(j)));
     let (mut physical, mut blackbox, mut detuning, mut characteristic) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (j, d) in jobs.iter().zip(done) {
         match (j, d?) {
@@ -203,6 +177,18 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
             (_, Done::Characteristic(s, c)) => characteristic.push((s, c)),
         }
     }
+    // 4. The regulators' loops at the factor found (where none ended the
+    // cycle, at the last one tried).
+    let mut tuned = regulator_set;
+    tuned[0].1 *= regulator_factor(&detuning).unwrap_or(0.9f64.powi(40));
+    let last: Vec<&str> = vec!["step", "ramp"];
+    let n_first = jobs.len();
+    let runs = cosim::parallel::map(&last, threads, &|e: &&str| loops::physical(&setups[0], e, "regulators", &tuned), &|n, e, _| {
+        progress(n_first + n, total, &format!("{} regulators {e}", SETS[0]))
+    });
+    for r in runs {
+        physical.push(r?);
+    }
     Ok(Study { identification, gains, blackbox, blackbox_gains, regulators, regulator_gains, physical, detuning, characteristic, setups })
 }
 
@@ -210,12 +196,10 @@ impl Study {
     pub fn physical_run(&self, variant: &str, experiment: &str) -> Option<&LoopRun> {
         self.physical.iter().find(|r| r.variant == variant && r.experiment == experiment)
     }
-    /// The factor on the regulators' kp_p their loops run with: the lower
-    /// of those found on the step and on the ramp (None: no factor tried
-    /// ended the cycle).
+    /// The factor on the regulators' kp_p their loops run with (see
+    /// [`regulator_factor`]).
     pub fn regulator_factor(&self) -> Option<f64> {
-        let found: Vec<Option<f64>> = self.detuning.iter().filter(|(_, v, _)| v == "regulators").map(|(_, _, d)| d.factor).collect();
-        found.iter().copied().collect::<Option<Vec<f64>>>().map(|f| f.into_iter().fold(1.0, f64::min))
+        regulator_factor(&self.detuning)
     }
     pub fn spec(&self) -> &SystemSpec {
         &self.setups[0].spec
