@@ -96,6 +96,18 @@ class Bench:
         self.proc.wait(timeout=10)
 
 
+def run_study(command, tmp_path_factory, timeout=300):
+    """`cosim <command>` (build-fmus.sh built the binary) writing into a
+    fresh folder: (output folder, stdout, wall time of the command [s])."""
+    out = tmp_path_factory.mktemp(command)
+    started = time.perf_counter()
+    r = subprocess.run([str(COSIM), command, "--dist", str(DIST), "--out", str(out)], capture_output=True, text=True,
+                       timeout=timeout)
+    wall = time.perf_counter() - started
+    assert r.returncode == 0, r.stderr
+    return out, r.stdout, wall
+
+
 def packaged(model, tmp_path_factory):
     if model not in _packaged:
         pkg = Packaged(model, tmp_path_factory)

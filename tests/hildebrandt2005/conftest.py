@@ -32,15 +32,7 @@ def robot_packages(robot, robot_controller, tcp_path):
 
 @pytest.fixture(scope="session")
 def robot_study(tmp_path_factory):
-    """`cosim hildebrandt` once per session (build-fmus.sh built the binary):
-    (output folder, stdout, wall time of the command [s])."""
-    import subprocess
-    import time
-    from packages import COSIM, DIST
-    out = tmp_path_factory.mktemp("hildebrandt")
-    started = time.perf_counter()
-    r = subprocess.run([str(COSIM), "hildebrandt", "--dist", str(DIST), "--out", str(out)],
-                       capture_output=True, text=True, timeout=120)
-    wall = time.perf_counter() - started
-    assert r.returncode == 0, r.stderr
-    return out, r.stdout, wall
+    """`cosim hildebrandt` once per session: (output folder, stdout, wall
+    time of the command [s])."""
+    from packages import run_study
+    return run_study("hildebrandt", tmp_path_factory, timeout=120)

@@ -52,13 +52,9 @@ def rust_suite(tmp_path_factory):
     """The whole Meller suite through the Rust master (cosim meller), once
     per session: (step rows by controller, frequency rows by (controller,
     f), stdout, output folder)."""
-    import subprocess
     import unit_csv
-    from packages import COSIM, DIST
-    out = tmp_path_factory.mktemp("meller")
-    r = subprocess.run([str(COSIM), "meller", "--dist", str(DIST), "--out", str(out)],
-                       capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0, r.stderr
+    from packages import run_study
+    out, stdout, _ = run_study("meller", tmp_path_factory)
     step = {row["controller"]: row for row in unit_csv.rows(out / "step_metrics.csv")}
     freq = {(row["controller"], float(row["frequency"])): row for row in unit_csv.rows(out / "frequency_response.csv")}
-    return step, freq, r.stdout, out
+    return step, freq, stdout, out

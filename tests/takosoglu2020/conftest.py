@@ -24,14 +24,5 @@ def fopdt(tmp_path_factory):
 def study(tmp_path_factory):
     """The whole Takosoglu study through the Rust master (cosim takosoglu),
     once per session: (output folder, stdout, wall time in s)."""
-    import subprocess
-    import time
-
-    from packages import COSIM, DIST
-    out = tmp_path_factory.mktemp("takosoglu")
-    started = time.perf_counter()
-    r = subprocess.run([str(COSIM), "takosoglu", "--dist", str(DIST), "--out", str(out)],
-                       capture_output=True, text=True, timeout=300)
-    wall = time.perf_counter() - started
-    assert r.returncode == 0, r.stderr
-    return out, r.stdout, wall
+    from packages import run_study
+    return run_study("takosoglu", tmp_path_factory)
