@@ -196,8 +196,9 @@ impl Study {
     pub fn physical_run(&self, variant: &str, experiment: &str) -> Option<&LoopRun> {
         self.physical.iter().find(|r| r.variant == variant && r.experiment == experiment)
     }
-    /// The factor on the regulators' kp_p their loops run with (see
-    /// [`regulator_factor`]).
+    /// The factor on the regulators' kp_p their loops run with: the lower
+    /// of those found on the step and on the ramp (None: one of them ended
+    /// no cycle).
     pub fn regulator_factor(&self) -> Option<f64> {
         regulator_factor(&self.detuning)
     }
