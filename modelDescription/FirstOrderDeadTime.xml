@@ -8,7 +8,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="Functions that return fmi2Warning"/>
+    <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
     <Category name="logStatusError" description="Functions that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Functions that return fmi2Fatal (always logged)"/>
@@ -17,8 +17,8 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="u" valueReference="0" description="Input, held over each communication step" causality="input" variability="continuous">
-      <Real start="0"/>
+    <ScalarVariable name="u" valueReference="0" description="Input, held over each communication step (the range of u0)" causality="input" variability="continuous">
+      <Real min="-1000000000000" max="1000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y" valueReference="1" description="Output y = y0 + G(s) (u - u0), G(s) = k exp(-T0 s)/(T s + 1)" causality="output" variability="continuous" initial="calculated">
       <Real/>

@@ -64,7 +64,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="Functions that return fmi2Warning"/>
+    <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
     <Category name="logStatusError" description="Functions that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Functions that return fmi2Fatal (always logged)"/>
@@ -73,8 +73,8 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="u_v" valueReference="0" description="Valve command; clipped to +-10 V by the valve's converter" causality="input" variability="continuous">
-      <Real unit="V" start="0"/>
+    <ScalarVariable name="u_v" valueReference="0" description="Valve command; beyond the valve's input range of +-10 V [M18 4.2] it saturates (clipped); the declared range refuses only what no command source delivers" causality="input" variability="continuous">
+      <Real unit="V" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="theta" valueReference="1" description="Arm angle from horizontal, up positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>

@@ -50,7 +50,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="Functions that return fmi2Warning"/>
+    <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
     <Category name="logStatusError" description="Functions that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Functions that return fmi2Fatal (always logged)"/>
@@ -60,16 +60,16 @@
   <DefaultExperiment startTime="0" stopTime="20" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="theta_ref" valueReference="0" description="Reference arm angle theta_d (from horizontal, up positive)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="-0.17453292519943295"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="-0.17453292519943295"/>
     </ScalarVariable>
     <ScalarVariable name="theta_ref_der" valueReference="1" description="Time derivative of the reference angle, used by the feedforward (ref_der_source = 1)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="theta" valueReference="2" description="Measured arm angle (connect the plant's theta_enc)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="-0.17453292519943295"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="-0.17453292519943295"/>
     </ScalarVariable>
     <ScalarVariable name="p_m" valueReference="3" description="Measured muscle gauge pressure (used by mode 3; its start value is the M-CAL holding pressure at -10 deg)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" nominal="100000" start="213000"/>
+      <Real unit="Pa" displayUnit="bar" min="-100000" max="100000000" nominal="100000" start="213000"/>
     </ScalarVariable>
     <ScalarVariable name="u_v" valueReference="4" description="Valve command, saturated to [u_min, u_max], held between samples" causality="output" variability="discrete" initial="calculated">
       <Real unit="V"/>

@@ -62,7 +62,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="Functions that return fmi2Warning"/>
+    <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
     <Category name="logStatusError" description="Functions that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Functions that return fmi2Fatal (always logged)"/>
@@ -71,14 +71,14 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="u" valueReference="0" description="Valve voltage (valve = 1); 5 V closes every way, below 5 V muscle 1 fills; clipped to 0..10 V" causality="input" variability="continuous">
-      <Real unit="V" start="5"/>
+    <ScalarVariable name="u" valueReference="0" description="Valve voltage (valve = 1); 5 V closes every way, below 5 V muscle 1 fills; clipped to the valve's 0..10 V (the declared range refuses only what no command source delivers)" causality="input" variability="continuous">
+      <Real unit="V" min="-100" max="100" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="p1_cmd" valueReference="1" description="Gauge pressure command of muscle 1's regulator (valve = 2; ignored otherwise); clipped to 0..p_s" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" nominal="100000" start="250000"/>
+      <Real unit="Pa" displayUnit="bar" min="-10000000" max="10000000" nominal="100000" start="250000"/>
     </ScalarVariable>
     <ScalarVariable name="p2_cmd" valueReference="2" description="Gauge pressure command of muscle 2's regulator (valve = 2; ignored otherwise); clipped to 0..p_s" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" nominal="100000" start="250000"/>
+      <Real unit="Pa" displayUnit="bar" min="-10000000" max="10000000" nominal="100000" start="250000"/>
     </ScalarVariable>
     <ScalarVariable name="phi" valueReference="3" description="Arm angle, positive when muscle 1 contracts" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>

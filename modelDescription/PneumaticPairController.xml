@@ -42,7 +42,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="Functions that return fmi2Warning"/>
+    <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
     <Category name="logStatusError" description="Functions that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Functions that return fmi2Fatal (always logged)"/>
@@ -52,13 +52,13 @@
   <DefaultExperiment startTime="0" stopTime="20" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="phi_ref" valueReference="0" description="Reference arm angle" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="phi_ref_der" valueReference="1" description="Time derivative of the reference: extrapolates phi_ref to the samples inside a communication step" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="phi" valueReference="2" description="Measured arm angle (connect the plant's phi_m)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="u" valueReference="3" description="Valve voltage, clamped to [u_min, u_max] and held between samples (u_bias in mode 4)" causality="output" variability="discrete" initial="calculated">
       <Real unit="V"/>

@@ -73,7 +73,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="Functions that return fmi2Warning"/>
+    <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
     <Category name="logStatusError" description="Functions that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Functions that return fmi2Fatal (always logged)"/>

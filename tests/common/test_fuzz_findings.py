@@ -115,3 +115,26 @@ def test_the_communication_point_is_checked_however_long_the_step(new_any):
     inst = stepping(new)
     assert inst.step(-1.0, 1e10) == ERROR
     assert "does not match the instance time 0" in inst.errors()[0]
+
+
+def test_an_absurd_input_is_refused_and_never_kept(new_any):
+    """The finding of cosim/fuzz/corpus/regressions.txt line 1: the pair
+    controller took phi = -1.797e308 with fmi2OK and its derivative state
+    overflowed. Every FMU now declares the physical range of its Real
+    inputs; a value outside it (or an input of any FMU at -1.797e308) is
+    refused with fmi2Error naming the variable and the value, and what the
+    instance keeps still serializes and restores."""
+    new, pkg = new_any
+    inputs = [v for v in pkg.md.modelVariables if v.type == "Real" and v.causality == "input"]
+    if not inputs:
+        pytest.skip(f"{pkg.md.coSimulation.modelIdentifier} has no Real input")
+    for v in inputs:
+        assert v.min is not None and v.max is not None, f"input `{v.name}` declares no range"
+        inst = stepping(new)
+        assert inst.step(0.0, 1e-3) == OK
+        saved = inst.serialize(inst.get_state())
+        assert inst.set_real([v.valueReference], [-1.797e308]) == ERROR
+        msg = inst.errors()[0]
+        assert f"`{v.name}`" in msg and "-1.797e308" in msg and "below its minimum" in msg, msg
+        # The refusal changed nothing: the state from before still restores.
+        assert restore(stepping(new), saved) == OK

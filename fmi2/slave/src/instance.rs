@@ -137,6 +137,16 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// Logs what [`Instance::audit`] found, with the inputs that led to it
+    /// (borrowing the values while the message is formatted, so the message
+    /// is built in place like every other).
+    fn fail_audit(&mut self, call: Call, bad: Audit, when: fmt::Arguments<'_>, advice: &str) -> Fail {
+        let inputs = Inputs(self.info, &self.values);
+        let message = self.msg.format(format_args!("{}: {bad} {when} (inputs: {inputs}): {advice}", call.name()));
+        self.sink.log(Status::Error, Category::StatusError.name(), message);
+        Fail
+    }
+
     /// Logs an error of `call` and returns the marker that makes it fmi2Error.
     pub fn fail(&mut self, call: Call, args: fmt::Arguments<'_>) -> Fail {
         self.log(Status::Error, Category::StatusError, format_args!("{}: {}", call.name(), args));
@@ -238,6 +248,25 @@ impl<M: Model> Instance<M> {
         self.outputs.iter().map(|&vr| (vr, self.values.real(vr))).find(|(_, x)| !x.is_finite()).map(|(vr, x)| (self.info.variables[vr as usize].name, x))
     }
 
+    /// After initialization and every step: whatever the instance keeps
+    /// must be what a restore would accept, so that a value that is finite
+    /// but absurd (an input of 1e308 whose derivative overflows) can never
+    /// leave a non-finite state behind an fmi2OK. Checks every Real
+    /// variable (outputs first, by name) and the model's own state (its
+    /// `save`, run into a writer that keeps nothing). The message names the
+    /// value and the inputs that led to it.
+    fn audit(&self) -> Option<Audit> {
+        if let Some((name, x)) = self.non_finite_output() {
+            return Some(Audit::Variable(name, x));
+        }
+        if let Some(v) = self.info.variables.iter().find(|v| v.kind == Kind::Real && !self.values.real(v.vr).is_finite()) {
+            return Some(Audit::Variable(v.name, self.values.real(v.vr)));
+        }
+        let mut w = StateWriter::audit();
+        self.model.save(&mut w);
+        w.first_non_finite().map(|(k, x)| Audit::Internal(k, x))
+    }
+
     // ------------------------------------------------------------ lifecycle
 
     pub fn set_debug_logging(&mut self, on: bool, names: &[&str]) -> Outcome {
@@ -304,9 +333,9 @@ impl<M: Model> Instance<M> {
             Err(ModelError::Warning(m)) => status = self.model_error(call, ModelError::Warning(m))?,
             Err(e) => return self.model_error(call, e).and(Err(Fail)),
         }
-        if let Some((name, x)) = self.non_finite_output() {
+        if let Some(bad) = self.audit() {
             let t = self.time;
-            return Err(self.fail(call, format_args!("output `{name}` = {x} at the start time {t}: the model cannot start from these parameters")));
+            return Err(self.fail_audit(call, bad, format_args!("at the start time {t}"), "the model cannot start from these parameters and inputs"));
         }
         self.dirty = false;
         self.not_computed = None;
@@ -589,9 +618,9 @@ impl<M: Model> Instance<M> {
         self.time = t + h;
         self.last_successful_time = self.time;
         self.values.clear_input_derivatives();
-        if let Some((name, x)) = self.non_finite_output() {
+        if let Some(bad) = self.audit() {
             let end = self.time;
-            return Err(self.fail(call, format_args!("output `{name}` = {x} after the step to {end}: restore a saved state or reset")));
+            return Err(self.fail_audit(call, bad, format_args!("after the step to {end}"), "restore a saved state or reset"));
         }
         match done {
             Ok(s) => Ok(s),
@@ -821,19 +850,31 @@ impl<M: Model> Instance<M> {
 /// 2.2e-308, and subnormal arithmetic is a hundred times slower).
 pub fn range_violation(v: &Variable, x: f64) -> Option<String> {
     let (name, vr) = (v.name, v.vr);
+    let shown = Number(x);
     if !x.is_finite() {
-        return Some(format!("`{name}` (vr {vr}) = {x} is not a finite number"));
+        return Some(format!("`{name}` (vr {vr}) = {shown} is not a finite number"));
     }
-    if v.min.is_some_and(|lo| x < lo) {
-        return Some(format!("`{name}` (vr {vr}) = {x} is below its minimum {}", v.min.unwrap_or(x)));
+    if let Some(lo) = v.min.filter(|&lo| x < lo) {
+        return Some(format!("`{name}` (vr {vr}) = {shown} is below its minimum {}", Number(lo)));
     }
-    if v.max.is_some_and(|hi| x > hi) {
-        return Some(format!("`{name}` (vr {vr}) = {x} is above its maximum {}", v.max.unwrap_or(x)));
+    if let Some(hi) = v.max.filter(|&hi| x > hi) {
+        return Some(format!("`{name}` (vr {vr}) = {shown} is above its maximum {}", Number(hi)));
     }
     if v.causality == Causality::Parameter && x != 0.0 && x.abs() < f64::MIN_POSITIVE {
         return Some(format!("`{name}` (vr {vr}) = {x:e} is subnormal: use 0 or a value of at least {:e}", f64::MIN_POSITIVE));
     }
     None
+}
+
+/// A Real as a message shows it: plain where that is short, otherwise in
+/// exponent form (Rust writes 1e300 with 301 digits).
+pub struct Number(pub f64);
+
+impl fmt::Display for Number {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-5..1e15).contains(&a) { write!(f, "{}", self.0) } else { write!(f, "{:e}", self.0) }
+    }
 }
 
 struct Decoded<M> {
@@ -846,4 +887,39 @@ struct Decoded<M> {
     dirty: bool,
     values: Values,
     model: M,
+}
+
+/// What [`Instance::audit`] found.
+enum Audit {
+    /// A Real variable (name, value).
+    Variable(&'static str, f64),
+    /// The k-th Real of the model's own state, and its value.
+    Internal(usize, f64),
+}
+
+impl fmt::Display for Audit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Audit::Variable(name, x) => write!(f, "`{name}` = {x} is not a finite number"),
+            Audit::Internal(k, x) => write!(f, "the model's internal state overflowed (its Real #{k} = {x})"),
+        }
+    }
+}
+
+/// The Real inputs and their values, for a message (formatted without
+/// allocating: the layer's message buffer takes it as it is written).
+struct Inputs<'a>(&'static ModelInfo, &'a Values);
+
+impl fmt::Display for Inputs<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut first = true;
+        for v in self.0.variables.iter().filter(|v| v.kind == Kind::Real && v.causality == Causality::Input) {
+            write!(f, "{}`{}` = {}", if first { "" } else { ", " }, v.name, Number(self.1.real(v.vr)))?;
+            first = false;
+        }
+        if first {
+            write!(f, "none")?;
+        }
+        Ok(())
+    }
 }

@@ -30,7 +30,7 @@ impl Category {
 
     pub const fn description(self) -> &'static str {
         match self {
-            Category::StatusWarning => "Functions that return fmi2Warning",
+            Category::StatusWarning => "Functions that return fmi2Warning (always logged)",
             Category::StatusDiscard => "Functions that return fmi2Discard (always logged)",
             Category::StatusError => "Functions that return fmi2Error (always logged)",
             Category::StatusFatal => "Functions that return fmi2Fatal (always logged)",
@@ -42,10 +42,14 @@ impl Category {
         1 << self as u8
     }
 
-    /// Errors, and refused steps, reach the master even with debug logging
-    /// off: a master must be able to say why.
+    /// Every status other than fmi2OK reaches the master even with debug
+    /// logging off: FMI 2.0 §2.1.5 makes the logger the channel for "a
+    /// function that does not behave as desired", and debug logging
+    /// (fmi2SetDebugLogging) switches the information messages (here the
+    /// calls). A master must be able to say why it got a warning (a held
+    /// measurement, values not yet computed) as much as why a step failed.
     const fn always(self) -> bool {
-        matches!(self, Category::StatusDiscard | Category::StatusError | Category::StatusFatal)
+        !matches!(self, Category::Calls)
     }
 }
 
@@ -139,13 +143,13 @@ mod tests {
     use super::*;
 
     #[test]
-    fn categories_switch_and_errors_always_log() {
+    fn categories_switch_and_every_status_but_ok_always_logs() {
         let mut e = Enabled::all(false);
         assert!(e.logs(Category::StatusError));
+        assert!(e.logs(Category::StatusWarning));
         assert!(!e.logs(Category::Calls));
         e.set(true, ["logCalls"].into_iter()).unwrap();
         assert!(e.logs(Category::Calls));
-        assert!(!e.logs(Category::StatusWarning));
         assert_eq!(e.set(true, ["logCalls", "nope"].into_iter()), Err("nope"));
         e.set(false, ["logAll"].into_iter()).unwrap();
         assert!(!e.logs(Category::Calls));

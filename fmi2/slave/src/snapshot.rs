@@ -60,38 +60,61 @@ impl fmt::Display for SnapshotError {
     }
 }
 
-/// Appends little-endian values to a byte buffer.
+/// Appends little-endian values to a byte buffer, or, as an auditor
+/// ([`StateWriter::audit`]), writes nothing and only notes the first Real
+/// that is not finite: the layer runs a model's `save` that way after every
+/// step, so that a state no restore would accept is never kept with fmi2OK.
 pub struct StateWriter<'a> {
-    buf: &'a mut Vec<u8>,
+    buf: Option<&'a mut Vec<u8>>,
+    reals: usize,
+    first_non_finite: Option<(usize, f64)>,
 }
 
 impl<'a> StateWriter<'a> {
     pub fn new(buf: &'a mut Vec<u8>) -> Self {
-        StateWriter { buf }
+        StateWriter { buf: Some(buf), reals: 0, first_non_finite: None }
+    }
+    /// A writer that keeps nothing (and so never allocates).
+    pub fn audit() -> StateWriter<'static> {
+        StateWriter { buf: None, reals: 0, first_non_finite: None }
+    }
+    /// The first Real written that is NaN or infinite: its position among
+    /// the Reals written (from 0) and its value.
+    pub fn first_non_finite(&self) -> Option<(usize, f64)> {
+        self.first_non_finite
+    }
+    fn put(&mut self, b: &[u8]) {
+        if let Some(buf) = self.buf.as_deref_mut() {
+            buf.extend_from_slice(b);
+        }
     }
     pub fn u8(&mut self, v: u8) {
-        self.buf.push(v);
+        self.put(&[v]);
     }
     pub fn bool(&mut self, v: bool) {
-        self.buf.push(v as u8);
+        self.put(&[v as u8]);
     }
     pub fn u16(&mut self, v: u16) {
-        self.buf.extend_from_slice(&v.to_le_bytes());
+        self.put(&v.to_le_bytes());
     }
     pub fn u32(&mut self, v: u32) {
-        self.buf.extend_from_slice(&v.to_le_bytes());
+        self.put(&v.to_le_bytes());
     }
     pub fn u64(&mut self, v: u64) {
-        self.buf.extend_from_slice(&v.to_le_bytes());
+        self.put(&v.to_le_bytes());
     }
     pub fn i32(&mut self, v: i32) {
-        self.buf.extend_from_slice(&v.to_le_bytes());
+        self.put(&v.to_le_bytes());
     }
     pub fn f64(&mut self, v: f64) {
-        self.buf.extend_from_slice(&v.to_bits().to_le_bytes());
+        if !v.is_finite() && self.first_non_finite.is_none() {
+            self.first_non_finite = Some((self.reals, v));
+        }
+        self.reals += 1;
+        self.put(&v.to_bits().to_le_bytes());
     }
     pub fn bytes(&mut self, b: &[u8]) {
-        self.buf.extend_from_slice(b);
+        self.put(b);
     }
 }
 

@@ -17,7 +17,7 @@ pub const Y0: Vr = 6;
 pub const HISTORY_SIZE: Vr = 7;
 
 pub static VARIABLES: [Variable; 8] = [
-    Variable::real(U, "u").input(0.0).describe("Input, held over each communication step"),
+    Variable::real(U, "u").input(0.0).range(-1e12, 1e12).describe("Input, held over each communication step (the range of u0)"),
     Variable::real(Y, "y").output().describe("Output y = y0 + G(s) (u - u0), G(s) = k exp(-T0 s)/(T s + 1)"),
     Variable::real(K, "k")
         .parameter(0.021)

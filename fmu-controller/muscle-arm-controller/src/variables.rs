@@ -62,21 +62,25 @@ pub const DER_BACKWARD_DIFFERENCE: i32 = 3;
 pub static VARIABLES: [Variable; 25] = [
     Variable::real(THETA_REF, "theta_ref")
         .input(-10.0 * DEG)
+        .range(-PI, PI)
         .unit("rad")
         .display("deg")
         .describe("Reference arm angle theta_d (from horizontal, up positive)"),
     Variable::real(THETA_REF_DER, "theta_ref_der")
         .input(0.0)
+        .range(-100.0, 100.0)
         .unit("rad/s")
         .display("deg/s")
         .describe("Time derivative of the reference angle, used by the feedforward (ref_der_source = 1)"),
     Variable::real(THETA, "theta")
         .input(-10.0 * DEG)
+        .range(-PI, PI)
         .unit("rad")
         .display("deg")
         .describe("Measured arm angle (connect the plant's theta_enc)"),
     Variable::real(P_M, "p_m")
         .input(2.13e5)
+        .range(-1e5, 1e8)
         .nominal(1e5)
         .unit("Pa")
         .display("bar")

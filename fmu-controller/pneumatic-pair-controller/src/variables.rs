@@ -66,13 +66,14 @@ const fn model_par(vr: Vr, name: &'static str, start: f64, unit: &'static str, t
 }
 
 pub static VARIABLES: [Variable; 27] = [
-    Variable::real(PHI_REF, "phi_ref").input(0.0).unit("rad").display("deg").describe("Reference arm angle"),
+    Variable::real(PHI_REF, "phi_ref").input(0.0).range(-PI, PI).unit("rad").display("deg").describe("Reference arm angle"),
     Variable::real(PHI_REF_DER, "phi_ref_der")
         .input(0.0)
+        .range(-100.0, 100.0)
         .unit("rad/s")
         .display("deg/s")
         .describe("Time derivative of the reference: extrapolates phi_ref to the samples inside a communication step"),
-    Variable::real(PHI, "phi").input(0.0).unit("rad").display("deg").describe("Measured arm angle (connect the plant's phi_m)"),
+    Variable::real(PHI, "phi").input(0.0).range(-PI, PI).unit("rad").display("deg").describe("Measured arm angle (connect the plant's phi_m)"),
     Variable::real(U, "u")
         .output()
         .discrete()

@@ -101,8 +101,9 @@ const fn par(vr: Vr, name: &'static str, start: f64, unit: &'static str, text: &
 pub static VARIABLES: [Variable; 42] = [
     Variable::real(U_V, "u_v")
         .input(0.0)
+        .range(-100.0, 100.0)
         .unit("V")
-        .describe("Valve command; clipped to +-10 V by the valve's converter"),
+        .describe("Valve command; beyond the valve's input range of +-10 V [M18 4.2] it saturates (clipped); the declared range refuses only what no command source delivers"),
     out(THETA, "theta", "rad", "Arm angle from horizontal, up positive").display("deg"),
     out(THETA_ENC, "theta_enc", "rad", "Arm angle as the encoder reports it (quantised to 2 pi/enc_counts)")
         .display("deg"),

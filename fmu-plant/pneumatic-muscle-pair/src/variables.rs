@@ -95,16 +95,19 @@ const fn par(vr: Vr, name: &'static str, start: f64, unit: &'static str, text: &
 pub static VARIABLES: [Variable; 45] = [
     Variable::real(U, "u")
         .input(5.0)
+        .range(-100.0, 100.0)
         .unit("V")
-        .describe("Valve voltage (valve = 1); 5 V closes every way, below 5 V muscle 1 fills; clipped to 0..10 V"),
+        .describe("Valve voltage (valve = 1); 5 V closes every way, below 5 V muscle 1 fills; clipped to the valve's 0..10 V (the declared range refuses only what no command source delivers)"),
     Variable::real(P1_CMD, "p1_cmd")
         .input(2.5e5)
+        .range(-1e7, 1e7)
         .unit("Pa")
         .display("bar")
         .nominal(1e5)
         .describe("Gauge pressure command of muscle 1's regulator (valve = 2; ignored otherwise); clipped to 0..p_s"),
     Variable::real(P2_CMD, "p2_cmd")
         .input(2.5e5)
+        .range(-1e7, 1e7)
         .unit("Pa")
         .display("bar")
         .nominal(1e5)
