@@ -4,12 +4,20 @@
 # table, mutated FMU states, random parameter sets. Then a subset under
 # valgrind memcheck (zero errors, zero bytes definitely lost).
 #
-#   bash build-scripts/fuzz.sh               # CI: 30 s with seed 1, 30 s with a seed from the clock, valgrind
-#   bash build-scripts/fuzz.sh --minutes 10  # a campaign: 10 minutes with a clock seed, then valgrind
+#   bash build-scripts/fuzz.sh               # the gate: deterministic (below)
+#   bash build-scripts/fuzz.sh --minutes 10  # a campaign: a clock seed (printed), then valgrind
 #
-# Every finding is printed with the command that replays its case alone;
-# a call that hangs ends the run with that command. Needs dist/ (run
-# build-scripts/build-fmus.sh first) and valgrind (setup-test-env.sh).
+# The gate (what the test command runs) decides nothing by chance: it
+# replays every case of the regression corpus (cosim/fuzz/corpus/
+# regressions.txt), then runs each seed of cosim/fuzz/corpus/seeds.txt for
+# a fixed number of cases per FMU and mode, then the valgrind subset with
+# seed 7. A campaign explores new cases and never decides a submission;
+# a finding it makes is fixed, and its seed and case go into the corpus.
+#
+# Every finding is printed with the command that replays its case alone
+# (copy-paste it from the repository's root); a call that hangs ends the
+# run with that command. Needs dist/ (build-scripts/build-fmus.sh) and
+# valgrind (setup-test-env.sh).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -29,15 +37,24 @@ cargo build --release --locked -q
 # so on stderr, once per try. Those lines are dropped, nothing else.
 quiet() { grep -v "no logger callback given; refusing to instantiate" >&2 || true; }
 fuzz=target/release/fmu-fuzz
+corpus=cosim/fuzz/corpus
+# A call over 5 s is a finding in the gate (calls take micro- to
+# milliseconds; the proxies wait 20 ms for a lost reply): generous enough
+# that a loaded machine cannot fail it.
+limit=(--call-limit 5 --hang 60)
 if [ -n "$minutes" ]; then
   "$fuzz" --seconds "$((minutes * 60))" 2> >(quiet)
 else
-  "$fuzz" --seed 1 --seconds 30 2> >(quiet)
-  "$fuzz" --seconds 30 2> >(quiet)
+  "$fuzz" --replay "$corpus/regressions.txt" "${limit[@]}" 2> >(quiet)
+  for seed in $(sed 's/#.*//' "$corpus/seeds.txt"); do
+    "$fuzz" --seed "$seed" --mode sequence --cases 1500 "${limit[@]}" 2> >(quiet)
+    "$fuzz" --seed "$seed" --mode states --cases 1500 "${limit[@]}" 2> >(quiet)
+    "$fuzz" --seed "$seed" --mode parameters --cases 40 --steps 300 "${limit[@]}" 2> >(quiet)
+  done
 fi
 if [ "$valgrind" = 1 ]; then
   echo "fuzz.sh: a subset under valgrind memcheck"
   # Calls run about 50 times slower under valgrind: generous call limits.
   valgrind -q --error-exitcode=99 --leak-check=full --show-leak-kinds=definite --errors-for-leak-kinds=definite \
-    "$fuzz" --seed 7 --cases 40 --steps 100 --max-calls 100 --call-limit 30 --hang 600 2> >(quiet)
+    "$fuzz" --seed 7 --cases 30 --steps 100 --max-calls 100 --call-limit 30 --hang 600 2> >(quiet)
 fi

@@ -83,6 +83,45 @@ struct Args {
     /// Print every call.
     #[arg(long)]
     trace: bool,
+    /// Replay every case listed in this file (the regression corpus: one
+    /// `ModelIdentifier mode seed case` a line, `#` starts a comment), each
+    /// on `<dist>/<ModelIdentifier>.fmu`, instead of drawing new cases.
+    #[arg(long)]
+    replay: Option<PathBuf>,
+}
+
+/// One line of the regression corpus.
+struct Listed {
+    fmu: PathBuf,
+    mode: Mode,
+    seed: u64,
+    case: u64,
+}
+
+/// Reads the regression corpus; a malformed line is an error naming it.
+fn corpus(file: &std::path::Path, dist: &std::path::Path) -> Result<Vec<Listed>, String> {
+    let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
+    let mut listed = Vec::new();
+    for (k, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let bad = || format!("{}:{}: `{line}`: want `ModelIdentifier mode seed case`", file.display(), k + 1);
+        let f: Vec<&str> = line.split_whitespace().collect();
+        let [model, mode, seed, case] = f[..] else { return Err(bad()) };
+        let mode = Mode::from_str(mode, true).map_err(|_| bad())?;
+        if mode == Mode::All {
+            return Err(bad());
+        }
+        listed.push(Listed {
+            fmu: dist.join(format!("{model}.fmu")),
+            mode,
+            seed: seed.parse().map_err(|_| bad())?,
+            case: case.parse().map_err(|_| bad())?,
+        });
+    }
+    Ok(listed)
 }
 
 /// splitmix64: a case's seed from the run's seed, the FMU, the mode and
@@ -119,9 +158,81 @@ fn main() {
     }
 }
 
+/// Replays the regression corpus: every case listed, without a trace.
+fn replay(args: &Args, file: &std::path::Path) -> Result<(), String> {
+    let listed = corpus(file, &args.dist)?;
+    println!("fmu-fuzz: replaying the {} cases of {}", listed.len(), file.display());
+    watch::start_watchdog(Duration::from_secs_f64(args.hang));
+    let table = table::Table::standard();
+    let mut findings = Vec::new();
+    for l in &listed {
+        let subject = Subject::load(&l.fmu)?;
+        let mut w = Watch::new(Duration::from_secs_f64(args.call_limit), args.trace);
+        if l.mode == Mode::States {
+            w.limit += subject.designed_wait;
+        }
+        let bases = bases(&subject, l.mode, l.seed)?;
+        run_case(&subject, &table, &mut w, args, l.mode, l.seed, l.case, &bases, None);
+        findings.append(&mut w.findings);
+    }
+    println!("fmu-fuzz: {} regression cases replayed, {} findings", listed.len(), findings.len());
+    report(&findings)
+}
+
+/// The serialized states a `states` case mutates, drawn once per FMU and seed.
+fn bases(subject: &Subject, mode: Mode, seed: u64) -> Result<Vec<Vec<u8>>, String> {
+    let mut base_rng = fastrand::Rng::with_seed(case_seed(seed, &subject.name, mode, u64::MAX));
+    if mode == Mode::States { states::bases(subject, &mut base_rng) } else { Ok(Vec::new()) }
+}
+
+/// One case of `mode`, from its own seed.
+#[allow(clippy::too_many_arguments)]
+fn run_case(
+    subject: &Subject,
+    table: &table::Table,
+    w: &mut Watch,
+    args: &Args,
+    mode: Mode,
+    seed: u64,
+    case: u64,
+    bases: &[Vec<u8>],
+    deadline: Option<Instant>,
+) {
+    let cs = case_seed(seed, &subject.name, mode, case);
+    w.case = Arc::new(CaseId { fmu: subject.path.display().to_string(), mode: mode.name(), seed, case });
+    if w.trace {
+        eprintln!("case {case} (seed {cs}):");
+    }
+    let mut rng = fastrand::Rng::with_seed(cs);
+    match mode {
+        Mode::Sequence => sequence::run(subject, table, w, &mut rng, args.max_calls),
+        Mode::States => states::run(subject, w, &mut rng, bases),
+        Mode::Parameters => parameters::run(subject, w, &mut rng, args.steps, deadline),
+        Mode::All => unreachable!("expanded by the caller"),
+    }
+}
+
+/// Prints the first finding of each kind and message with its replay
+/// command; an error if there was any.
+fn report(findings: &[Finding]) -> Result<(), String> {
+    if findings.is_empty() {
+        return Ok(());
+    }
+    let mut seen = std::collections::BTreeSet::new();
+    for f in findings {
+        if seen.insert((f.kind, f.detail.clone())) && seen.len() <= 40 {
+            println!("FINDING [{}] {}\n    replay: {}", f.kind, f.detail, f.case.replay());
+        }
+    }
+    Err(format!("{} findings ({} distinct)", findings.len(), seen.len()))
+}
+
 fn run(args: &Args) -> Result<(), String> {
     if !(args.call_limit > 0.0 && args.hang > args.call_limit && args.seconds > 0.0) {
         return Err("--call-limit and --seconds must be positive and --hang larger than --call-limit".into());
+    }
+    if let Some(file) = &args.replay {
+        return replay(args, file);
     }
     let modes: Vec<Mode> = if args.mode == Mode::All { vec![Mode::Sequence, Mode::States, Mode::Parameters] } else { vec![args.mode] };
     let paths = fmus(args)?;
@@ -146,8 +257,7 @@ fn run(args: &Args) -> Result<(), String> {
                 // A mutated proxy state may hold a longer (valid) bench timeout.
                 w.limit += subject.designed_wait;
             }
-            let mut base_rng = fastrand::Rng::with_seed(case_seed(seed, &subject.name, mode, u64::MAX));
-            let bases = if mode == Mode::States { states::bases(&subject, &mut base_rng)? } else { Vec::new() };
+            let bases = bases(&subject, mode, seed)?;
             let start = Instant::now();
             let cases: Box<dyn Iterator<Item = u64>> = match (args.case, args.cases) {
                 (Some(k), _) => Box::new(std::iter::once(k)),
@@ -160,18 +270,7 @@ fn run(args: &Args) -> Result<(), String> {
                 if args.case.is_none() && args.cases.is_none() && start.elapsed() >= budget {
                     break;
                 }
-                let cs = case_seed(seed, &subject.name, mode, case);
-                w.case = Arc::new(CaseId { fmu: path.display().to_string(), mode: mode.name(), seed, case });
-                if w.trace {
-                    eprintln!("case {case} (seed {cs}):");
-                }
-                let mut rng = fastrand::Rng::with_seed(cs);
-                match mode {
-                    Mode::Sequence => sequence::run(&subject, &table, &mut w, &mut rng, args.max_calls),
-                    Mode::States => states::run(&subject, &mut w, &mut rng, &bases),
-                    Mode::Parameters => parameters::run(&subject, &mut w, &mut rng, args.steps, deadline),
-                    Mode::All => unreachable!("expanded above"),
-                }
+                run_case(&subject, &table, &mut w, args, mode, seed, case, &bases, deadline);
                 done += 1;
             }
             let took = start.elapsed().as_secs_f64();
@@ -200,15 +299,5 @@ fn run(args: &Args) -> Result<(), String> {
         }
     }
     println!("fmu-fuzz: {total_cases} cases, {total_calls} calls, {} findings (seed {seed})", findings.len());
-    if findings.is_empty() {
-        return Ok(());
-    }
-    // The first of each kind and message, with its replay command.
-    let mut seen = std::collections::BTreeSet::new();
-    for f in &findings {
-        if seen.insert((f.kind, f.detail.clone())) && seen.len() <= 40 {
-            println!("FINDING [{}] {}\n    replay: {}", f.kind, f.detail, f.case.replay());
-        }
-    }
-    Err(format!("{} findings ({} distinct)", findings.len(), seen.len()))
+    report(&findings)
 }

@@ -314,6 +314,44 @@ impl Case<'_> {
             self.w.find("argument", format!("fmi2DoStep accepted t = {at} at time {known}"));
         }
         self.time = at + h;
+        self.after_step();
+    }
+
+    /// The oracle after every step that succeeded: whatever the instance
+    /// keeps must be a state it would accept back (the finding of a
+    /// controller that took an input of -1.8e308, stepped with fmi2OK and
+    /// then refused its own serialized state), and every Real it reports
+    /// with fmi2OK must be finite. Uses no random numbers, so a case's
+    /// sequence stays what its seed makes it.
+    fn after_step(&mut self) {
+        let reals: Vec<u32> = self.s.of_kind(Type::Real).map(|v| v.vr).collect();
+        let mut out = vec![0.0; reals.len()];
+        crate::states::check_reals(self.s, self.w, &mut self.inst, &reals, &mut out, "after a step that succeeded");
+        let mut h = StateHandle(0);
+        if self.call("fmi2GetFMUstate", String::new, Target::Live, |i| i.get_state(Target::Live, Some(&mut h))) != 0 {
+            let log = complaints(&self.inst.take_log());
+            self.w.find("state after a step", format!("fmi2GetFMUstate failed after a step that succeeded: {log}"));
+            return;
+        }
+        let inst = &mut self.inst;
+        let (st, size) = self.w.timed("fmi2SerializedFMUstateSize", String::new, || inst.state_size(Target::Live, h, true), |(s, _)| *s);
+        self.checked("fmi2SerializedFMUstateSize", Target::Live, st);
+        let mut buf = vec![0u8; size];
+        let mut h2 = StateHandle(0);
+        let ok = st == 0
+            && self.call("fmi2SerializeFMUstate", String::new, Target::Live, |i| i.serialize(Target::Live, h, Some(&mut buf))) == 0
+            && self.call("fmi2DeSerializeFMUstate", String::new, Target::Live, |i| {
+                i.deserialize(Target::Live, Array::Of(&buf), Some(&mut h2))
+            }) == 0;
+        if !ok {
+            let log = complaints(&self.inst.take_log());
+            self.w.find("state after a step", format!("the state after a step that succeeded does not serialize and deserialize: {log}"));
+        }
+        for mut handle in [h, h2] {
+            if handle.0 != 0 {
+                self.call("fmi2FreeFMUstate", String::new, Target::Live, |i| i.free_state(Target::Live, Some(&mut handle)));
+            }
+        }
     }
 
     /// Value references of `kind` (sometimes of another type, unknown, or

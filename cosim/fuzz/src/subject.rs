@@ -47,6 +47,8 @@ pub enum Pinned {
 
 pub struct Subject {
     pub name: String,
+    /// The .fmu as given on the command line (for replay commands).
+    pub path: std::path::PathBuf,
     /// Keeps the unpacked folder (resources) alive while instances run.
     _unpacked: Fmu,
     /// The binary's function table (the one the unpacked FMU loaded).
@@ -96,6 +98,7 @@ impl Subject {
         let text = |s: &str| CString::new(s).map_err(|e| e.to_string());
         let mut subject = Subject {
             name: cs.model_identifier.clone(),
+            path: path.to_path_buf(),
             guid: text(&fmu.md.guid)?,
             resources: text(&fmu.resource_uri())?,
             pinned: Vec::new(),
@@ -132,7 +135,7 @@ impl Subject {
         let socket = UdpSocket::bind("127.0.0.1:0").map_err(|e| format!("bench socket: {e}"))?;
         let port = socket.local_addr().map_err(|e| e.to_string())?.port();
         std::thread::spawn(move || {
-            let options = cosim::bench::BenchOptions { drop_every: 0, idle_exit: Duration::from_secs(24 * 3600) };
+            let options = cosim::bench::BenchOptions { idle_exit: Duration::from_secs(24 * 3600), ..Default::default() };
             // The plant may refuse what the fuzzer sends through the proxy;
             // the bench then starts over with a fresh plant instance.
             while cosim::bench::serve(&plant, &[], &socket, &options).is_err() {}
@@ -144,11 +147,11 @@ impl Subject {
             }
         }
         // The proxy waits for a lost reply as long as its timeout says, by
-        // design: pinned at 0.1 s where the fuzzers set parameters; a
+        // design: pinned at 0.02 s where the fuzzers set parameters; a
         // mutated state may hold any timeout in range, so the states fuzzer
         // allows that much longer calls.
         if let Some((vr, max)) = self.var("timeout").map(|v| (v.vr, v.max)) {
-            self.pinned.push((vr, Pinned::Real(0.1)));
+            self.pinned.push((vr, Pinned::Real(0.02)));
             self.designed_wait = Duration::from_secs_f64(max.unwrap_or(10.0));
         }
         self.deterministic = false;

@@ -17,8 +17,12 @@ pub struct CaseId {
 }
 
 impl CaseId {
+    /// The command that replays this case alone with a trace of its calls,
+    /// runnable as printed from the folder the fuzzer was started in (the
+    /// program as it was invoked, e.g. `target/release/fmu-fuzz`).
     pub fn replay(&self) -> String {
-        format!("fmu-fuzz --fmu {} --mode {} --seed {} --case {}", self.fmu, self.mode, self.seed, self.case)
+        let program = std::env::args().next().unwrap_or_else(|| "target/release/fmu-fuzz".into());
+        format!("{program} --fmu {} --mode {} --seed {} --case {}", self.fmu, self.mode, self.seed, self.case)
     }
 }
 
