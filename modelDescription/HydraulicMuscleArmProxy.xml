@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydraulicMuscleArmProxy" guid="{294aba57-54de-5dd7-b410-1031425be924}" description="The HydraulicMuscleArm interface answered by a test bench over UDP (hardware in the loop)" author="McKibben muscle FMUs" version="0.2.0" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydraulicMuscleArmProxy" guid="{e9ed0de9-41c0-527c-880d-70732ad81154}" description="The HydraulicMuscleArm interface answered by a test bench over UDP (hardware in the loop)" author="McKibben muscle FMUs" version="0.2.0" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HydraulicMuscleArmProxy" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -34,7 +34,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="Functions that return fmi2Warning"/>
+    <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
     <Category name="logStatusError" description="Functions that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Functions that return fmi2Fatal (always logged)"/>
@@ -43,8 +43,8 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="u_v" valueReference="0" description="Valve command; clipped to +-10 V by the valve's converter (from the bench)" causality="input" variability="continuous">
-      <Real unit="V" start="0"/>
+    <ScalarVariable name="u_v" valueReference="0" description="Valve command; beyond the valve's input range of +-10 V [M18 4.2] it saturates (clipped); the declared range refuses only what no command source delivers (from the bench)" causality="input" variability="continuous">
+      <Real unit="V" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="theta" valueReference="1" description="Arm angle from horizontal, up positive (from the bench)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
@@ -73,7 +73,7 @@
     <ScalarVariable name="V_in" valueReference="9" description="Oil volume delivered through the valve since initialization (integral of q_v) (from the bench)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3" displayUnit="ml" nominal="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="lost_packets" valueReference="10" description="Replies that did not come in time since initialization" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="lost_packets" valueReference="10" description="Steps since initialization without a valid reply within timeout (their outputs held the last values)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="bench_ip_a" valueReference="11" description="Octet of the bench's IPv4 address (a.b.c.d)" causality="parameter" variability="fixed" initial="exact">
@@ -91,11 +91,17 @@
     <ScalarVariable name="bench_port" valueReference="15" description="UDP port of the bench" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="65535" start="50400"/>
     </ScalarVariable>
-    <ScalarVariable name="timeout" valueReference="16" description="How long a step waits for the bench's reply" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="timeout" valueReference="16" description="How long a step waits for the bench's reply, retransmissions included" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="0.0001" max="10" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_lost" valueReference="17" description="Lost replies in a row after which the step fails with fmi2Error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_lost" valueReference="17" description="Lost steps in a row after which the step fails with fmi2Discard" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="retries" valueReference="18" description="Retransmissions of a step's request within its timeout, at evenly spaced instants" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="10" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stale_replies" valueReference="19" description="Replies discarded since initialization: of another session or step (duplicated, reordered, late)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -110,6 +116,7 @@
       <Unknown index="9" dependencies=""/>
       <Unknown index="10" dependencies=""/>
       <Unknown index="11" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -122,6 +129,7 @@
       <Unknown index="9"/>
       <Unknown index="10"/>
       <Unknown index="11"/>
+      <Unknown index="20"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMusclePairProxy" guid="{04ec2cc3-f81c-5aa5-ab6b-3e676ea218b8}" description="The PneumaticMusclePair interface answered by a test bench over UDP (hardware in the loop)" author="McKibben muscle FMUs" version="0.2.0" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMusclePairProxy" guid="{a5e97997-0821-5a12-b83c-94a1552642c4}" description="The PneumaticMusclePair interface answered by a test bench over UDP (hardware in the loop)" author="McKibben muscle FMUs" version="0.2.0" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PneumaticMusclePairProxy" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -34,7 +34,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="Functions that return fmi2Warning"/>
+    <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
     <Category name="logStatusError" description="Functions that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Functions that return fmi2Fatal (always logged)"/>
@@ -43,14 +43,14 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="u" valueReference="0" description="Valve voltage (valve = 1); 5 V closes every way, below 5 V muscle 1 fills; clipped to 0..10 V (from the bench)" causality="input" variability="continuous">
-      <Real unit="V" start="5"/>
+    <ScalarVariable name="u" valueReference="0" description="Valve voltage (valve = 1); 5 V closes every way, below 5 V muscle 1 fills; clipped to the valve's 0..10 V (the declared range refuses only what no command source delivers) (from the bench)" causality="input" variability="continuous">
+      <Real unit="V" min="-100" max="100" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="p1_cmd" valueReference="1" description="Gauge pressure command of muscle 1's regulator (valve = 2; ignored otherwise); clipped to 0..p_s (from the bench)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" nominal="100000" start="250000"/>
+      <Real unit="Pa" displayUnit="bar" min="-10000000" max="10000000" nominal="100000" start="250000"/>
     </ScalarVariable>
     <ScalarVariable name="p2_cmd" valueReference="2" description="Gauge pressure command of muscle 2's regulator (valve = 2; ignored otherwise); clipped to 0..p_s (from the bench)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" nominal="100000" start="250000"/>
+      <Real unit="Pa" displayUnit="bar" min="-10000000" max="10000000" nominal="100000" start="250000"/>
     </ScalarVariable>
     <ScalarVariable name="phi" valueReference="3" description="Arm angle, positive when muscle 1 contracts (from the bench)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
@@ -82,7 +82,7 @@
     <ScalarVariable name="mdot2" valueReference="12" description="Net mass flow into muscle 2 (from the bench)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s" displayUnit="g/s" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="lost_packets" valueReference="13" description="Replies that did not come in time since initialization" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="lost_packets" valueReference="13" description="Steps since initialization without a valid reply within timeout (their outputs held the last values)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="bench_ip_a" valueReference="14" description="Octet of the bench's IPv4 address (a.b.c.d)" causality="parameter" variability="fixed" initial="exact">
@@ -100,11 +100,17 @@
     <ScalarVariable name="bench_port" valueReference="18" description="UDP port of the bench" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="65535" start="50400"/>
     </ScalarVariable>
-    <ScalarVariable name="timeout" valueReference="19" description="How long a step waits for the bench's reply" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="timeout" valueReference="19" description="How long a step waits for the bench's reply, retransmissions included" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="0.0001" max="10" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_lost" valueReference="20" description="Lost replies in a row after which the step fails with fmi2Error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_lost" valueReference="20" description="Lost steps in a row after which the step fails with fmi2Discard" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="retries" valueReference="21" description="Retransmissions of a step's request within its timeout, at evenly spaced instants" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="10" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stale_replies" valueReference="22" description="Replies discarded since initialization: of another session or step (duplicated, reordered, late)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -120,6 +126,7 @@
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -133,6 +140,7 @@
       <Unknown index="12"/>
       <Unknown index="13"/>
       <Unknown index="14"/>
+      <Unknown index="23"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticRobotArmProxy" guid="{2505f13f-68f7-573c-bf9d-59a345a6233f}" description="The PneumaticRobotArm interface answered by a test bench over UDP (hardware in the loop)" author="McKibben muscle FMUs" version="0.2.0" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticRobotArmProxy" guid="{8ea49d93-6120-56c7-bc6c-2cd9c4b27782}" description="The PneumaticRobotArm interface answered by a test bench over UDP (hardware in the loop)" author="McKibben muscle FMUs" version="0.2.0" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PneumaticRobotArmProxy" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -33,7 +33,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="Functions that return fmi2Warning"/>
+    <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
     <Category name="logStatusError" description="Functions that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Functions that return fmi2Fatal (always logged)"/>
@@ -114,7 +114,7 @@
     <ScalarVariable name="tau2" valueReference="23" description="Torque of muscles 3 and 4 on joint 2, r (F3 - F4): what a torque sensor reads when clamped (from the bench)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="lost_packets" valueReference="24" description="Replies that did not come in time since initialization" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="lost_packets" valueReference="24" description="Steps since initialization without a valid reply within timeout (their outputs held the last values)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="bench_ip_a" valueReference="25" description="Octet of the bench's IPv4 address (a.b.c.d)" causality="parameter" variability="fixed" initial="exact">
@@ -132,11 +132,17 @@
     <ScalarVariable name="bench_port" valueReference="29" description="UDP port of the bench" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="65535" start="50400"/>
     </ScalarVariable>
-    <ScalarVariable name="timeout" valueReference="30" description="How long a step waits for the bench's reply" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="timeout" valueReference="30" description="How long a step waits for the bench's reply, retransmissions included" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="0.0001" max="10" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_lost" valueReference="31" description="Lost replies in a row after which the step fails with fmi2Error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_lost" valueReference="31" description="Lost steps in a row after which the step fails with fmi2Discard" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="retries" valueReference="32" description="Retransmissions of a step's request within its timeout, at evenly spaced instants" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="10" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stale_replies" valueReference="33" description="Replies discarded since initialization: of another session or step (duplicated, reordered, late)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -160,6 +166,7 @@
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="7"/>
@@ -181,6 +188,7 @@
       <Unknown index="23"/>
       <Unknown index="24"/>
       <Unknown index="25"/>
+      <Unknown index="34"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -5,6 +5,7 @@ import pathlib
 import socket
 import subprocess
 import sys
+import threading
 import time
 import zipfile
 
@@ -78,18 +79,40 @@ def free_port():
 
 class Bench:
     """cosim bench in a separate process: the plant FMU standing in for a
-    test bench. It exits by itself when idle for `idle` seconds."""
+    test bench. It exits by itself when idle for `idle` seconds. `netns`
+    runs it in that network namespace (`ip netns exec`), listening on
+    `host`:`port`; its standard error is collected in `lines`."""
 
-    def __init__(self, plant_fmu, *args, idle=5):
-        self.port = free_port()
-        self.proc = subprocess.Popen([str(COSIM), "bench", "--fmu", str(plant_fmu), "--listen", f"127.0.0.1:{self.port}",
+    def __init__(self, plant_fmu, *args, idle=5, host="127.0.0.1", port=None, netns=None):
+        self.port = port or free_port()
+        prefix = ["ip", "netns", "exec", netns] if netns else []
+        self.proc = subprocess.Popen([*prefix, str(COSIM), "bench", "--fmu", str(plant_fmu), "--listen", f"{host}:{self.port}",
                                       "--idle-exit", str(idle), *args], stderr=subprocess.PIPE, text=True)
+        self.lines = []
         deadline = time.time() + 20
         while time.time() < deadline:  # wait until it listens
             line = self.proc.stderr.readline()
-            if "bench:" in line and "on 127.0.0.1" in line:
+            self.lines.append(line)
+            if "bench:" in line and f" on {host}:" in line:
+                # Keep reading, so that its messages (a line per session)
+                # never fill the pipe and stall it.
+                self._reader = threading.Thread(target=self._drain, daemon=True)
+                self._reader.start()
                 return
-        raise AssertionError("the bench emulator did not start")
+            if not line and self.proc.poll() is not None:
+                break
+        self.proc.kill()
+        raise AssertionError(f"the bench emulator did not start: {''.join(self.lines)}")
+
+    def _drain(self):
+        for line in self.proc.stderr:
+            self.lines.append(line)
+
+    def wait(self, timeout=10):
+        """Its standard error once it has exited by itself (idle)."""
+        self.proc.wait(timeout=timeout)
+        self._reader.join(timeout=5)
+        return "".join(self.lines)
 
     def stop(self):
         self.proc.kill()

@@ -1,7 +1,8 @@
 """Hardware in the loop: the controller FMU with the HydraulicMuscleArmProxy
 FMU, whose steps a bench emulator (cosim bench, the plant FMU in its own
-process) answers over UDP on loopback; lost replies; a dead bench; the
-controller alone in real time."""
+process) answers over UDP on loopback; lost replies and their
+retransmission; a dead bench; the controller alone in real time. The link
+under network faults is tests/common/test_link_faults.py."""
 import math
 import socket
 import subprocess
@@ -43,15 +44,17 @@ def test_closed_loop_over_udp_equals_in_process(controller, plant, proxy):
     assert step_metrics(T1, Y1) == pytest.approx(step_metrics(T0, Y0), rel=1e-9)
 
 
-def test_lost_replies_are_held_counted_and_logged(controller, proxy):
+def drop_run(proxy, **params):
+    """1000 steps against a bench that drops every 100th reply datagram:
+    (lost_packets, stale_replies, steps whose theta did not change)."""
     bench = Bench(PLANT_FMU, "--drop-every", "100")
     try:
-        fmu = PointedProxy(proxy, bench.port, timeout=0.02).slave("p")
+        fmu = PointedProxy(proxy, bench.port, timeout=0.02, **params).slave("p")
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()
         fmu.exitInitializationMode()
         vr = proxy.vr
-        held, statuses = 0, []
+        held = 0
         prev = fmu.getReal([vr["theta"]])[0]
         for k in range(1000):
             fmu.setReal([vr["u_v"]], [0.5 * math.sin(2 * math.pi * k * 1e-3)])
@@ -59,13 +62,24 @@ def test_lost_replies_are_held_counted_and_logged(controller, proxy):
             th = fmu.getReal([vr["theta"]])[0]
             held += th == prev
             prev = th
-        lost = fmu.getInteger([vr["lost_packets"]])[0]
+        lost, stale = fmu.getInteger([vr["lost_packets"], vr["stale_replies"]])
         fmu.freeInstance()
     finally:
         bench.stop()
-    # The first request (initialization) is reply 1; every 100th reply is dropped.
-    assert lost == 10
+    return lost, stale, held
+
+
+def test_lost_replies_are_held_counted_and_logged(controller, proxy):
+    # Without retransmission: the first request (initialization) is reply 1;
+    # every 100th reply is dropped, and its step is lost.
+    lost, stale, held = drop_run(proxy, retries=0)
+    assert lost == 10 and stale == 0
     assert held >= lost
+    # With the default two retransmissions the bench sends the dropped reply
+    # again: no step is lost. (A reply slower than a third of the timeout, on
+    # a loaded machine, comes twice: the second is counted as stale.)
+    lost, stale, held = drop_run(proxy)
+    assert lost == 0
 
 
 def test_a_dead_bench_gives_an_error_after_max_lost_and_never_hangs(proxy, new_raw):
@@ -84,7 +98,7 @@ def test_a_dead_bench_gives_an_error_after_max_lost_and_never_hangs(proxy, new_r
 
 def test_a_bench_that_stops_answering(proxy, new_raw):
     bench = Bench(PLANT_FMU)
-    inst = new_raw(proxy, logging=True)
+    inst = new_raw(proxy)  # debug logging off: warnings and the discard are logged anyway
     vr = proxy.vr
     assert inst.set_integer([vr["bench_port"], vr["max_lost"]], [bench.port, 3]) == 0
     assert inst.set_real([vr["timeout"]], [0.05]) == 0
@@ -93,11 +107,13 @@ def test_a_bench_that_stops_answering(proxy, new_raw):
     bench.stop()
     start = time.time()
     statuses = [inst.step(k * 1e-3, 1e-3) for k in (1, 2, 3)]
-    assert statuses == [1, 1, 3]  # warning, warning, error
+    assert statuses == [1, 1, 2]  # warning, warning, discard
     assert time.time() - start < 5
     warnings = [m for (st, cat, m) in inst.messages if st == 1]
     assert len(warnings) == 2 and all("holding the last values" in m for m in warnings), warnings
-    assert "did not answer 3 times in a row" in inst.errors()[-1]
+    discards = [m for (st, cat, m) in inst.messages if st == 2]
+    assert len(discards) == 1 and "did not answer 3 times in a row" in discards[0], discards
+    assert "max_lost = 3" in discards[0] and "timeout 0.05 s" in discards[0], discards
 
 
 def test_controller_alone_in_real_time(tmp_path):

@@ -1,6 +1,6 @@
 //! `cosim`: the project's co-simulation master on the command line. The
-//! generic commands (`run`, `bench`) work with any FMI 2.0 co-simulation
-//! FMU or SSP system; each paper's experiments are one subcommand, from its
+//! generic commands (`run`, `bench`, `relay`) work with any FMI 2.0 co-simulation
+//! FMU or SSP system (`relay` with any UDP traffic); each paper's experiments are one subcommand, from its
 //! crate in cosim/experiments (one line each below).
 #![forbid(unsafe_code)]
 
@@ -36,6 +36,8 @@ enum Command {
     Run(RunArgs),
     /// Test-bench emulator: a plant FMU answering its proxy FMU (`<Plant>Proxy.fmu`) over UDP
     Bench(BenchArgs),
+    /// A UDP relay that loses, duplicates, reorders and delays datagrams (seeded), e.g. between a proxy and its bench
+    Relay(RelayArgs),
     /// Fit parameters of an SSP system or of FMUs to a recorded run (Levenberg-Marquardt, 95 % intervals)
     Fit(fit::FitArgs),
     /// A grid or Monte Carlo sweep of a declared system's parameters, measured by its experiments (resumable; threads)
@@ -116,10 +118,59 @@ struct BenchArgs {
     /// VAR=VALUE[unit] parameters of the plant, e.g. theta_start=-15deg
     #[arg(long = "param")]
     params: Vec<String>,
-    /// Drop every n-th reply (0: none), to exercise the proxy's loss handling
+    /// Drop every n-th reply datagram (0: none), to exercise the proxy's loss handling
     #[arg(long, default_value_t = 0)]
     drop_every: u64,
     /// Exit after this many seconds without a request
+    #[arg(long, default_value_t = 10.0, value_parser = positive)]
+    idle_exit: f64,
+    /// Keep the plant's state and clock when a proxy opens a session, and adopt the session of a proxy this bench does
+    /// not know (after a restart) instead of refusing it
+    #[arg(long)]
+    resume: bool,
+}
+
+fn probability(s: &str) -> Result<f64, String> {
+    match finite(s)? {
+        p if (0.0..=1.0).contains(&p) => Ok(p),
+        p => Err(format!("{p} is no probability in [0, 1]")),
+    }
+}
+
+/// `MIN..MAX` in milliseconds (or one value for both).
+fn millis_range(s: &str) -> Result<(f64, f64), String> {
+    let (lo, hi) = s.split_once("..").unwrap_or((s, s));
+    let (lo, hi) = (finite(lo)?, finite(hi)?);
+    if lo < 0.0 || hi < lo || hi > 10_000.0 {
+        return Err(format!("`{s}`: expected MIN..MAX milliseconds with 0 <= MIN <= MAX <= 10000"));
+    }
+    Ok((lo, hi))
+}
+
+#[derive(clap::Args)]
+struct RelayArgs {
+    /// Address the clients send to
+    #[arg(long)]
+    listen: String,
+    /// Address of the server the datagrams go on to
+    #[arg(long)]
+    to: String,
+    /// Probability that a datagram is lost (each direction)
+    #[arg(long, default_value_t = 0.0, value_parser = probability)]
+    loss: f64,
+    /// Probability that a datagram is sent twice
+    #[arg(long, default_value_t = 0.0, value_parser = probability)]
+    duplicate: f64,
+    /// Probability that a datagram is held back and released after the next one
+    #[arg(long, default_value_t = 0.0, value_parser = probability)]
+    reorder: f64,
+    /// Delay of every datagram, drawn uniformly from MIN..MAX milliseconds
+    #[arg(long, default_value = "0..0", value_parser = millis_range)]
+    jitter: (f64, f64),
+    /// Seed of the faults (each direction has its own stream)
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Exit after this many seconds without a datagram
     #[arg(long, default_value_t = 10.0, value_parser = positive)]
     idle_exit: f64,
 }
@@ -244,9 +295,44 @@ fn bench(a: BenchArgs) -> Result<(), String> {
     }
     let socket = std::net::UdpSocket::bind(&a.listen).map_err(|e| format!("{}: {e}", a.listen))?;
     eprintln!("bench: {} on {}", fmu.model_identifier(), socket.local_addr().map_err(|e| e.to_string())?);
-    let options = cosim::bench::BenchOptions { drop_every: a.drop_every, idle_exit: std::time::Duration::from_secs_f64(a.idle_exit) };
+    let options = cosim::bench::BenchOptions {
+        drop_every: a.drop_every,
+        idle_exit: std::time::Duration::from_secs_f64(a.idle_exit),
+        resume: a.resume,
+        log_sessions: true,
+    };
     let served = cosim::bench::serve(&fmu, &values, &socket, &options)?;
-    eprintln!("bench: idle for {} s after {served} requests; exiting", a.idle_exit);
+    eprintln!("bench: idle for {} s after {served}; exiting", a.idle_exit);
+    Ok(())
+}
+
+fn relay(a: RelayArgs) -> Result<(), String> {
+    use std::time::Duration;
+    let to: std::net::SocketAddr = a.to.parse().map_err(|e| format!("--to {}: {e}", a.to))?;
+    let socket = std::net::UdpSocket::bind(&a.listen).map_err(|e| format!("--listen {}: {e}", a.listen))?;
+    let options = cosim::relay::RelayOptions {
+        loss: a.loss,
+        duplicate: a.duplicate,
+        reorder: a.reorder,
+        jitter: (Duration::from_secs_f64(a.jitter.0 / 1e3), Duration::from_secs_f64(a.jitter.1 / 1e3)),
+        seed: a.seed,
+        idle_exit: Duration::from_secs_f64(a.idle_exit),
+    };
+    options.check()?;
+    eprintln!(
+        "relay: on {} to {to}: loss {} duplicate {} reorder {} jitter {}..{} ms seed {}",
+        socket.local_addr().map_err(|e| e.to_string())?,
+        a.loss,
+        a.duplicate,
+        a.reorder,
+        a.jitter.0,
+        a.jitter.1,
+        a.seed
+    );
+    let c = cosim::relay::relay(&socket, to, &options)?;
+    eprintln!("relay: to server: {}", c.to_server);
+    eprintln!("relay: to client: {}", c.to_client);
+    eprintln!("relay: idle for {} s; exiting", a.idle_exit);
     Ok(())
 }
 
@@ -258,6 +344,7 @@ fn main() -> ExitCode {
         Command::Hildebrandt(c) => hildebrandt2005::cli::run(c),
         Command::Run(a) => run(a),
         Command::Bench(a) => bench(a),
+        Command::Relay(a) => relay(a),
         Command::Fit(a) => fit::fit(a),
         Command::Sweep(a) => sweep::sweep(a),
     };

@@ -24,6 +24,8 @@
 //! - [`progress`]: a progress bar in a terminal, one line per run in a log
 //! - [`parallel`]: independent runs on threads, results in order
 //! - [`bench`](mod@bench): a test-bench emulator that answers a plant's proxy FMU
+//! - [`relay`](mod@relay): a seeded UDP relay that loses, duplicates, reorders and
+//!   delays datagrams (a network emulator in user space)
 //!
 //! Loading FMUs and calling them is `fmi2-host`; reference signals are the
 //! `signals` crate.
@@ -38,6 +40,7 @@ pub mod parallel;
 pub mod plot;
 pub mod progress;
 pub mod recorded;
+pub mod relay;
 pub mod report;
 pub mod setup;
 pub mod ssp;

@@ -13,14 +13,18 @@ pub const BENCH_IP: [&str; 4] = ["bench_ip_a", "bench_ip_b", "bench_ip_c", "benc
 pub const BENCH_PORT: &str = "bench_port";
 pub const TIMEOUT: &str = "timeout";
 pub const MAX_LOST: &str = "max_lost";
+pub const RETRIES: &str = "retries";
+pub const STALE_REPLIES: &str = "stale_replies";
 
 const fn octet(name: &'static str, v: f64) -> Variable {
     Variable::integer(0, name).parameter(v).range(0.0, 255.0).describe("Octet of the bench's IPv4 address (a.b.c.d)")
 }
 
 /// The proxy's own variables (value references are assigned when appended).
-const OWN: [Variable; 8] = [
-    Variable::integer(0, LOST_PACKETS).output().describe("Replies that did not come in time since initialization"),
+const OWN: [Variable; 10] = [
+    Variable::integer(0, LOST_PACKETS)
+        .output()
+        .describe("Steps since initialization without a valid reply within timeout (their outputs held the last values)"),
     octet(BENCH_IP[0], 127.0),
     octet(BENCH_IP[1], 0.0),
     octet(BENCH_IP[2], 0.0),
@@ -31,11 +35,18 @@ const OWN: [Variable; 8] = [
         .range(1e-4, 10.0)
         .unit("s")
         .display("ms")
-        .describe("How long a step waits for the bench's reply"),
+        .describe("How long a step waits for the bench's reply, retransmissions included"),
     Variable::integer(0, MAX_LOST)
         .parameter(10.0)
         .range(1.0, 1e6)
-        .describe("Lost replies in a row after which the step fails with fmi2Error"),
+        .describe("Lost steps in a row after which the step fails with fmi2Discard"),
+    Variable::integer(0, RETRIES)
+        .parameter(2.0)
+        .range(0.0, 10.0)
+        .describe("Retransmissions of a step's request within its timeout, at evenly spaced instants"),
+    Variable::integer(0, STALE_REPLIES)
+        .output()
+        .describe("Replies discarded since initialization: of another session or step (duplicated, reordered, late)"),
 ];
 
 fn leak(s: String) -> &'static str {
@@ -95,6 +106,8 @@ pub struct Layout {
     pub bench_port: u32,
     pub timeout: u32,
     pub max_lost: u32,
+    pub retries: u32,
+    pub stale_replies: u32,
 }
 
 impl Layout {
@@ -110,6 +123,8 @@ impl Layout {
             bench_port: find(BENCH_PORT)?,
             timeout: find(TIMEOUT)?,
             max_lost: find(MAX_LOST)?,
+            retries: find(RETRIES)?,
+            stale_replies: find(STALE_REPLIES)?,
         })
     }
 }

@@ -8,7 +8,8 @@
 //! FMU rather than an adapter inside our master: it works in every master
 //! the plant FMU works in (fmpy, libcosim, Ecos, containers), so the
 //! hardware-in-the-loop setup is the simulation setup with one FMU
-//! exchanged.
+//! exchanged. The link's policy (sessions, retransmission, hold and count,
+//! stale replies, fmi2Discard after `max_lost`) is described in `model`.
 #![forbid(unsafe_code)]
 
 pub mod interface;
