@@ -17,6 +17,20 @@ def pytest_sessionfinish(session, exitstatus):
     stop_benches()
 
 
+# The longest files first: the test command runs pytest on two workers
+# (pytest-xdist, whole files per worker), and a long file that starts last
+# keeps one worker busy after the other has finished. Only the order changes.
+LONGEST_FIRST = ["meller2018/test_plant_accuracy.py", "meller2018/test_experiments.py", "meller2018/test_reliability.py",
+                 "takosoglu2020/test_pair_accuracy.py", "common/test_link_faults.py", "hildebrandt2005/test_oracle_robot.py"]
+
+
+def pytest_collection_modifyitems(session, config, items):
+    def rank(item):
+        path = item.path.as_posix()
+        return next((k for k, f in enumerate(LONGEST_FIRST) if path.endswith(f)), len(LONGEST_FIRST))
+    items.sort(key=rank)  # stable: the order within each rank stays
+
+
 @pytest.fixture(scope="session", params=ALL_FMUS)
 def any_fmu(request, tmp_path_factory):
     return packaged(request.param, tmp_path_factory)

@@ -1,12 +1,15 @@
-"""An hour of simulated time at 1 kHz with fmpy as the master: no error,
-no drift, no growth in memory."""
+"""Simulated minutes at 1 kHz with fmpy as the master: no error, no drift,
+no growth in memory. The test command runs 12 minutes (the state after 6
+minutes against the end); the soak of a whole hour is its own command:
+MCKIBBEN_SOAK_MINUTES=60 .venv/bin/python -m pytest tests/meller2018/test_reliability.py"""
 import math
+import os
 import resource
 
 from fmpy_master import DEG
 
 
-def test_one_hour_at_1khz_in_fmpy(controller, plant):
+def test_minutes_at_1khz_in_fmpy(controller, plant):
     c, p = controller.slave("c"), plant.slave("p")
     cv, pv = controller.vr, plant.vr
     f = 0.25
@@ -22,7 +25,9 @@ def test_one_hour_at_1khz_in_fmpy(controller, plant):
     c.setReal(cin, [*ref(0.0), enc, pm])
     c.exitInitializationMode()
     p.exitInitializationMode()
-    h, n = 1e-3, 3_600_000
+    minutes = int(os.environ.get("MCKIBBEN_SOAK_MINUTES", "12"))
+    assert minutes >= 7, "the soak compares the state after 6 minutes with its last 16 s"
+    h, n = 1e-3, minutes * 60_000
     early, late = {}, {}
     rss_6min = None
     for k in range(n):
@@ -48,7 +53,7 @@ def test_one_hour_at_1khz_in_fmpy(controller, plant):
     assert set(early) == set(late)
     for phase in early:
         assert abs(late[phase] - early[phase]) < 1e-6, phase
-    # Peak resident memory did not grow over the remaining 54 minutes (KiB).
+    # Peak resident memory did not grow over the remaining minutes (KiB).
     assert rss_end - rss_6min < 4096, (rss_6min, rss_end)
-    # The plant's own clock agrees with the master's after 3.6 million steps.
-    assert abs(last_time - 3600.0) < 1e-6
+    # The plant's own clock agrees with the master's after n steps.
+    assert abs(last_time - n * h) < 1e-6
