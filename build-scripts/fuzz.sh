@@ -42,19 +42,37 @@ corpus=cosim/fuzz/corpus
 # milliseconds; the proxies wait 20 ms for a lost reply): generous enough
 # that a loaded machine cannot fail it.
 limit=(--call-limit 5 --hang 60)
-if [ -n "$minutes" ]; then
-  "$fuzz" --seconds "$((minutes * 60))" 2> >(quiet)
-else
-  "$fuzz" --replay "$corpus/regressions.txt" "${limit[@]}" 2> >(quiet)
-  for seed in $(sed 's/#.*//' "$corpus/seeds.txt"); do
-    "$fuzz" --seed "$seed" --mode sequence --cases 1500 "${limit[@]}" 2> >(quiet)
-    "$fuzz" --seed "$seed" --mode states --cases 1500 "${limit[@]}" 2> >(quiet)
-    "$fuzz" --seed "$seed" --mode parameters --cases 40 --steps 300 "${limit[@]}" 2> >(quiet)
-  done
-fi
+# The valgrind subset, single-threaded like the fuzzer, runs beside it on
+# the second core; its output is printed when both are done.
+valgrind_pid=""
 if [ "$valgrind" = 1 ]; then
-  echo "fuzz.sh: a subset under valgrind memcheck"
+  mkdir -p target
   # Calls run about 50 times slower under valgrind: generous call limits.
   valgrind -q --error-exitcode=99 --leak-check=full --show-leak-kinds=definite --errors-for-leak-kinds=definite \
-    "$fuzz" --seed 7 --cases 30 --steps 100 --max-calls 100 --call-limit 30 --hang 600 2> >(quiet)
+    "$fuzz" --seed 7 --cases 30 --steps 100 --max-calls 100 --call-limit 30 --hang 600 \
+    > target/fuzz-valgrind.log 2> >(quiet 2>> target/fuzz-valgrind.log) &
+  valgrind_pid=$!
 fi
+status=0
+if [ -n "$minutes" ]; then
+  "$fuzz" --seconds "$((minutes * 60))" 2> >(quiet) || status=$?
+else
+  run() { "$fuzz" "$@" "${limit[@]}" 2> >(quiet) || status=$?; }
+  run --replay "$corpus/regressions.txt"
+  for seed in $(sed 's/#.*//' "$corpus/seeds.txt"); do
+    run --seed "$seed" --mode sequence --cases 1500
+    run --seed "$seed" --mode states --cases 1500
+    run --seed "$seed" --mode parameters --cases 40 --steps 300
+  done
+fi
+if [ -n "$valgrind_pid" ]; then
+  vstatus=0
+  wait "$valgrind_pid" || vstatus=$?
+  echo "fuzz.sh: the subset under valgrind memcheck (seed 7, 30 cases a mode and FMU):"
+  cat target/fuzz-valgrind.log
+  if [ "$vstatus" != 0 ]; then
+    echo "fuzz.sh: valgrind found errors or leaks (exit $vstatus); the log is above" >&2
+    status=$vstatus
+  fi
+fi
+exit "$status"
