@@ -64,4 +64,6 @@ if [ "$ran" = 0 ]; then
   echo "run-tests.sh: no stage named '$only' (env, fmus, clippy, docs, rust, fuzz, python)" >&2
   exit 2
 fi
-echo "== all tests passed in $(( (SECONDS - start) / 60 )) min $(( (SECONDS - start) % 60 )) s"
+what="all tests passed"
+[ -n "$only" ] && what="stage '$only' passed"
+echo "== $what in $(( (SECONDS - start) / 60 )) min $(( (SECONDS - start) % 60 )) s"
