@@ -62,6 +62,20 @@ def test_archive_layout_and_committed_model_description(any_fmu):
     assert icon[:8] == b"\x89PNG\r\n\x1a\n" and struct.unpack(">II", icon[16:24]) == (100, 100)
 
 
+def test_licence_in_the_model_description_and_the_archive(any_fmu):
+    """Every FMU may be embedded in a commercial tool: its model description
+    names the copyright and the licence (SPDX MIT OR Apache-2.0, as the
+    source's LICENSE says), and it carries the licence texts themselves."""
+    assert any_fmu.md.copyright.startswith("Copyright (c) 2026 the McKibben muscle FMUs authors")
+    assert any_fmu.md.license.startswith("MIT OR Apache-2.0")
+    with zipfile.ZipFile(any_fmu.path) as z:
+        for name in ("LICENSE", "LICENSE-MIT", "LICENSE-APACHE"):
+            assert z.read(f"documentation/licenses/{name}") == (ROOT / name).read_bytes(), name
+    assert "Permission is hereby granted, free of charge" in (ROOT / "LICENSE-MIT").read_text()
+    assert "Apache License" in (ROOT / "LICENSE-APACHE").read_text()
+    assert "MIT OR Apache-2.0" in (ROOT / "LICENSE").read_text()
+
+
 def test_documentation_lists_every_variable_and_stands_on_its_own(any_fmu):
     with zipfile.ZipFile(any_fmu.path) as z:
         html = z.read("documentation/index.html").decode()

@@ -90,6 +90,14 @@ pub fn package(spec: &FmuSpec, lib_dir: &Path, docs_dir: &Path, out_dir: &Path) 
         ("documentation/index.html".into(), html.into_bytes()),
         ("model.png".into(), icons::png(spec.icon)?),
     ];
+    // The licence texts travel with the FMU (the folder FMI 3.0 names for
+    // them; FMI 2.0 leaves documentation/ to the exporter).
+    let root = docs_dir.parent().unwrap_or(docs_dir);
+    for name in LICENCE_FILES {
+        let file = root.join(name);
+        let text = std::fs::read(&file).map_err(|e| format!("{}: {e}", file.display()))?;
+        entries.push((format!("documentation/licenses/{name}"), text));
+    }
     for set in spec.parameter_sets {
         let text = parameter_file(spec.info, set.name, set.description, &ssv::set_values(set), "")?;
         let loose = out_dir.join(format!("{id}.{}.ssv", set.name));
@@ -100,6 +108,9 @@ pub fn package(spec: &FmuSpec, lib_dir: &Path, docs_dir: &Path, out_dir: &Path) 
     write_zip(&path, &entries)?;
     Ok(path)
 }
+
+/// The licence texts at the root of the source, copied into every FMU.
+pub const LICENCE_FILES: [&str; 3] = ["LICENSE", "LICENSE-MIT", "LICENSE-APACHE"];
 
 /// The file name cargo gives the shared library of crate `lib_name`.
 fn fmi2_host_library_file(lib_name: &str) -> String {

@@ -127,6 +127,8 @@ mod probe {
         model_identifier: "Probe",
         description: "the export macro's output, for the signature check",
         author: "tests",
+        copyright: "",
+        license: "",
         variables: &[],
         units: &[],
         default_start_time: 0.0,

@@ -21,6 +21,10 @@ pub struct ModelDescription {
     pub author: Option<String>,
     #[serde(rename = "@version", default, skip_serializing_if = "Option::is_none")]
     pub version: Option<String>,
+    #[serde(rename = "@copyright", default, skip_serializing_if = "Option::is_none")]
+    pub copyright: Option<String>,
+    #[serde(rename = "@license", default, skip_serializing_if = "Option::is_none")]
+    pub license: Option<String>,
     #[serde(rename = "@generationTool", default, skip_serializing_if = "Option::is_none")]
     pub generation_tool: Option<String>,
     #[serde(rename = "@generationDateAndTime", default, skip_serializing_if = "Option::is_none")]

@@ -14,6 +14,10 @@ pub struct ModelInfo {
     pub model_identifier: &'static str,
     pub description: &'static str,
     pub author: &'static str,
+    /// The fmiModelDescription attributes `copyright` and `license` (empty:
+    /// not written).
+    pub copyright: &'static str,
+    pub license: &'static str,
     pub variables: &'static [Variable],
     /// Every unit the variables use, with its display units. The layer
     /// writes those that are used, in the order of first use.

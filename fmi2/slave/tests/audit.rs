@@ -29,6 +29,8 @@ static INFO: ModelInfo = ModelInfo {
     model_identifier: "Accumulator",
     description: "test model",
     author: "tests",
+    copyright: "",
+    license: "",
     variables: &VARS,
     units: &[si::V, si::ONE],
     default_start_time: 0.0,

@@ -22,6 +22,8 @@ static INFO: ModelInfo = ModelInfo {
     model_identifier: "Faulty",
     description: "test model",
     author: "tests",
+    copyright: "",
+    license: "",
     variables: &VARS,
     units: &[si::V],
     default_start_time: 0.0,

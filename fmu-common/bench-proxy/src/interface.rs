@@ -85,6 +85,8 @@ pub fn proxy_info(plant: &ModelInfo) -> Result<&'static ModelInfo, String> {
         model_identifier: leak(format!("{}Proxy", plant.model_identifier)),
         description: leak(format!("The {} interface answered by a test bench over UDP (hardware in the loop)", plant.model_identifier)),
         author: plant.author,
+        copyright: plant.copyright,
+        license: plant.license,
         variables: Box::leak(vars.into_boxed_slice()),
         units: Box::leak(units.into_boxed_slice()),
         default_start_time: plant.default_start_time,

@@ -469,6 +469,8 @@ mod tests {
         model_identifier: "Toy",
         description: "a plant with one input and two outputs",
         author: "",
+        copyright: "",
+        license: "",
         variables: &TOY_VARIABLES,
         units: &[],
         default_start_time: 0.0,

@@ -13,6 +13,8 @@ pub static INFO: ModelInfo = ModelInfo {
     description: "First-order lag with dead time around an operating point, y = y0 + k exp(-T0 s)/(T s + 1) (u - u0), \
                   exact for inputs held over communication steps",
     author: "McKibben muscle FMUs",
+    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
+    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
     variables: &VARIABLES,
     units: UNITS,
     default_start_time: 0.0,

@@ -13,6 +13,8 @@ pub static INFO: ModelInfo = ModelInfo {
     description: "Four reference signals (constant, step, smooth step, ramp, sine, chirp or table), each with its first and \
                   second derivative, for masters without a signal generator",
     author: "McKibben muscle FMUs",
+    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
+    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
     variables: &VARIABLES,
     units: UNITS,
     default_start_time: 0.0,

@@ -13,6 +13,8 @@ pub static INFO: ModelInfo = ModelInfo {
     description: "Cartesian path of a two-link arm's tool centre point (hold, straight line, circle) mapped through the inverse \
                   kinematics to joint references with exact first and second derivatives",
     author: "McKibben muscle FMUs",
+    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
+    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
     variables: &VARIABLES,
     units: UNITS,
     default_start_time: 0.0,

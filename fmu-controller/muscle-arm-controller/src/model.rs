@@ -148,6 +148,8 @@ pub static INFO: ModelInfo = ModelInfo {
     description: "Angle controllers of the hydraulic McKibben muscle arm (Meller et al. 2018): PI, PI + model-based \
                   feedforward, cascaded PI-P + feedforward; sampled-data, zero-order hold",
     author: "McKibben muscle FMUs",
+    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
+    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
     variables: &VARIABLES,
     units: UNITS,
     default_start_time: 0.0,

@@ -22,6 +22,8 @@ pub static INFO: ModelInfo = ModelInfo {
                   valve's voltage, or PID on the pressure difference of two regulators with a static feedforward; \
                   sampled-data, zero-order hold",
     author: "McKibben muscle FMUs",
+    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
+    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
     variables: &VARIABLES,
     units: UNITS,
     default_start_time: 0.0,

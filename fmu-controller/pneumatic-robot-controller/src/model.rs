@@ -28,6 +28,8 @@ pub static INFO: ModelInfo = ModelInfo {
                   with gravity compensation), pressure references of maximum joint stiffness, feedback-linearised pressure \
                   loops through the inverted valve flow; sampled-data, zero-order hold",
     author: "McKibben muscle FMUs",
+    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
+    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
     variables: &VARIABLES,
     units: UNITS,
     default_start_time: 0.0,

@@ -23,6 +23,8 @@ pub static INFO: ModelInfo = ModelInfo {
     description: "One-degree-of-freedom arm lifting 4.54 kg with six parallel oil-hydraulic McKibben muscles and one \
                   servovalve (Meller et al. 2018); states theta, omega, p_m, x_v",
     author: "McKibben muscle FMUs",
+    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
+    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
     variables: &VARIABLES,
     units: UNITS,
     default_start_time: 0.0,

@@ -32,6 +32,8 @@ pub static INFO: ModelInfo = ModelInfo {
     description: "Pivot arm driven by an antagonistic pair of pneumatic McKibben muscles (PAM-20-330) through one 5/3 \
                   proportional flow valve or two pressure regulators (Takosoglu 2020); states phi, omega, p1, p2, s",
     author: "McKibben muscle FMUs",
+    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
+    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
     variables: &VARIABLES,
     units: UNITS,
     default_start_time: 0.0,

@@ -27,6 +27,8 @@ pub static INFO: ModelInfo = ModelInfo {
     description: "Two-axis planar robot driven by four pneumatic muscles in two antagonistic pairs, each muscle with its own \
                   3/3 proportional valve (Hildebrandt et al. 2005); states q, dq, four pressures, four spools",
     author: "McKibben muscle FMUs",
+    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
+    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
     variables: &VARIABLES,
     units: UNITS,
     default_start_time: 0.0,
