@@ -65,8 +65,10 @@ pub struct Instance<M: Model> {
     /// In initialization mode: why the calculated values could not be
     /// computed (parameters that fail the model's validation).
     not_computed: Option<String>,
-    /// The value references of the Real outputs, checked after every step.
-    outputs: Box<[Vr]>,
+    /// The value references of the Reals the model computes (outputs first,
+    /// then calculated parameters and locals), audited after every step;
+    /// parameters and inputs are checked when they are set.
+    computed: Box<[Vr]>,
     model: M,
     resource_dir: Option<PathBuf>,
     /// Reused buffer for snapshot payloads.
@@ -99,7 +101,7 @@ impl<M: Model> Instance<M> {
             backup: vec![0.0; n].into_boxed_slice(),
             dirty: true,
             not_computed: None,
-            outputs: info.variables.iter().filter(|v| v.kind == Kind::Real && v.causality == Causality::Output).map(|v| v.vr).collect(),
+            computed: computed_reals(info),
             model: M::new(info, resource_dir.as_deref()),
             resource_dir,
             scratch: Vec::new(),
@@ -243,27 +245,19 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// The first Real output that is NaN or infinite, as (name, value).
-    fn non_finite_output(&self) -> Option<(&'static str, f64)> {
-        self.outputs.iter().map(|&vr| (vr, self.values.real(vr))).find(|(_, x)| !x.is_finite()).map(|(vr, x)| (self.info.variables[vr as usize].name, x))
-    }
-
     /// After initialization and every step: whatever the instance keeps
     /// must be what a restore would accept, so that a value that is finite
     /// but absurd (an input of 1e308 whose derivative overflows) can never
-    /// leave a non-finite state behind an fmi2OK. Checks every Real
-    /// variable (outputs first, by name) and the model's own state (its
-    /// `save`, run into a writer that keeps nothing). The message names the
-    /// value and the inputs that led to it.
+    /// leave a non-finite state behind an fmi2OK. Checks every Real the
+    /// model computes (outputs first, by name) and the model's own state
+    /// (its `audit`, by default its `save`, run into a writer that keeps
+    /// nothing). The message names the value and the inputs that led to it.
     fn audit(&self) -> Option<Audit> {
-        if let Some((name, x)) = self.non_finite_output() {
-            return Some(Audit::Variable(name, x));
-        }
-        if let Some(v) = self.info.variables.iter().find(|v| v.kind == Kind::Real && !self.values.real(v.vr).is_finite()) {
-            return Some(Audit::Variable(v.name, self.values.real(v.vr)));
+        if let Some((vr, x)) = self.computed.iter().map(|&vr| (vr, self.values.real(vr))).find(|(_, x)| !x.is_finite()) {
+            return Some(Audit::Variable(self.info.variables[vr as usize].name, x));
         }
         let mut w = StateWriter::audit();
-        self.model.save(&mut w);
+        self.model.audit(&mut w);
         w.first_non_finite().map(|(k, x)| Audit::Internal(k, x))
     }
 
@@ -887,6 +881,13 @@ struct Decoded<M> {
     dirty: bool,
     values: Values,
     model: M,
+}
+
+/// The Reals a model computes, outputs first (their names come first in an
+/// audit's message).
+fn computed_reals(info: &ModelInfo) -> Box<[Vr]> {
+    let real = |c: Causality| info.variables.iter().filter(move |v| v.kind == Kind::Real && v.causality == c).map(|v| v.vr);
+    real(Causality::Output).chain(real(Causality::CalculatedParameter)).chain(real(Causality::Local)).collect()
 }
 
 /// What [`Instance::audit`] found.

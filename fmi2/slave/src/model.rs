@@ -142,6 +142,16 @@ pub trait Model: Sized + Send + 'static {
     /// Writes the internal state (everything not in `Values`) for FMU-state
     /// snapshots.
     fn save(&self, w: &mut StateWriter<'_>);
+
+    /// Writes, into a writer that only checks, the part of the internal
+    /// state that a step can make NaN or infinite: the layer runs it after
+    /// initialization and every step. By default everything `save` writes;
+    /// a model whose state also holds values that were checked when they
+    /// came in (a history of inputs) may leave those out, so that the audit
+    /// costs the same however long the history.
+    fn audit(&self, w: &mut StateWriter<'_>) {
+        self.save(w);
+    }
     /// Restores what `save` wrote. `values` are the restored variable
     /// values (checked by the layer as strictly as a set: parameters and
     /// inputs in range, and when `restored.initialized` also every value

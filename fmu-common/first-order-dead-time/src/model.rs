@@ -97,6 +97,17 @@ impl Model for Block {
         }
     }
 
+    /// The pending input changes are inputs the layer range-checked and the
+    /// instance's own finite times: only the block's state is audited, in
+    /// the same time whatever the dead time holds.
+    fn audit(&self, w: &mut StateWriter<'_>) {
+        if let Some(f) = &self.fopdt {
+            w.f64(f.x);
+            w.f64(f.active);
+            w.f64(f.latest);
+        }
+    }
+
     fn restore(&mut self, r: &mut StateReader<'_>, v: &Values, restored: Restored) -> Result<(), SnapshotError> {
         if !r.bool()? {
             self.fopdt = None;
