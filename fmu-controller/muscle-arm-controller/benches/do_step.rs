@@ -30,9 +30,13 @@ fn bench(c: &mut Criterion) {
         let outputs = [U_V, U_FF, P_REF];
         let mut vals = [-0.17, 0.3, -0.171, 2.1e5];
         let mut out = [0.0; 3];
+        let mut k = 0u32;
         c.bench_function(&format!("controller mode {mode}: set 4 inputs + doStep + get 3 outputs"), |b| {
             b.iter(|| {
-                vals[0] += 1e-7;
+                // A measurement that moves but stays inside its declared range
+                // however many iterations criterion runs.
+                k = (k + 1) % 1000;
+                vals[0] = -0.17 + 1e-7 * k as f64;
                 fmu.set_real(&inputs, &vals).unwrap();
                 let st = fmu.do_step(black_box(t), black_box(1e-3)).is_ok();
                 fmu.get_real(&outputs, &mut out).unwrap();

@@ -29,9 +29,13 @@ fn bench(c: &mut Criterion) {
         let inputs = [PHI_REF, PHI_REF_DER, PHI];
         let mut vals = [0.05, 0.0, 0.049];
         let mut out = [0.0; 3];
+        let mut k = 0u32;
         c.bench_function(&format!("pair controller mode {mode}: set 3 inputs + doStep + get 3 outputs"), |b| {
             b.iter(|| {
-                vals[2] += 1e-7;
+                // A measurement that moves but stays inside its declared range
+                // however many iterations criterion runs.
+                k = (k + 1) % 1000;
+                vals[2] = 0.049 + 1e-7 * k as f64;
                 fmu.set_real(&inputs, &vals).unwrap();
                 let st = fmu.do_step(black_box(t), black_box(1e-3)).is_ok();
                 fmu.get_real(&[U, P1_CMD, P2_CMD], &mut out).unwrap();
