@@ -59,10 +59,25 @@ if [ -n "$minutes" ]; then
 else
   run() { "$fuzz" "$@" "${limit[@]}" 2> >(quiet) || status=$?; }
   run --replay "$corpus/regressions.txt"
+  # The proxies in processes of their own: what their benches answer
+  # depends on timing, and so does their heap, which would otherwise
+  # change the memory layout, and with it the path of a sequence case
+  # (freed state pointers reused), of every FMU fuzzed after them.
+  plain=() proxies=()
+  for f in dist/*.fmu; do
+    case "$f" in
+      *Proxy.fmu) proxies+=(--fmu "$f") ;;
+      *) plain+=(--fmu "$f") ;;
+    esac
+  done
   for seed in $(sed 's/#.*//' "$corpus/seeds.txt"); do
-    run --seed "$seed" --mode sequence --cases 1500
-    run --seed "$seed" --mode states --cases 1500
-    run --seed "$seed" --mode parameters --cases 40 --steps 300
+    for group in plain proxies; do
+      declare -n fmus="$group"
+      run "${fmus[@]}" --seed "$seed" --mode sequence --cases 1500
+      run "${fmus[@]}" --seed "$seed" --mode states --cases 1500
+      run "${fmus[@]}" --seed "$seed" --mode parameters --cases 40 --steps 300
+      unset -n fmus
+    done
   done
 fi
 if [ -n "$valgrind_pid" ]; then
