@@ -5,6 +5,8 @@ files, it names the FMUs and the parameter set it ran, and it states the
 wall time that timing.csv records."""
 import csv
 
+import golden
+
 import unit_csv
 from report_page import images, open_offline, table
 
@@ -40,3 +42,9 @@ def test_the_report_states_the_time_and_the_stiffness_verdict(robot_study, brows
     assert stdout.count("is the stiffest in all three measures") == 2 and "not the stiffest" not in stdout
     # A figure, not a check (timing belongs in the benchmarks); the aim is under 2 s.
     print(f"\ncosim hildebrandt: {timing['all']} s inside, {wall:.2f} s for the process")
+
+
+def test_the_study_csvs_are_the_recorded_bytes(robot_study):
+    """Every CSV result of `cosim hildebrandt` is byte for byte the recorded
+    one (tests/golden/study-csv.sha256); timing.csv holds wall times."""
+    golden.assert_same(robot_study[0], "hildebrandt")

@@ -5,6 +5,8 @@ renders with a non-zero size, and its tables hold the numbers of the
 metrics CSV files."""
 import csv
 
+import golden
+
 from report_page import images, open_offline, table
 
 
@@ -40,3 +42,9 @@ def test_the_report_loads_offline_with_every_plot_and_the_csv_numbers(rust_suite
     assert plant["p_s"][2] == "bar" and plant["p_s"][3] == "FMU default"
     assert plant["beta_e"][3] == "M-CAL" and float(plant["beta_e"][1]) > 0
     assert "cosim" in browser.find_element("css selector", "p.note").text
+
+
+def test_the_study_csvs_are_the_recorded_bytes(rust_suite):
+    """Every CSV of `cosim meller` is byte for byte the recorded one
+    (tests/golden/study-csv.sha256): the master's speed-ups change nothing."""
+    golden.assert_same(rust_suite[3], "meller")

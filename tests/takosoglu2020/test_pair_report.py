@@ -3,6 +3,8 @@ offline, shows its six plots, every table equals its CSV file cell for
 cell, and it names the FMUs it ran."""
 import csv
 
+import golden
+
 from report_page import images, open_offline, table
 
 TABLES = ["identification", "ziegler-nichols", "regulator-tuning", "blackbox", "indices", "step-response", "limit-cycles"]
@@ -25,3 +27,9 @@ def test_the_report_shows_every_plot_and_the_csv_tables(study, browser):
     plant = {r[0]: r for r in table(browser, "#plant-parameters")[1:]}
     assert plant["g_v"][3] == "P-CAL" and float(plant["g_v"][1]) > 0
     print(f"\ncosim takosoglu: {wall:.2f} s (a figure, not a check: timing belongs in the benchmarks)")
+
+
+def test_the_study_csvs_are_the_recorded_bytes(study):
+    """Every CSV of `cosim takosoglu` is byte for byte the recorded one
+    (tests/golden/study-csv.sha256)."""
+    golden.assert_same(study[0], "takosoglu")
