@@ -24,20 +24,20 @@ pub enum Order {
 
 /// Where an input takes its value from.
 #[derive(Clone)]
-enum Source {
+pub(crate) enum Source {
     Output { node: usize, slot: usize },
     Signal { signal: Arc<dyn Signal>, order: Order },
 }
 
-struct Node {
+pub(crate) struct Node {
     name: String,
-    instance: Instance,
-    input_vrs: Vec<u32>,
-    input_sources: Vec<Source>,
-    input_values: Vec<f64>,
+    pub(crate) instance: Instance,
+    pub(crate) input_vrs: Vec<u32>,
+    pub(crate) input_sources: Vec<Source>,
+    pub(crate) input_values: Vec<f64>,
     /// Outputs read after each step (connections and probes).
-    output_vrs: Vec<u32>,
-    output_values: Vec<f64>,
+    pub(crate) output_vrs: Vec<u32>,
+    pub(crate) output_values: Vec<f64>,
     reals: Vec<(u32, f64)>,
     integers: Vec<(u32, i32)>,
     booleans: Vec<(u32, bool)>,
@@ -82,23 +82,27 @@ impl Trace {
     /// significant digits, time stamps with the decimals of the interval
     /// (see [`crate::format`]).
     pub fn to_csv(&self) -> String {
-        use crate::format::{column, decimals_of, fixed, sig};
+        use crate::format::{column, decimals_of, push_fixed, push_sig};
         let mut s = column("time", "s");
         for (k, l) in self.labels.iter().enumerate() {
             s.push(',');
             s.push_str(&column(l, self.units.get(k).map_or("", String::as_str)));
         }
         s.push('\n');
+        let mut b = s.into_bytes();
+        // About 13 bytes a value: one allocation for the whole table.
+        b.reserve(self.time.len() * (self.columns.len() + 1) * 13);
         let decimals = if self.interval > 0.0 { decimals_of(self.interval) } else { 9 };
         for (k, t) in self.time.iter().enumerate() {
-            s.push_str(&fixed(*t, decimals));
+            push_fixed(&mut b, *t, decimals);
             for c in &self.columns {
-                s.push(',');
-                s.push_str(&sig(c[k], 10));
+                b.push(b',');
+                push_sig(&mut b, c[k], 10);
             }
-            s.push('\n');
+            b.push(b'\n');
         }
-        s
+        // Headers are UTF-8 and the writers write ASCII.
+        String::from_utf8(b).unwrap_or_default()
     }
 
     /// Keeps every `n`-th record (and the first).
@@ -117,7 +121,7 @@ impl Trace {
 }
 
 pub struct System {
-    nodes: Vec<Node>,
+    pub(crate) nodes: Vec<Node>,
     /// The model description of each node, for names, types and units.
     fmus_md: Vec<ModelDescription>,
     probes: Vec<Probe>,
@@ -324,11 +328,21 @@ impl System {
     }
 
     fn set_inputs(&mut self, i: usize, t: f64) -> Result<(), FmiError> {
-        for k in 0..self.nodes[i].input_sources.len() {
-            let v = Self::value(&self.nodes, &self.nodes[i].input_sources[k], t);
-            self.nodes[i].input_values[k] = v;
+        // Node i's inputs are written while the others' outputs are read:
+        // split the nodes around i (no output feeds its own node).
+        let (before, rest) = self.nodes.split_at_mut(i);
+        let Some((n, after)) = rest.split_first_mut() else { return Ok(()) };
+        for (v, source) in n.input_values.iter_mut().zip(&n.input_sources) {
+            *v = match source {
+                Source::Output { node, slot } => {
+                    let from = if *node < i { &before[*node] } else { &after[*node - i - 1] };
+                    from.output_values[*slot]
+                }
+                Source::Signal { signal, order: Order::Value } => signal.value(t),
+                Source::Signal { signal, order: Order::Derivative } => signal.derivative(t),
+                Source::Signal { signal, order: Order::SecondDerivative } => signal.second_derivative(t),
+            };
         }
-        let n = &mut self.nodes[i];
         if n.input_vrs.is_empty() {
             return Ok(());
         }
@@ -350,7 +364,7 @@ impl System {
         }
     }
 
-    fn initialize(&mut self, t0: f64, t_end: f64) -> Result<(), FmiError> {
+    pub(crate) fn initialize(&mut self, t0: f64, t_end: f64) -> Result<(), FmiError> {
         for n in &mut self.nodes {
             let (vrs, vals): (Vec<u32>, Vec<f64>) = n.reals.iter().cloned().unzip();
             if !vrs.is_empty() {
@@ -400,15 +414,22 @@ impl System {
             labels: self.probes.iter().map(|p| p.label.clone()).collect(),
             units: self.probes.iter().map(|p| p.unit.clone()).collect(),
             interval: h * every as f64,
-            columns: vec![Vec::with_capacity(steps / every + 1); self.probes.len()],
+            // Room for every record: no allocation on the step path.
+            time: Vec::with_capacity(steps / every + 1),
+            columns: (0..self.probes.len()).map(|_| Vec::with_capacity(steps / every + 1)).collect(),
             ..Trace::default()
         };
         let result = (|| -> Result<(), FmiError> {
             self.initialize(t0, t_end)?;
             self.record(&mut trace, t0);
+            // A countdown, not (k + 1) % every: a division per step was a
+            // measurable part of the master's cost (docs/master-overhead.md).
+            let mut until_record = every;
             for k in 0..steps {
                 self.step_all(t0 + k as f64 * h, h, None)?;
-                if (k + 1) % every == 0 {
+                until_record -= 1;
+                if until_record == 0 {
+                    until_record = every;
                     self.record(&mut trace, t0 + (k + 1) as f64 * h);
                 }
             }
@@ -454,13 +475,14 @@ impl System {
             labels: self.probes.iter().map(|p| p.label.clone()).collect(),
             units: self.probes.iter().map(|p| p.unit.clone()).collect(),
             interval: h,
-            columns: vec![Vec::with_capacity(steps + 1); self.probes.len()],
+            time: Vec::with_capacity(steps + 1),
+            columns: (0..self.probes.len()).map(|_| Vec::with_capacity(steps + 1)).collect(),
             ..Trace::default()
         };
         let mut stats = RealtimeStats {
             names: self.nodes.iter().map(|n| n.name.clone()).collect(),
             lateness: Vec::with_capacity(steps),
-            cost: vec![Vec::with_capacity(steps); self.nodes.len()],
+            cost: (0..self.nodes.len()).map(|_| Vec::with_capacity(steps)).collect(),
             overruns: 0,
         };
         let result = (|| -> Result<(), FmiError> {
