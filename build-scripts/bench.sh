@@ -18,3 +18,7 @@ for system in meller takosoglu hildebrandt; do
   median=$(printf '%s\n' "${runs[@]}" | sort -n | sed -n 3p)
   echo "report cosim $system: median ${median} ms of 5 runs (${runs[*]} ms)"
 done
+# The master against the bare FMU calls (wall time and callgrind), and a
+# Meller sweep against its bare bound (docs/master-overhead.md).
+bash build-scripts/bench-master.sh
+cargo bench --locked -p meller2018 --bench sweep

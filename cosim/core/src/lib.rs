@@ -4,6 +4,8 @@
 //! - [`system`]: couple instances by variable name and run them in a
 //!   defined order with a fixed communication step, in simulated or wall-
 //!   clock time
+//! - [`bare`]: the same system stepped by the plainest loop, the yardstick
+//!   of the master's own cost
 //! - [`setup`]: runs of a declared system (`systems/*.toml`): FMUs and
 //!   parameter sets loaded once, each run wired from the declaration
 //! - [`ssp`]: any SSP 1.0 system, from its .ssp archive
@@ -31,6 +33,7 @@
 //! `signals` crate.
 #![forbid(unsafe_code)]
 
+pub mod bare;
 pub mod bench;
 pub mod fit;
 pub mod format;

@@ -111,6 +111,21 @@ pub fn run_with(
     duration: Option<f64>,
     every: usize,
 ) -> Result<RunResult, String> {
+    let (run, shape, duration) = prepare(setup, controller, test, settings, duration, every)?;
+    let trace = run.execute()?;
+    Ok(RunResult { controller: controller.to_owned(), test, shape, duration, trace })
+}
+
+/// The run of [`run_with`], configured and not yet executed (a benchmark
+/// steps its system bare), with the reference's shape and the duration.
+pub fn prepare<'a>(
+    setup: &'a Setup,
+    controller: &str,
+    test: Test,
+    settings: &[(String, f64)],
+    duration: Option<f64>,
+    every: usize,
+) -> Result<(cosim::Run<'a>, Shape, f64), String> {
     let mut run = setup.run(test.experiment())?.variant(controller)?;
     if let Test::Sine(f) = test {
         let Some(&Shape::Sine { offset, amplitude, phase, .. }) = run.shape_of("theta_ref") else {
@@ -123,7 +138,7 @@ pub fn run_with(
     }
     let shape = run.shape_of("theta_ref").cloned().ok_or("no theta_ref signal")?;
     let duration = duration.unwrap_or(setup.spec.experiment(test.experiment())?.stop_time);
-    let trace = run
+    let run = run
         .stop_time(duration)
         .log_every(every)
         .log("theta_ref", "theta_ref")
@@ -131,9 +146,8 @@ pub fn run_with(
         .log("controller.u_v", "u_v")
         .log("controller.u_ff", "u_ff")
         .log("controller.p_ref", "p_ref")
-        .log("plant.p_m", "p_m")
-        .execute()?;
-    Ok(RunResult { controller: controller.to_owned(), test, shape, duration, trace })
+        .log("plant.p_m", "p_m");
+    Ok((run, shape, duration))
 }
 
 /// Runs every (controller, test) pair on `threads` threads, in a fixed

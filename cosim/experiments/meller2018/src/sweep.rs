@@ -51,6 +51,20 @@ impl<'a> MellerSweep<'a> {
         Ok(self)
     }
 
+    /// The experiments each controller runs at a point, in the table's
+    /// order: the Eq. 9 step, then the 1 Hz sine.
+    pub fn tests(&self) -> Vec<Test> {
+        [(self.step, Test::Step), (self.sine, Test::Sine(1.0))].into_iter().filter(|(on, _)| *on).map(|(_, t)| t).collect()
+    }
+
+    /// Every setting of a point's runs: the gains, then the point's
+    /// parameters (instance.variable, SI).
+    pub fn settings(&self, parameters: &[(String, f64)]) -> Vec<(String, f64)> {
+        let mut settings: Vec<(String, f64)> = self.gains.iter().map(|(n, v)| (format!("controller.{n}"), *v)).collect();
+        settings.extend(parameters.iter().cloned());
+        settings
+    }
+
     fn metrics(&self) -> impl Iterator<Item = &(&'static str, &'static str)> {
         let (step, sine) = (self.step, self.sine);
         METRICS.iter().enumerate().filter(move |(k, _)| if *k < STEP_METRICS { step } else { sine }).map(|(_, m)| m)
@@ -73,20 +87,20 @@ impl Evaluator for MellerSweep<'_> {
     }
 
     fn evaluate(&self, parameters: &[(String, f64)]) -> Result<Vec<f64>, String> {
-        let mut settings: Vec<(String, f64)> = self.gains.iter().map(|(n, v)| (format!("controller.{n}"), *v)).collect();
-        settings.extend(parameters.iter().cloned());
+        let settings = self.settings(parameters);
         let mut out = Vec::new();
         let nan = f64::NAN;
         for c in &self.controllers {
-            if self.step {
-                let step = suite::run_with(self.setup, c, Test::Step, &settings, None, 1).map_err(|e| format!("{c} step: {e}"))?;
-                let m = step.step_metrics();
-                out.extend([m.rise.unwrap_or(nan), m.settling.unwrap_or(nan), m.overshoot]);
-            }
-            if self.sine {
-                let sine = suite::run_with(self.setup, c, Test::Sine(1.0), &settings, None, 1).map_err(|e| format!("{c} sine 1 Hz: {e}"))?;
-                let f = sine.frequency_point().ok_or("a sine without a frequency point")?;
-                out.extend([f.magnitude_db, f.phase_deg, f.rms_error]);
+            for test in self.tests() {
+                let what = if test == Test::Step { "step" } else { "sine 1 Hz" };
+                let run = suite::run_with(self.setup, c, test, &settings, None, 1).map_err(|e| format!("{c} {what}: {e}"))?;
+                if test == Test::Step {
+                    let m = run.step_metrics();
+                    out.extend([m.rise.unwrap_or(nan), m.settling.unwrap_or(nan), m.overshoot]);
+                } else {
+                    let f = run.frequency_point().ok_or("a sine without a frequency point")?;
+                    out.extend([f.magnitude_db, f.phase_deg, f.rms_error]);
+                }
             }
         }
         Ok(out)
