@@ -5,6 +5,7 @@
 //! FMUs' own allocations (their libraries use the system allocator) are
 //! not counted here but by their own tests. Needs dist/
 //! (build-scripts/build-fmus.sh).
+#![forbid(unsafe_code)]
 
 use cosim::ssp::Ssp;
 use cosim::{Fmu, Order, System};
