@@ -57,6 +57,12 @@ impl<M: Model> Slave<M> {
         // SAFETY: live instance, arrays of equal length.
         unsafe { set_values::<M, i32>(self.c, Call::SetInteger, vr.as_ptr(), vr.len(), v.as_ptr(), Instance::set_integer) }
     }
+    pub fn set_boolean(&self, vr: &[u32], v: &[bool]) -> fmi2Status {
+        assert_eq!(vr.len(), v.len());
+        let v: Vec<i32> = v.iter().map(|&b| i32::from(b)).collect();
+        // SAFETY: live instance, arrays of equal length.
+        unsafe { set_values::<M, i32>(self.c, Call::SetBoolean, vr.as_ptr(), vr.len(), v.as_ptr(), Instance::set_boolean) }
+    }
     pub fn get_real(&self, vr: &[u32], v: &mut [f64]) -> fmi2Status {
         assert_eq!(vr.len(), v.len());
         // SAFETY: live instance, arrays of equal length.
@@ -187,4 +193,36 @@ pub fn live_bytes() -> isize {
 /// Allocations made on this thread so far (with [`CountingAllocator`]).
 pub fn allocations() -> usize {
     ALLOCATIONS.with(Cell::get)
+}
+
+/// A fingerprint of a run, to show that a change of the code left every
+/// output bit where it was: FNV-1a over the bits of every Real output of
+/// the model's declaration after initialization and after each of `steps`
+/// communication steps of `h`. Before each step `inputs(k, t, slave)` sets
+/// what the model is driven with. Returns the fingerprint and the outputs
+/// at the end.
+pub fn output_fingerprint<M: Model>(s: &Slave<M>, steps: usize, h: f64, inputs: &dyn Fn(usize, f64, &Slave<M>)) -> (u64, Vec<f64>) {
+    use crate::variables::{Causality, Kind};
+    let info = M::info(None).expect("a model with a fixed interface");
+    let outputs: Vec<u32> =
+        info.variables.iter().filter(|v| v.causality == Causality::Output && v.kind == Kind::Real).map(|v| v.vr).collect();
+    let mut values = vec![0.0; outputs.len()];
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut add = |values: &[f64]| {
+        for x in values {
+            for b in x.to_bits().to_le_bytes() {
+                hash = (hash ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+            }
+        }
+    };
+    assert_eq!(s.get_real(&outputs, &mut values), fmi2OK);
+    add(&values);
+    for k in 0..steps {
+        let t = k as f64 * h;
+        inputs(k, t, s);
+        assert_eq!(s.do_step(t, h), fmi2OK, "step {k} at t = {t}: {:?}", s.log());
+        assert_eq!(s.get_real(&outputs, &mut values), fmi2OK);
+        add(&values);
+    }
+    (hash, values)
 }
