@@ -94,7 +94,7 @@ fn the_generic_layers_know_no_system() {
             .contains(&name)
             || fmu_crate(name)
     };
-    let generic = ["fmi2/schema", "fmi2/slave", "fmi2/host", "physics/ode", "physics/signals", "systems/spec", "cosim/core", "cosim/fuzz"];
+    let generic = ["fmi2/schema", "fmi2/slave", "fmi2/host", "fmi2/plant", "physics/ode", "physics/signals", "systems/spec", "cosim/core", "cosim/fuzz"];
     for crate_dir in generic {
         for dep in dependencies(&root.join(crate_dir).join("Cargo.toml")) {
             assert!(!specific(&dep), "{crate_dir} depends on {dep}, which names a system");

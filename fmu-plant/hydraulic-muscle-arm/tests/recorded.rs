@@ -5,19 +5,8 @@
 #![forbid(unsafe_code)]
 
 use fmi2_slave::boundary::testing::{Slave, output_fingerprint};
-use fmi2_slave::variables::Kind;
 use hydraulic_muscle_arm::Plant;
 use hydraulic_muscle_arm::variables::*;
-
-fn apply(s: &Slave<Plant>, set: &fmi2_slave::ParameterSet) {
-    for &(name, value) in set.values {
-        let v = hydraulic_muscle_arm::INFO.variable(name).unwrap();
-        match v.kind {
-            Kind::Real => assert_eq!(s.set_real(&[v.vr], &[value]), 0),
-            _ => assert_eq!(s.set_integer(&[v.vr], &[value as i32]), 0),
-        }
-    }
-}
 
 #[test]
 fn every_output_is_the_recorded_bits() {
@@ -34,7 +23,7 @@ fn every_output_is_the_recorded_bits() {
     let mut got = Vec::new();
     for (solver, set, _) in recorded {
         let s = Slave::<Plant>::new();
-        apply(&s, if set == "M-CAL" { &hydraulic_muscle_arm::parameter_sets::M_CAL } else { &hydraulic_muscle_arm::parameter_sets::M_STIFF });
+        s.apply(if set == "M-CAL" { &hydraulic_muscle_arm::parameter_sets::M_CAL } else { &hydraulic_muscle_arm::parameter_sets::M_STIFF });
         assert_eq!(s.set_integer(&[SOLVER], &[solver]), 0);
         assert_eq!(s.set_real(&[H_FIXED], &[1e-4]), 0);
         s.init();

@@ -3,12 +3,12 @@
 //! physics is `muscle-pair`; the integrator is `ode`'s Dormand–Prince.
 
 use crate::variables::*;
-use fmi2_slave::{Experiment, Integration, Model, ModelError, ModelInfo, Restored, SnapshotError, StateReader, StateWriter, Values};
+use fmi2_plant::{Continuous, ContinuousPlant};
+use fmi2_slave::{ModelError, ModelInfo, Values};
 use mckibben::ALPHA_NEUTRAL;
 use muscle_pair::pair::{self, N, State};
 use muscle_pair::{Command, Driven, MusclePair, PairParameters, Rest, ValveMode, steady_state};
 use ode::{IntegrationError, Limits, Tolerance};
-use std::path::Path;
 
 /// Scales of the states for the absolute tolerance: φ, ω, p1, p2, s, the
 /// line pressures, the two filter stages, the regulator pressures.
@@ -56,60 +56,12 @@ fn rest(v: &Values) -> Rest {
     }
 }
 
+/// The plant: the pair's ODE on the layer's continuous-plant adapter.
+pub type Plant = Continuous<Pair, N>;
+
+/// The pair's part of the plant (see [`ContinuousPlant`]).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Plant {
-    y: State,
-    /// Step proposal of the integrator, carried between steps.
-    h: f64,
-    /// Derived from the parameters at initialization and after a restore.
-    pair: Option<MusclePair>,
-    tolerance: Tolerance<N>,
-    master_tolerance: Option<f64>,
-}
-
-impl Default for Plant {
-    fn default() -> Self {
-        Plant { y: [0.0; N], h: H_START, pair: None, tolerance: Tolerance { rtol: 1e-8, atol: NOMINAL }, master_tolerance: None }
-    }
-}
-
-impl Plant {
-    fn derive(&mut self, v: &Values) {
-        self.pair = Some(MusclePair::new(&parameters(v)));
-        let rtol = self.master_tolerance.map_or(v.real(RTOL), |t| t.min(v.real(RTOL)));
-        let mut atol = NOMINAL;
-        for a in &mut atol {
-            *a *= rtol;
-        }
-        self.tolerance = Tolerance { rtol, atol };
-    }
-
-    fn write_outputs(&self, v: &mut Values) {
-        let Some(pair) = &self.pair else { return };
-        let y = &self.y;
-        let o = pair.observe(y);
-        v.set_real(PHI, y[pair::PHI]);
-        v.set_real(PHI_M, o.phi_m);
-        v.set_real(OMEGA, y[pair::OMEGA]);
-        v.set_real(P1, y[pair::P1] - pair.p_atm);
-        v.set_real(P2, y[pair::P2] - pair.p_atm);
-        v.set_real(S, y[pair::S]);
-        v.set_real(F1, o.f1);
-        v.set_real(F2, o.f2);
-        v.set_real(MDOT1, o.mdot1);
-        v.set_real(MDOT2, o.mdot2);
-    }
-
-    /// The state of rest, from parameters that passed `validate`.
-    fn start(&mut self, v: &mut Values) -> Result<(), ModelError> {
-        self.derive(v);
-        let pair = self.pair.as_ref().expect("derived above");
-        self.y = steady_state(pair, rest(v)).map_err(|e| start_error(v, &e))?;
-        self.h = H_START;
-        self.write_outputs(v);
-        Ok(())
-    }
-}
+pub struct Pair;
 
 fn start_error(v: &Values, why: &str) -> ModelError {
     match v.integer(VALVE) {
@@ -127,16 +79,23 @@ fn off_or_at_least(v: &Values, vr: u32, name: &str, min: f64, what: &str) -> Res
     Ok(())
 }
 
-impl Model for Plant {
-    fn info(_: Option<&Path>) -> Result<&'static ModelInfo, String> {
-        Ok(&INFO)
+impl ContinuousPlant<N> for Pair {
+    type Physics = MusclePair;
+    const INFO: &'static ModelInfo = &INFO;
+    const NOMINAL: State = NOMINAL;
+    const H_START: f64 = H_START;
+    const STATE_NAMES: [&'static str; N] = NAMES;
+    const ADVICE: &'static str = "; try a shorter communication step, a larger rtol or less stiff parameters";
+
+    fn rtol(v: &Values) -> f64 {
+        v.real(RTOL)
     }
 
-    fn new(_: &'static ModelInfo, _: Option<&Path>) -> Self {
-        Plant::default()
+    fn derive(v: &Values) -> MusclePair {
+        MusclePair::new(&parameters(v))
     }
 
-    fn validate(&self, v: &Values) -> Result<(), ModelError> {
+    fn validate(v: &Values) -> Result<(), ModelError> {
         let p = parameters(v);
         let m = &p.muscle;
         if !(m.alpha0 > 0.0 && m.alpha0 < ALPHA_NEUTRAL) {
@@ -172,58 +131,41 @@ impl Model for Plant {
         Ok(())
     }
 
-    fn update_initial(&mut self, v: &mut Values, _time: f64) {
-        // Called only after `validate`, which found the state of rest.
-        let _ = self.start(v);
+    /// The state of rest, from parameters that passed `validate`.
+    fn start(pair: &MusclePair, v: &Values) -> Result<State, ModelError> {
+        steady_state(pair, rest(v)).map_err(|e| start_error(v, &e))
     }
 
-    fn initialize(&mut self, v: &mut Values, experiment: &Experiment) -> Result<(), ModelError> {
-        self.master_tolerance = experiment.tolerance;
-        self.start(v)
-    }
-
-    fn do_step(&mut self, v: &mut Values, _t: f64, h: f64) -> Result<(), ModelError> {
-        let Some(pair) = &self.pair else {
-            return Err(ModelError::Error("plant stepped before initialization".into()));
-        };
+    fn integrate(pair: &MusclePair, v: &Values, y: &mut State, h: f64, h_next: &mut f64, tolerance: &Tolerance<N>) -> Result<(), IntegrationError> {
         let command = Command { u: v.real(U), p1_cmd: v.real(P1_CMD), p2_cmd: v.real(P2_CMD) };
         let sys = Driven { pair, setpoint: pair.setpoint(&command) };
-        let (mut y, mut h_next) = (self.y, self.h);
-        match ode::dopri5(&sys, &mut y, h, &mut h_next, &self.tolerance, LIMITS) {
-            Ok(_) => {
-                self.y = y;
-                self.h = h_next;
-                self.write_outputs(v);
-                Ok(())
-            }
-            // The state stays at the start of the step, so the master can retry.
-            Err(e @ (IntegrationError::TooManySteps { .. } | IntegrationError::StepTooSmall { .. })) => Err(ModelError::Discard(
-                format!("{e}; try a shorter communication step, a larger rtol or less stiff parameters"),
-            )),
-            Err(e) => Err(ModelError::Discard(format!("{e}"))),
-        }
+        ode::dopri5(&sys, y, h, h_next, tolerance, LIMITS).map(|_| ())
     }
 
-    fn save(&self, w: &mut StateWriter<'_>) {
-        Integration { y: self.y, h: self.h, master_tolerance: self.master_tolerance }.save(w);
+    fn write_outputs(pair: &MusclePair, y: &State, v: &mut Values) {
+        let o = pair.observe(y);
+        v.set_real(PHI, y[pair::PHI]);
+        v.set_real(PHI_M, o.phi_m);
+        v.set_real(OMEGA, y[pair::OMEGA]);
+        v.set_real(P1, y[pair::P1] - pair.p_atm);
+        v.set_real(P2, y[pair::P2] - pair.p_atm);
+        v.set_real(S, y[pair::S]);
+        v.set_real(F1, o.f1);
+        v.set_real(F2, o.f2);
+        v.set_real(MDOT1, o.mdot1);
+        v.set_real(MDOT2, o.mdot2);
     }
 
-    fn restore(&mut self, r: &mut StateReader<'_>, v: &Values, restored: Restored) -> Result<(), SnapshotError> {
-        let i = Integration::read(r, &NAMES, restored.initialized)?;
-        (self.y, self.h, self.master_tolerance) = (i.y, i.h, i.master_tolerance);
-        if !restored.initialized {
-            return Ok(()); // initialization sets all of it again
-        }
+    fn check_restored(_pair: &MusclePair, y: &State) -> Option<String> {
         for k in [pair::P1, pair::P2, pair::PL1, pair::PL2, pair::PR1, pair::PR2] {
-            if self.y[k] <= 0.0 {
-                return Err(SnapshotError::Rejected(format!("state {} = {} Pa is not a positive absolute pressure", NAMES[k], self.y[k])));
+            if y[k] <= 0.0 {
+                return Some(format!("state {} = {} Pa is not a positive absolute pressure", NAMES[k], y[k]));
             }
         }
-        if self.y[pair::S].abs() > 1.0 {
-            return Err(SnapshotError::Rejected(format!("spool position s = {} lies outside -1..1", self.y[pair::S])));
+        if y[pair::S].abs() > 1.0 {
+            return Some(format!("spool position s = {} lies outside -1..1", y[pair::S]));
         }
-        self.derive(v);
-        Ok(())
+        None
     }
 }
 

@@ -5,20 +5,9 @@
 #![forbid(unsafe_code)]
 
 use fmi2_slave::boundary::testing::{Slave, output_fingerprint};
-use fmi2_slave::variables::Kind;
 use pneumatic_muscle_pair::Plant;
 use pneumatic_muscle_pair::parameter_sets::{P_CAL, P_NOM};
 use pneumatic_muscle_pair::variables::*;
-
-fn apply(s: &Slave<Plant>, set: &fmi2_slave::ParameterSet) {
-    for &(name, value) in set.values {
-        let v = pneumatic_muscle_pair::INFO.variable(name).unwrap();
-        match v.kind {
-            Kind::Real => assert_eq!(s.set_real(&[v.vr], &[value]), 0),
-            _ => assert_eq!(s.set_integer(&[v.vr], &[value as i32]), 0),
-        }
-    }
-}
 
 #[test]
 fn every_output_is_the_recorded_bits() {
@@ -26,7 +15,7 @@ fn every_output_is_the_recorded_bits() {
     let mut got = Vec::new();
     for (set, valve, _) in recorded {
         let s = Slave::<Plant>::new();
-        apply(&s, if set == "P-NOM" { &P_NOM } else { &P_CAL });
+        s.apply(if set == "P-NOM" { &P_NOM } else { &P_CAL });
         assert_eq!(s.set_integer(&[VALVE], &[valve]), 0);
         s.init();
         let (hash, _) = output_fingerprint(&s, 1500, 1e-3, &|k, t, s| {

@@ -3,11 +3,11 @@
 //! `pneumatic_robot`; the integrator is `ode`'s Dormand–Prince 5(4).
 
 use crate::variables::*;
-use fmi2_slave::{Experiment, Integration, Model, ModelError, ModelInfo, Restored, SnapshotError, StateReader, StateWriter, Values, Vr};
+use fmi2_plant::{Continuous, ContinuousPlant};
+use fmi2_slave::{ModelError, ModelInfo, Values, Vr};
 use ode::{IntegrationError, Limits, Tolerance};
 use pneumatic_robot::robot::{self as plant, Driven, Inputs, Robot, RobotParameters, State};
 use std::f64::consts::PI;
-use std::path::Path;
 
 /// Scales of the states for the absolute tolerance: q, q̇, p (1 bar), s.
 const NOMINAL: State = [1.0, 1.0, 1.0, 1.0, 1e5, 1e5, 1e5, 1e5, 1.0, 1.0, 1.0, 1.0];
@@ -42,98 +42,41 @@ fn parameters(v: &Values) -> Result<RobotParameters, ModelError> {
     RobotParameters::from_lookup(INFO.lookup(v)).map_err(ModelError::Error)
 }
 
+/// The plant: the robot's ODE on the layer's continuous-plant adapter.
+pub type Plant = Continuous<Arm, { plant::N }>;
+
+/// The robot's part of the plant (see [`ContinuousPlant`]).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Plant {
-    y: State,
-    /// Step proposal of the integrator, carried between steps.
-    h: f64,
-    /// Derived from the parameters at initialization and after a restore.
-    robot: Option<Robot>,
-    clamped: bool,
-    tolerance: Tolerance<{ plant::N }>,
-    master_tolerance: Option<f64>,
+pub struct Arm;
+
+/// The robot's physics and whether its joints are clamped.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Physics {
+    pub robot: Robot,
+    pub clamped: bool,
 }
 
-impl Default for Plant {
-    fn default() -> Self {
-        Plant {
-            y: [0.0; plant::N],
-            h: H_START,
-            robot: None,
-            clamped: false,
-            tolerance: Tolerance { rtol: 1e-10, atol: NOMINAL },
-            master_tolerance: None,
+/// Why a state left the domain where the model holds, if it did.
+fn outside(robot: &Robot, y: &State) -> Option<String> {
+    let q_lim = RANGE_FACTOR * robot.parameters.stops.q_max;
+    for j in 0..2 {
+        let q = y[plant::Q + j];
+        if q.is_nan() || q.abs() > q_lim {
+            return Some(format!(
+                "joint {} reached q{} = {q} rad, beyond {RANGE_FACTOR} q_max = {q_lim} rad where the muscle polynomials \
+                 were checked (softer stops or larger external torques than the model is set up for)",
+                j + 1,
+                j + 1
+            ));
         }
     }
-}
-
-impl Plant {
-    fn derive(&mut self, v: &Values) {
-        // Called with validated parameters only.
-        self.robot = parameters(v).ok().map(|p| Robot::new(&p));
-        self.clamped = v.boolean(CLAMP);
-        let rtol = self.master_tolerance.map_or(v.real(RTOL), |t| t.min(v.real(RTOL)));
-        let mut atol = NOMINAL;
-        for a in &mut atol {
-            *a *= rtol;
+    for i in 0..4 {
+        let p = y[plant::P + i];
+        if p.is_nan() || p <= 0.0 {
+            return Some(format!("the absolute pressure in muscle {} fell to {p} Pa", i + 1));
         }
-        self.tolerance = Tolerance { rtol, atol };
     }
-
-    fn write_outputs(&self, v: &mut Values) {
-        let Some(robot) = &self.robot else { return };
-        let y = &self.y;
-        let o = robot.observe(y);
-        let d = 2.0 * PI / f64::from(v.integer(ENC_COUNTS));
-        let p_atm = robot.parameters.drive.p_atm();
-        for j in 0..2 {
-            v.set_real(Q[j], y[plant::Q + j]);
-            v.set_real(DQ[j], y[plant::DQ + j]);
-            v.set_real(Q_ENC[j], (y[plant::Q + j] / d).round() * d);
-            v.set_real(TAU[j], o.torque[j]);
-        }
-        for i in 0..4 {
-            v.set_real(P[i], y[plant::P + i] - p_atm);
-            v.set_real(F[i], o.force[i]);
-        }
-        v.set_real(X_TCP, o.tcp[0]);
-        v.set_real(Y_TCP, o.tcp[1]);
-    }
-
-    fn start(&mut self, v: &mut Values) {
-        self.derive(v);
-        if let Some(robot) = &self.robot {
-            let q = [v.real(Q_START[0]), v.real(Q_START[1])];
-            let p_mean = v.real(P_MEAN_START);
-            // The clamp holds any torque: every muscle starts at the mean.
-            self.y = if self.clamped { robot.with_pressures(q, [p_mean; 4]) } else { robot.at_rest(q, p_mean).state };
-        }
-        self.h = H_START;
-        self.write_outputs(v);
-    }
-
-    /// Why a state left the domain where the model holds, if it did.
-    fn outside(&self, robot: &Robot, y: &State) -> Option<String> {
-        let q_lim = RANGE_FACTOR * robot.parameters.stops.q_max;
-        for j in 0..2 {
-            let q = y[plant::Q + j];
-            if q.is_nan() || q.abs() > q_lim {
-                return Some(format!(
-                    "joint {} reached q{} = {q} rad, beyond {RANGE_FACTOR} q_max = {q_lim} rad where the muscle polynomials \
-                     were checked (softer stops or larger external torques than the model is set up for)",
-                    j + 1,
-                    j + 1
-                ));
-            }
-        }
-        for i in 0..4 {
-            let p = y[plant::P + i];
-            if p.is_nan() || p <= 0.0 {
-                return Some(format!("the absolute pressure in muscle {} fell to {p} Pa", i + 1));
-            }
-        }
-        None
-    }
+    None
 }
 
 /// The first of `checks` that is not ≤ its limit, as a parameter error.
@@ -214,88 +157,77 @@ fn check(v: &Values) -> Result<(), ModelError> {
     Ok(())
 }
 
-impl Model for Plant {
-    fn info(_: Option<&Path>) -> Result<&'static ModelInfo, String> {
-        Ok(&INFO)
+impl ContinuousPlant<{ plant::N }> for Arm {
+    type Physics = Physics;
+    const INFO: &'static ModelInfo = &INFO;
+    const NOMINAL: State = NOMINAL;
+    const H_START: f64 = H_START;
+    const STATE_NAMES: [&'static str; plant::N] = ["q1", "q2", "dq1", "dq2", "p1", "p2", "p3", "p4", "s1", "s2", "s3", "s4"];
+    const ADVICE: &'static str = " (the limit is 20000 steps per doStep); try a shorter communication step or a larger rtol";
+
+    fn rtol(v: &Values) -> f64 {
+        v.real(RTOL)
     }
 
-    fn new(_: &'static ModelInfo, _: Option<&Path>) -> Self {
-        Plant::default()
+    fn derive(v: &Values) -> Physics {
+        // Called with validated parameters only.
+        let robot = Robot::new(&parameters(v).expect("validated parameters"));
+        Physics { robot, clamped: v.boolean(CLAMP) }
     }
 
-    fn validate(&self, v: &Values) -> Result<(), ModelError> {
+    fn validate(v: &Values) -> Result<(), ModelError> {
         check(v)
     }
 
-    fn update_initial(&mut self, v: &mut Values, _time: f64) {
-        self.start(v);
+    fn start(physics: &Physics, v: &Values) -> Result<State, ModelError> {
+        let q = [v.real(Q_START[0]), v.real(Q_START[1])];
+        let p_mean = v.real(P_MEAN_START);
+        // The clamp holds any torque: every muscle starts at the mean.
+        Ok(if physics.clamped { physics.robot.with_pressures(q, [p_mean; 4]) } else { physics.robot.at_rest(q, p_mean).state })
     }
 
-    fn initialize(&mut self, v: &mut Values, experiment: &Experiment) -> Result<(), ModelError> {
-        self.master_tolerance = experiment.tolerance;
-        self.start(v);
-        Ok(())
-    }
-
-    fn do_step(&mut self, v: &mut Values, _t: f64, h: f64) -> Result<(), ModelError> {
-        let Some(robot) = &self.robot else {
-            return Err(ModelError::Error("plant stepped before initialization".into()));
-        };
+    fn integrate(physics: &Physics, v: &Values, y: &mut State, h: f64, h_next: &mut f64, tolerance: &Tolerance<{ plant::N }>) -> Result<(), IntegrationError> {
         let inputs = Inputs {
             u: [v.real(U[0]), v.real(U[1]), v.real(U[2]), v.real(U[3])],
             tau_ext: [v.real(TAU_EXT[0]), v.real(TAU_EXT[1])],
         };
-        let sys = Driven { robot, inputs, clamped: self.clamped };
-        let (mut y, mut h_next) = (self.y, self.h);
+        let sys = Driven { robot: &physics.robot, inputs, clamped: physics.clamped };
         let limits = Limits { max_steps: MAX_STEPS, ..Limits::default() };
-        match ode::dopri5(&sys, &mut y, h, &mut h_next, &self.tolerance, limits) {
-            Ok(_) => {
-                // The state stays at the start of the step, so the master can retry.
-                if let Some(why) = self.outside(robot, &y) {
-                    return Err(ModelError::Discard(why));
-                }
-                self.y = y;
-                self.h = h_next;
-                self.write_outputs(v);
-                Ok(())
-            }
-            Err(e @ (IntegrationError::TooManySteps { .. } | IntegrationError::StepTooSmall { .. })) => Err(ModelError::Discard(
-                format!("{e} (the limit is {MAX_STEPS} steps per doStep); try a shorter communication step or a larger rtol"),
-            )),
-            Err(e) => Err(ModelError::Discard(format!("{e}"))),
-        }
+        ode::dopri5(&sys, y, h, h_next, tolerance, limits).map(|_| ())
     }
 
-    fn save(&self, w: &mut StateWriter<'_>) {
-        Integration { y: self.y, h: self.h, master_tolerance: self.master_tolerance }.save(w);
+    fn write_outputs(physics: &Physics, y: &State, v: &mut Values) {
+        let robot = &physics.robot;
+        let o = robot.observe(y);
+        let d = 2.0 * PI / f64::from(v.integer(ENC_COUNTS));
+        let p_atm = robot.parameters.drive.p_atm();
+        for j in 0..2 {
+            v.set_real(Q[j], y[plant::Q + j]);
+            v.set_real(DQ[j], y[plant::DQ + j]);
+            v.set_real(Q_ENC[j], (y[plant::Q + j] / d).round() * d);
+            v.set_real(TAU[j], o.torque[j]);
+        }
+        for i in 0..4 {
+            v.set_real(P[i], y[plant::P + i] - p_atm);
+            v.set_real(F[i], o.force[i]);
+        }
+        v.set_real(X_TCP, o.tcp[0]);
+        v.set_real(Y_TCP, o.tcp[1]);
     }
 
-    fn restore(&mut self, r: &mut StateReader<'_>, v: &Values, restored: Restored) -> Result<(), SnapshotError> {
-        const NAMES: [&str; plant::N] = ["q1", "q2", "dq1", "dq2", "p1", "p2", "p3", "p4", "s1", "s2", "s3", "s4"];
-        let i = Integration::read(r, &NAMES, restored.initialized)?;
-        (self.y, self.h, self.master_tolerance) = (i.y, i.h, i.master_tolerance);
-        if !restored.initialized {
-            return Ok(()); // initialization sets all of it again
-        }
-        self.derive(v);
-        if let Some(robot) = &self.robot {
-            if let Some(why) = self.outside(robot, &self.y) {
-                return Err(SnapshotError::Rejected(why));
-            }
-            for i in 0..4 {
-                let s = self.y[plant::S + i];
-                if s.abs() > 1.0 {
-                    return Err(SnapshotError::Rejected(format!("spool s{} = {s} lies outside [-1, 1]", i + 1)));
-                }
-            }
-        }
-        Ok(())
+    fn outside(physics: &Physics, y: &State) -> Option<String> {
+        outside(&physics.robot, y)
+    }
+
+    fn check_restored(_physics: &Physics, y: &State) -> Option<String> {
+        (0..4).map(|i| y[plant::S + i]).position(|s| s.abs() > 1.0).map(|i| format!("spool s{} = {} lies outside [-1, 1]", i + 1, y[plant::S + i]))
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use fmi2_slave::{Experiment, Model};
 
     #[test]
     fn declaration_follows_the_rules() {
@@ -360,6 +292,11 @@ mod tests {
         let d = 2.0 * PI / 1000.0;
         assert_eq!(v.real(Q_ENC[0]), 20.0 * d);
         assert_eq!(v.real(Q_ENC[1]), -32.0 * d);
+    }
+
+    #[test]
+    fn the_advice_names_the_step_limit() {
+        assert!(<Arm as ContinuousPlant<{ plant::N }>>::ADVICE.contains(&format!("the limit is {MAX_STEPS} steps")));
     }
 
     #[test]

@@ -1,4 +1,5 @@
 use super::*;
+use fmi2_slave::{Experiment, Model, Restored, StateReader, StateWriter};
 use fmi2_slave::variables::check_declaration;
 
 const EXP: Experiment = Experiment { start_time: 0.0, stop_time: None, tolerance: None };
