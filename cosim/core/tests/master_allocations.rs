@@ -32,24 +32,28 @@ fn allocations_of_run(sys: System, stop: f64) -> usize {
     made
 }
 
+/// Runs of 500 and 1500 steps of a freshly wired system allocate the same.
+fn assert_no_allocation_per_step(what: &str, wired: &dyn Fn() -> System) {
+    let (short, long) = (allocations_of_run(wired(), 0.5), allocations_of_run(wired(), 1.5));
+    assert_eq!(short, long, "{what}: {short} allocations in 500 steps, {long} in 1500");
+}
+
 #[test]
 fn a_longer_closed_loop_run_allocates_no_more() {
     for (file, log) in [("MuscleArmClosedLoop.ssp", "plant.theta"), ("PneumaticMusclePair.ssp", "plant.phi"), ("PneumaticRobotArm.ssp", "plant.q1")] {
         let ssp = Ssp::load(&dist(file)).unwrap();
-        let wired = || {
+        assert_no_allocation_per_step(file, &|| {
             let mut sys = ssp.system().unwrap();
             sys.log(log, log).unwrap();
             sys
-        };
-        let (short, long) = (allocations_of_run(wired(), 0.5), allocations_of_run(wired(), 1.5));
-        assert_eq!(short, long, "{file}: {short} allocations in 500 steps, {long} in 1500");
+        });
     }
 }
 
 #[test]
 fn signals_driving_inputs_allocate_nothing_per_step() {
     let fmu = Fmu::load(&dist("FirstOrderDeadTime.fmu")).unwrap();
-    let wired = || {
+    assert_no_allocation_per_step("a sine driving FirstOrderDeadTime", &|| {
         let mut sys = System::new();
         sys.add("fopdt", &fmu).unwrap();
         let sine = Arc::new(Sine { offset: 1.0, amplitude: 0.5, frequency: 2.0, phase: 0.0 });
@@ -57,9 +61,7 @@ fn signals_driving_inputs_allocate_nothing_per_step() {
         sys.log("fopdt.y", "y").unwrap();
         sys.log_signal(sine, "u", "");
         sys
-    };
-    let (short, long) = (allocations_of_run(wired(), 0.5), allocations_of_run(wired(), 1.5));
-    assert_eq!(short, long, "{short} allocations in 500 steps, {long} in 1500");
+    });
 }
 
 #[test]
