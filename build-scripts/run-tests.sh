@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The project's test command: installs the test environment, builds the
-# FMUs into dist/, checks clippy and the API docs, runs the Rust tests (all
+# FMUs into dist/, checks the layout (rustfmt), clippy and the API docs, runs the Rust tests (all
 # crates, including the ABI check against fmi-sys), the fuzzers over every
 # FMU (deterministic: the regression corpus and the committed seeds, with a
 # valgrind subset) and the Python tests that drive the packaged FMUs.
 #
 #   bash build-scripts/run-tests.sh                  # every stage
-#   bash build-scripts/run-tests.sh --stage fuzz     # one stage (env, fmus, clippy, docs, rust, fuzz, python)
+#   bash build-scripts/run-tests.sh --stage fuzz     # one stage (env, fmus, fmt, clippy, docs, rust, fuzz, python)
 #   bash build-scripts/run-tests.sh -k hil           # arguments after the options go to pytest
 #
 # Nothing in it is drawn by chance: the same tree gives the same verdict.
@@ -19,7 +19,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 only=""
 if [ "${1:-}" = "--stage" ]; then
-  only="${2:?--stage needs a name: env, fmus, clippy, docs, rust, fuzz or python}"
+  only="${2:?--stage needs a name: env, fmus, fmt, clippy, docs, rust, fuzz or python}"
   shift 2
 fi
 start=$SECONDS
@@ -55,13 +55,14 @@ else
   stage env "test environment (apt, pip; log in target/setup-test-env.log)" bash build-scripts/setup-test-env.sh
   stage fmus "FMUs into dist/" bash build-scripts/build-fmus.sh
 fi
+stage fmt "rustfmt (rustfmt.toml)" cargo fmt --all --check
 stage clippy "clippy" cargo clippy --workspace --all-targets --locked -- -D warnings
 stage docs "API docs" env RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --workspace --locked
 stage rust "Rust tests" cargo test --workspace --locked
 stage fuzz "fuzzers (regression corpus, committed seeds, a valgrind subset)" bash build-scripts/fuzz.sh
 stage python "Python tests (two workers)" .venv/bin/python -m pytest -q -n 2 --dist loadfile tests "$@"
 if [ "$ran" = 0 ]; then
-  echo "run-tests.sh: no stage named '$only' (env, fmus, clippy, docs, rust, fuzz, python)" >&2
+  echo "run-tests.sh: no stage named '$only' (env, fmus, fmt, clippy, docs, rust, fuzz, python)" >&2
   exit 2
 fi
 what="all tests passed"

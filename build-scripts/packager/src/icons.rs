@@ -141,15 +141,19 @@ pub fn png(icon: Icon) -> Result<Vec<u8>, String> {
         }
         Icon::Signal => {
             c.line(&[(10.0, 10.0), (10.0, 90.0), (92.0, 90.0)], INK, 2.5);
-            let step: Vec<(f32, f32)> = (0..=40).map(|k| {
-                let x = 12.0 + 2.0 * k as f32;
-                (x, 80.0 - 30.0 * (1.0 + ((x - 45.0) / 6.0).tanh()) / 2.0)
-            }).collect();
+            let step: Vec<(f32, f32)> = (0..=40)
+                .map(|k| {
+                    let x = 12.0 + 2.0 * k as f32;
+                    (x, 80.0 - 30.0 * (1.0 + ((x - 45.0) / 6.0).tanh()) / 2.0)
+                })
+                .collect();
             c.line(&step, ACCENT, 3.0);
-            let sine: Vec<(f32, f32)> = (0..=40).map(|k| {
-                let x = 12.0 + 2.0 * k as f32;
-                (x, 30.0 - 12.0 * (x / 8.0).sin())
-            }).collect();
+            let sine: Vec<(f32, f32)> = (0..=40)
+                .map(|k| {
+                    let x = 12.0 + 2.0 * k as f32;
+                    (x, 30.0 - 12.0 * (x / 8.0).sin())
+                })
+                .collect();
             c.line(&sine, BLUE, 3.0);
         }
         Icon::Block => {
@@ -160,11 +164,13 @@ pub fn png(icon: Icon) -> Result<Vec<u8>, String> {
         Icon::Response => {
             c.line(&[(10.0, 10.0), (10.0, 90.0), (92.0, 90.0)], INK, 2.5);
             c.line(&[(12.0, 86.0), (26.0, 86.0), (26.0, 20.0), (90.0, 20.0)], BLUE, 2.0);
-            let resp: Vec<(f32, f32)> = (0..=40).map(|k| {
-                let x = 12.0 + 2.0 * k as f32;
-                let t = (x - 40.0).max(0.0);
-                (x, 86.0 - 62.0 * (1.0 - (-t / 12.0).exp()))
-            }).collect();
+            let resp: Vec<(f32, f32)> = (0..=40)
+                .map(|k| {
+                    let x = 12.0 + 2.0 * k as f32;
+                    let t = (x - 40.0).max(0.0);
+                    (x, 86.0 - 62.0 * (1.0 - (-t / 12.0).exp()))
+                })
+                .collect();
             c.line(&resp, ACCENT, 3.0);
         }
     }

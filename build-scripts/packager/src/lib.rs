@@ -31,7 +31,14 @@ pub use ssv::parameter_file;
 pub fn all_fmus() -> Result<Vec<FmuSpec>, String> {
     let mut all = Vec::new();
     for f in FMUS {
-        all.push(FmuSpec { info: f.info, library: f.library, docs: f.docs, parameter_sets: f.parameter_sets, plant: f.plant, icon: f.icon });
+        all.push(FmuSpec {
+            info: f.info,
+            library: f.library,
+            docs: f.docs,
+            parameter_sets: f.parameter_sets,
+            plant: f.plant,
+            icon: f.icon,
+        });
         if f.plant {
             all.push(FmuSpec {
                 info: bench_proxy::proxy_info(f.info)?,
@@ -121,8 +128,7 @@ fn fmi2_host_library_file(lib_name: &str) -> String {
 pub fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<(), String> {
     let file = File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
-    let options =
-        zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
+    let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
     for (name, data) in entries {
         zip.start_file(name.as_str(), options).map_err(|e| format!("{name}: {e}"))?;
         zip.write_all(data).map_err(|e| format!("{name}: {e}"))?;

@@ -62,7 +62,9 @@ fn main() -> ExitCode {
             let id = spec.info.model_identifier;
             if let Some(dir) = &descriptions {
                 let xml = model_description(spec).map_err(|e| format!("{id}: {e}"))?;
-                std::fs::create_dir_all(dir).and_then(|_| std::fs::write(dir.join(format!("{id}.xml")), xml)).map_err(|e| format!("{id}: {e}"))?;
+                std::fs::create_dir_all(dir)
+                    .and_then(|_| std::fs::write(dir.join(format!("{id}.xml")), xml))
+                    .map_err(|e| format!("{id}: {e}"))?;
             }
             println!("wrote {}", package(spec, &lib_dir, &docs, &out).map_err(|e| format!("{id}: {e}"))?.display());
         }

@@ -95,12 +95,7 @@ fn connectors(info: &ModelInfo) -> ssd::Connectors {
 }
 
 fn link(a: Option<&str>, ac: &str, b: Option<&str>, bc: &str) -> Connection {
-    Connection {
-        start_element: a.map(Into::into),
-        start_connector: ac.into(),
-        end_element: b.map(Into::into),
-        end_connector: bc.into(),
-    }
+    Connection { start_element: a.map(Into::into), start_connector: ac.into(), end_element: b.map(Into::into), end_connector: bc.into() }
 }
 
 fn bind(file: &str) -> Option<ParameterBindings> {
@@ -152,7 +147,12 @@ fn files(spec: &SystemSpec, fmus: &[FmuSpec]) -> Result<Vec<(String, File)>, Str
                 v.extend(experiment_values(e, &c.name));
                 out.push((
                     c.name.clone(),
-                    (format!("{}.{set_name}.{}", c.name, e.name), format!("{set_name}.{}", e.name), format!("{} {}", set.description, e.description), v),
+                    (
+                        format!("{}.{set_name}.{}", c.name, e.name),
+                        format!("{set_name}.{}", e.name),
+                        format!("{} {}", set.description, e.description),
+                        v,
+                    ),
                 ));
             }
         }

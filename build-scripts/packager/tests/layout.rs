@@ -27,7 +27,8 @@ fn unsafe_code(line: &str) -> bool {
     let code = line.split("//").next().unwrap_or("");
     // Drop string literals.
     let code: String = code.split('"').step_by(2).collect::<Vec<_>>().join("\"\"");
-    let words: Vec<&str> = code.split(|c: char| !(c.is_alphanumeric() || c == '_' || c == '{' || c == '(')).filter(|w| !w.is_empty()).collect();
+    let words: Vec<&str> =
+        code.split(|c: char| !(c.is_alphanumeric() || c == '_' || c == '{' || c == '(')).filter(|w| !w.is_empty()).collect();
     words.windows(2).any(|w| w[0] == "unsafe" && (w[1].starts_with('{') || w[1] == "impl" || w[1] == "fn" || w[1].starts_with('(')))
         || code.contains("unsafe {")
         || code.contains("#[unsafe(")
@@ -85,16 +86,37 @@ fn the_generic_layers_know_no_system() {
     // of muscles, valves and bodies, the experiments, and every FMU crate
     // (a cdylib).
     let fmu_crate = |name: &str| {
-        ["fmu-plant", "fmu-controller", "fmu-common"].iter().any(|d| {
-            std::fs::read_to_string(root.join(d).join(name).join("Cargo.toml")).is_ok_and(|m| m.contains("cdylib"))
-        })
+        ["fmu-plant", "fmu-controller", "fmu-common"]
+            .iter()
+            .any(|d| std::fs::read_to_string(root.join(d).join(name).join("Cargo.toml")).is_ok_and(|m| m.contains("cdylib")))
     };
     let specific = |name: &str| {
-        ["hydraulics", "mckibben", "pneumatics", "rigid-body", "two-link", "pneumatic-robot", "meller2018", "takosoglu2020", "hildebrandt2005", "fmu-packager"]
-            .contains(&name)
+        [
+            "hydraulics",
+            "mckibben",
+            "pneumatics",
+            "rigid-body",
+            "two-link",
+            "pneumatic-robot",
+            "meller2018",
+            "takosoglu2020",
+            "hildebrandt2005",
+            "fmu-packager",
+        ]
+        .contains(&name)
             || fmu_crate(name)
     };
-    let generic = ["fmi2/schema", "fmi2/slave", "fmi2/host", "fmi2/plant", "physics/ode", "physics/signals", "systems/spec", "cosim/core", "cosim/fuzz"];
+    let generic = [
+        "fmi2/schema",
+        "fmi2/slave",
+        "fmi2/host",
+        "fmi2/plant",
+        "physics/ode",
+        "physics/signals",
+        "systems/spec",
+        "cosim/core",
+        "cosim/fuzz",
+    ];
     for crate_dir in generic {
         for dep in dependencies(&root.join(crate_dir).join("Cargo.toml")) {
             assert!(!specific(&dep), "{crate_dir} depends on {dep}, which names a system");
@@ -104,7 +126,13 @@ fn the_generic_layers_know_no_system() {
 
 #[test]
 fn the_scan_sees_unsafe_code_and_only_that() {
-    for yes in ["    unsafe { x() }", "pub unsafe fn f() {}", "unsafe impl Send for X {}", "#[unsafe(no_mangle)]", "pub unsafe extern \"C\" fn f(c: u8) {}"] {
+    for yes in [
+        "    unsafe { x() }",
+        "pub unsafe fn f() {}",
+        "unsafe impl Send for X {}",
+        "#[unsafe(no_mangle)]",
+        "pub unsafe extern \"C\" fn f(c: u8) {}",
+    ] {
         assert!(unsafe_code(yes), "{yes}");
     }
     for no in ["type F = Option<unsafe extern \"C\" fn(u8)>;", "#![forbid(unsafe_code)]", "// unsafe { }", "let s = \"unsafe { }\";"] {

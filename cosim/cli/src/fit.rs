@@ -2,13 +2,13 @@
 //! one) fitted to a recorded run by least squares (`cosim::fit`).
 
 use crate::pair;
-use cosim::system::number_with_unit as value_with_unit;
 use cosim::fit::{FitParameter, FitProblem, Options, fit_system};
 use cosim::format::{column, sig};
 use cosim::plot::{BLACK, PALETTE, Series, canvas, err, panel};
 use cosim::recorded::Recorded;
 use cosim::report::{Cell, Page, command_line};
 use cosim::system::Value;
+use cosim::system::number_with_unit as value_with_unit;
 use cosim::{Fmu, System};
 use std::path::{Path, PathBuf};
 
@@ -154,14 +154,31 @@ pub fn fit(a: FitArgs) -> Result<(), String> {
         started.elapsed().as_secs_f64(),
         s.stop
     );
-    let mut table = [column("parameter", ""), column("value", "SI"), column("ci95", "SI"), column("unit", ""), column("lower", "SI"), column("upper", "SI"), column("start", "SI")].join(",");
+    let mut table = [
+        column("parameter", ""),
+        column("value", "SI"),
+        column("ci95", "SI"),
+        column("unit", ""),
+        column("lower", "SI"),
+        column("upper", "SI"),
+        column("start", "SI"),
+    ]
+    .join(",");
     table.push('\n');
     let mut rows = Vec::new();
     for (k, p) in problem.parameters.iter().enumerate() {
         let unit = unit_of(&p.path);
         let bound = if s.at_bound[k] { " (at its bound)" } else { "" };
         println!("  {} = {} +- {} {unit} (95 %){bound}", p.path, sig(s.x[k], 6), sig(s.ci95[k], 3));
-        table.push_str(&format!("{},{},{},{unit},{},{},{}\n", p.path, sig(s.x[k], 10), sig(s.ci95[k], 4), sig(p.lower, 10), sig(p.upper, 10), sig(p.start, 10)));
+        table.push_str(&format!(
+            "{},{},{},{unit},{},{},{}\n",
+            p.path,
+            sig(s.x[k], 10),
+            sig(s.ci95[k], 4),
+            sig(p.lower, 10),
+            sig(p.upper, 10),
+            sig(p.start, 10)
+        ));
         rows.push(vec![
             Cell::text(&p.path),
             Cell::number(sig(s.x[k], 6)),
@@ -215,7 +232,12 @@ pub fn fit(a: FitArgs) -> Result<(), String> {
         s.stop
     ));
     page.table("fit", "Fitted parameters (SI)", &["parameter", "value", "± 95 %", "unit", "start", "bounds"], &rows);
-    let rms: Vec<Vec<Cell>> = problem.outputs.iter().zip(&result.rms).map(|(o, r)| vec![Cell::text(o), Cell::number(sig(*r, 4)), Cell::text(unit_of(o))]).collect();
+    let rms: Vec<Vec<Cell>> = problem
+        .outputs
+        .iter()
+        .zip(&result.rms)
+        .map(|(o, r)| vec![Cell::text(o), Cell::number(sig(*r, 4)), Cell::text(unit_of(o))])
+        .collect();
     page.table("rms", "RMS of measured - simulated", &["output", "RMS", "unit"], &rms);
     page.svg_file("Measured and simulated outputs after the fit", &svg)?;
     std::fs::write(a.out.join("report.html"), page.finish()).map_err(|e| format!("{}: {e}", a.out.display()))?;

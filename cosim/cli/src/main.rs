@@ -16,7 +16,11 @@ use std::process::ExitCode;
 use std::sync::Arc;
 
 #[derive(Parser)]
-#[command(name = "cosim", version, about = "FMI 2.0 co-simulation master for the McKibben muscle FMUs (and any co-simulation FMU or SSP system)")]
+#[command(
+    name = "cosim",
+    version,
+    about = "FMI 2.0 co-simulation master for the McKibben muscle FMUs (and any co-simulation FMU or SSP system)"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -2,8 +2,8 @@
 //! declared system, evaluated by that system's experiments (the one place
 //! that names systems is `evaluator` below: one line per paper).
 
-use cosim::system::number_with_unit as value_with_unit;
 use cosim::sweep::{self, Design, Distribution, Evaluator, Factor, Kind};
+use cosim::system::number_with_unit as value_with_unit;
 use std::path::PathBuf;
 
 #[derive(clap::Args)]

@@ -99,9 +99,8 @@ impl fmt::Display for Served {
 
 /// The value references of the plant's Real inputs and outputs, in order.
 pub fn interface(fmu: &Fmu) -> (Vec<u32>, Vec<u32>) {
-    let of = |c: &str| {
-        fmu.md.variables().iter().filter(|v| v.causality == c && v.kind() == Type::Real).map(|v| v.value_reference).collect()
-    };
+    let of =
+        |c: &str| fmu.md.variables().iter().filter(|v| v.causality == c && v.kind() == Type::Real).map(|v| v.value_reference).collect();
     (of("input"), of("output"))
 }
 

@@ -70,9 +70,9 @@ pub struct Solution {
 /// build.
 pub fn t975(dof: usize) -> f64 {
     const TABLE: [f64; 30] = [
-        12.706205, 4.302653, 3.182446, 2.776445, 2.570582, 2.446912, 2.364624, 2.306004, 2.262157, 2.228139, 2.200985,
-        2.178813, 2.160369, 2.144787, 2.131450, 2.119905, 2.109816, 2.100922, 2.093024, 2.085963, 2.079614, 2.073873,
-        2.068658, 2.063899, 2.059539, 2.055529, 2.051831, 2.048407, 2.045230, 2.042272,
+        12.706205, 4.302653, 3.182446, 2.776445, 2.570582, 2.446912, 2.364624, 2.306004, 2.262157, 2.228139, 2.200985, 2.178813, 2.160369,
+        2.144787, 2.131450, 2.119905, 2.109816, 2.100922, 2.093024, 2.085963, 2.079614, 2.073873, 2.068658, 2.063899, 2.059539, 2.055529,
+        2.051831, 2.048407, 2.045230, 2.042272,
     ];
     if dof == 0 {
         return f64::NAN;
@@ -356,8 +356,7 @@ pub fn fit_system(
             sys.set(&p.path, &Value::si(*v)).map_err(|e| format!("parameter {}: {e}", p.path))?;
         }
         for (d, table) in problem.drive.iter().zip(&drives) {
-            sys.drive(d, Arc::clone(table) as Arc<dyn signals::Signal>, crate::Order::Value)
-                .map_err(|e| format!("input {d}: {e}"))?;
+            sys.drive(d, Arc::clone(table) as Arc<dyn signals::Signal>, crate::Order::Value).map_err(|e| format!("input {d}: {e}"))?;
         }
         for o in &problem.outputs {
             sys.log(o, o)?;

@@ -26,10 +26,12 @@ pub fn parse_column(header: &str) -> (&str, &str) {
 
 /// The fewest decimals (at most 12) that write multiples of `step` exactly.
 pub fn decimals_of(step: f64) -> usize {
-    (0..=12).find(|&d| {
-        let scaled = step * 10f64.powi(d as i32);
-        (scaled - scaled.round()).abs() < 1e-9 * scaled.abs().max(1.0)
-    }).unwrap_or(12)
+    (0..=12)
+        .find(|&d| {
+            let scaled = step * 10f64.powi(d as i32);
+            (scaled - scaled.round()).abs() < 1e-9 * scaled.abs().max(1.0)
+        })
+        .unwrap_or(12)
 }
 
 /// `x` with `decimals` decimals (`-0` written as `0`).

@@ -373,7 +373,10 @@ mod tests {
         assert!(e.to_string().contains("at least 8 samples"), "{e}");
         let mut bad = y.clone();
         bad[7] = f64::NAN;
-        assert_eq!(tangent(&t, &u, &bad, step, TangentOptions::default()), Err(IdentifyError::BadSample { index: 7, why: "not a finite number" }));
+        assert_eq!(
+            tangent(&t, &u, &bad, step, TangentOptions::default()),
+            Err(IdentifyError::BadSample { index: 7, why: "not a finite number" })
+        );
         let flat = vec![1.0; t.len()];
         assert_eq!(tangent(&t, &u, &flat, step, TangentOptions::default()), Err(IdentifyError::NoResponse));
     }

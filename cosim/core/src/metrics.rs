@@ -174,8 +174,11 @@ pub fn indices(t: &[f64], e: &[f64], u: &[f64], u_rest: f64, from: f64, band: f6
 pub fn decay_ratio(t: &[f64], y: &[f64], t0: f64, final_value: f64) -> Option<f64> {
     let s = t.partition_point(|&x| x < t0);
     let y = &y[s..];
-    let peaks: Vec<f64> =
-        (1..y.len().saturating_sub(1)).filter(|&k| y[k] > y[k - 1] && y[k] >= y[k + 1] && y[k] > final_value).map(|k| y[k]).take(2).collect();
+    let peaks: Vec<f64> = (1..y.len().saturating_sub(1))
+        .filter(|&k| y[k] > y[k - 1] && y[k] >= y[k + 1] && y[k] > final_value)
+        .map(|k| y[k])
+        .take(2)
+        .collect();
     match peaks[..] {
         [a, b] => Some((b - final_value) / (a - final_value)),
         _ => None,
@@ -236,7 +239,12 @@ mod tests {
         // |H| of 1/(1 + j f/20) at 1 ... 100 Hz: -3.01 dB at the corner.
         let points: Vec<FrequencyPoint> = [1.0, 5.0, 10.0, 19.0, 21.0, 50.0, 100.0]
             .iter()
-            .map(|&f: &f64| FrequencyPoint { frequency: f, magnitude_db: -10.0 * (1.0 + (f / 20.0).powi(2)).log10(), phase_deg: 0.0, rms_error: 0.0 })
+            .map(|&f: &f64| FrequencyPoint {
+                frequency: f,
+                magnitude_db: -10.0 * (1.0 + (f / 20.0).powi(2)).log10(),
+                phase_deg: 0.0,
+                rms_error: 0.0,
+            })
             .collect();
         let b = bandwidth(&points, 3.0).unwrap();
         assert!((b - 20.0).abs() < 0.1, "{b}");
@@ -297,10 +305,8 @@ mod tests {
     fn step_metrics_of_a_known_response() {
         // Second-order-like response sampled at 1 kHz from t0 = 1.
         let t: Vec<f64> = (0..=5000).map(|k| k as f64 * 1e-3).collect();
-        let y: Vec<f64> = t
-            .iter()
-            .map(|&x| if x < 1.0 { 0.0 } else { 1.0 - (-(x - 1.0) * 3.0).exp() * (10.0 * (x - 1.0)).cos() })
-            .collect();
+        let y: Vec<f64> =
+            t.iter().map(|&x| if x < 1.0 { 0.0 } else { 1.0 - (-(x - 1.0) * 3.0).exp() * (10.0 * (x - 1.0)).cos() }).collect();
         let m = step_metrics(&t, &y, 0.0, 1.0, 1.0, 0.05);
         // First crossing of 1: cos(10 τ) = 0 → τ = π/20.
         assert!((m.rise.unwrap() - PI / 20.0).abs() < 1.5e-3);

@@ -164,7 +164,8 @@ where
         .map_err(err)?;
     for (k, (_, c, data)) in series.iter().enumerate() {
         let c = *c;
-        let finite: Vec<(f64, f64)> = data.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite() && (!style.log_x || p.0 > 0.0)).collect();
+        let finite: Vec<(f64, f64)> =
+            data.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite() && (!style.log_x || p.0 > 0.0)).collect();
         let points = k < style.points_only;
         if !points {
             chart.draw_series(LineSeries::new(finite.iter().copied(), c.stroke_width(2))).map_err(err)?;
@@ -245,10 +246,22 @@ pub fn box_panel(area: &Area<'_>, title: &str, y_label: &str, boxes: &[BoxSeries
 /// A histogram of each sample in `bins` equal bins over their common
 /// range, as outlined steps (several samples overlay without hiding each
 /// other); y is the fraction of each sample's finite values per bin.
-pub fn histogram_panel(area: &Area<'_>, title: &str, x_label: &str, samples: &[(String, RGBColor, Vec<f64>)], bins: usize) -> Result<(), String> {
+pub fn histogram_panel(
+    area: &Area<'_>,
+    title: &str,
+    x_label: &str,
+    samples: &[(String, RGBColor, Vec<f64>)],
+    bins: usize,
+) -> Result<(), String> {
     let all = samples.iter().flat_map(|s| s.2.iter().copied()).filter(|x| x.is_finite());
     let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
-    let (lo, hi) = if lo.is_finite() && hi > lo { (lo, hi) } else if lo.is_finite() { (lo - 0.5, lo + 0.5) } else { (0.0, 1.0) };
+    let (lo, hi) = if lo.is_finite() && hi > lo {
+        (lo, hi)
+    } else if lo.is_finite() {
+        (lo - 0.5, lo + 0.5)
+    } else {
+        (0.0, 1.0)
+    };
     let bins = bins.max(1);
     let width = (hi - lo) / bins as f64;
     let series: Vec<Series> = samples

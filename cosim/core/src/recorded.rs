@@ -29,10 +29,13 @@ impl Recorded {
         if headers.len() < 2 {
             return Err(format!("{source}: needs at least two columns, the header has {}", headers.len()));
         }
-        let names: Vec<(String, String)> = headers.iter().map(|h| {
-            let (n, u) = parse_column(h);
-            (n.to_owned(), u.to_owned())
-        }).collect();
+        let names: Vec<(String, String)> = headers
+            .iter()
+            .map(|h| {
+                let (n, u) = parse_column(h);
+                (n.to_owned(), u.to_owned())
+            })
+            .collect();
         if let Some((k, u)) = key {
             if names[0].0 != k || names[0].1 != u {
                 return Err(format!("{source}: the first column must be `{k} [{u}]`, not `{}`", &headers[0]));
@@ -54,7 +57,8 @@ impl Recorded {
                 return Err(format!("{source}: line {line} has {} cells, the header {}", row.len(), names.len()));
             }
             for (c, cell) in row.iter().enumerate() {
-                let v: f64 = cell.parse().map_err(|_| format!("{source}: line {line}, column `{}`: `{cell}` is not a number", names[c].0))?;
+                let v: f64 =
+                    cell.parse().map_err(|_| format!("{source}: line {line}, column `{}`: `{cell}` is not a number", names[c].0))?;
                 if !v.is_finite() {
                     return Err(format!("{source}: line {line}, column `{}`: {cell} is not a finite number", names[c].0));
                 }

@@ -165,12 +165,7 @@ const BURST: usize = 64;
 
 /// Takes what arrived on `socket` (up to [`BURST`] datagrams) into `pump`;
 /// whether anything did. `keep(from)` says whether a datagram counts.
-fn take(
-    socket: &UdpSocket,
-    buf: &mut [u8],
-    pump: &mut Pump<'_>,
-    mut keep: impl FnMut(SocketAddr) -> bool,
-) -> Result<bool, String> {
+fn take(socket: &UdpSocket, buf: &mut [u8], pump: &mut Pump<'_>, mut keep: impl FnMut(SocketAddr) -> bool) -> Result<bool, String> {
     let mut any = false;
     for _ in 0..BURST {
         match socket.recv_from(buf) {

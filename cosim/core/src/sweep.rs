@@ -97,9 +97,7 @@ impl Distribution {
         match self {
             Distribution::Uniform { low, high } => rand_distr::Uniform::new(*low, *high).map_or(*low, |u| u.sample(rng)),
             Distribution::Normal { mean, sd } => rand_distr::Normal::new(*mean, *sd).map_or(*mean, |n| n.sample(rng)),
-            Distribution::LogNormal { median, sigma } => {
-                rand_distr::LogNormal::new(median.ln(), *sigma).map_or(*median, |n| n.sample(rng))
-            }
+            Distribution::LogNormal { median, sigma } => rand_distr::LogNormal::new(median.ln(), *sigma).map_or(*median, |n| n.sample(rng)),
             Distribution::Levels(v) => {
                 let k = rand_distr::Uniform::new(0, v.len()).map_or(0, |u| u.sample(rng));
                 v[k]
@@ -236,7 +234,11 @@ pub trait Evaluator: Sync {
     /// empty) in SI. By default only SI is taken.
     fn to_si(&self, path: &str, value: f64, unit: &str) -> Result<f64, String> {
         let si = self.parameter_unit(path)?;
-        if unit.is_empty() || unit == si { Ok(value) } else { Err(format!("{path} is in {si}; `{unit}` is not a unit this system converts")) }
+        if unit.is_empty() || unit == si {
+            Ok(value)
+        } else {
+            Err(format!("{path} is in {si}; `{unit}` is not a unit this system converts"))
+        }
     }
 }
 
@@ -367,14 +369,8 @@ pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Res
     if range.end > design.len() || range.start >= range.end {
         return Err(format!("points {}..{} are not within the {} points of the sweep", range.start, range.end, design.len()));
     }
-    let fingerprint = format!(
-        "{}\n{}\npoints {}..{}\n{}\n",
-        evaluator.describe(),
-        design.describe(),
-        range.start,
-        range.end,
-        header.join(",")
-    );
+    let fingerprint =
+        format!("{}\n{}\npoints {}..{}\n{}\n", evaluator.describe(), design.describe(), range.start, range.end, header.join(","));
     let mut lines: Vec<(usize, String)> = Vec::new();
     let mut journal = None;
     if let Some(out) = &options.out {
@@ -410,7 +406,12 @@ pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Res
             f.set_len(complete as u64).map_err(|e| format!("{}: {e}", partial.display()))?;
             if options.progress {
                 let what = if finished { "finished" } else { "interrupted" };
-                eprintln!("  resuming: {} of {} points already done in the {what} {}", lines.len(), range.len(), if finished { out.display() } else { partial.display() });
+                eprintln!(
+                    "  resuming: {} of {} points already done in the {what} {}",
+                    lines.len(),
+                    range.len(),
+                    if finished { out.display() } else { partial.display() }
+                );
             }
         } else {
             if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {

@@ -131,7 +131,10 @@ pub struct System {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {
     /// A number, in SI or in `unit` (a display unit of the variable).
-    Number { value: f64, unit: String },
+    Number {
+        value: f64,
+        unit: String,
+    },
     Boolean(bool),
     Text(String),
 }

@@ -20,10 +20,7 @@ impl Table {
         Table {
             id: id.to_owned(),
             caption: caption.to_owned(),
-            header: header
-                .iter()
-                .map(|(n, u)| ((*n).to_owned(), (*u).to_owned()))
-                .collect(),
+            header: header.iter().map(|(n, u)| ((*n).to_owned(), (*u).to_owned())).collect(),
             rows: Vec::new(),
         }
     }
@@ -48,18 +45,7 @@ impl Table {
         let mut s = self.heads(true).join(",");
         s.push('\n');
         for r in &self.rows {
-            s.push_str(
-                &r.iter()
-                    .map(|c| {
-                        if c.contains(',') {
-                            format!("\"{c}\"")
-                        } else {
-                            c.clone()
-                        }
-                    })
-                    .collect::<Vec<_>>()
-                    .join(","),
-            );
+            s.push_str(&r.iter().map(|c| if c.contains(',') { format!("\"{c}\"") } else { c.clone() }).collect::<Vec<_>>().join(","));
             s.push('\n');
         }
         s
@@ -69,23 +55,14 @@ impl Table {
     pub fn text(&self) -> String {
         let heads = self.heads(false);
         let width = |c: usize| {
-            self.rows
-                .iter()
-                .map(|r| r.get(c).map_or(0, |x| x.chars().count()))
-                .chain([heads[c].chars().count()])
-                .max()
-                .unwrap_or(0)
+            self.rows.iter().map(|r| r.get(c).map_or(0, |x| x.chars().count())).chain([heads[c].chars().count()]).max().unwrap_or(0)
         };
         let widths: Vec<usize> = (0..heads.len()).map(width).collect();
         let line = |cells: &[String]| {
             let mut l = String::from(" ");
             for (c, x) in cells.iter().enumerate() {
                 let w = widths.get(c).copied().unwrap_or(0);
-                let _ = if c == 0 {
-                    write!(l, " {x:<w$}")
-                } else {
-                    write!(l, "  {x:>w$}")
-                };
+                let _ = if c == 0 { write!(l, " {x:<w$}") } else { write!(l, "  {x:>w$}") };
             }
             l.trim_end().to_owned()
         };
@@ -103,17 +80,7 @@ impl Table {
         let rows: Vec<Vec<Cell>> = self
             .rows
             .iter()
-            .map(|r| {
-                r.iter()
-                    .map(|c| {
-                        if c.parse::<f64>().is_ok() {
-                            Cell::number(c.clone())
-                        } else {
-                            Cell::text(c.clone())
-                        }
-                    })
-                    .collect()
-            })
+            .map(|r| r.iter().map(|c| if c.parse::<f64>().is_ok() { Cell::number(c.clone()) } else { Cell::text(c.clone()) }).collect())
             .collect();
         page.table(&self.id, &self.caption, &header, &rows);
     }
@@ -129,9 +96,6 @@ mod tests {
         t.rows.push(vec!["a, b".into(), "1.5".into()]);
         assert_eq!(t.csv(), "case,error [mm]\n\"a, b\",1.5\n");
         let text = t.text();
-        assert!(
-            text.starts_with("a table\n") && text.contains("error [mm]") && text.contains("1.5"),
-            "{text}"
-        );
+        assert!(text.starts_with("a table\n") && text.contains("error [mm]") && text.contains("1.5"), "{text}");
     }
 }

@@ -40,7 +40,9 @@ fn assert_no_allocation_per_step(what: &str, wired: &dyn Fn() -> System) {
 
 #[test]
 fn a_longer_closed_loop_run_allocates_no_more() {
-    for (file, log) in [("MuscleArmClosedLoop.ssp", "plant.theta"), ("PneumaticMusclePair.ssp", "plant.phi"), ("PneumaticRobotArm.ssp", "plant.q1")] {
+    for (file, log) in
+        [("MuscleArmClosedLoop.ssp", "plant.theta"), ("PneumaticMusclePair.ssp", "plant.phi"), ("PneumaticRobotArm.ssp", "plant.q1")]
+    {
         let ssp = Ssp::load(&dist(file)).unwrap();
         assert_no_allocation_per_step(file, &|| {
             let mut sys = ssp.system().unwrap();

@@ -239,11 +239,17 @@ fn run(args: &Args) -> Result<(), String> {
     if args.case.is_some() && (args.seed.is_none() || paths.len() != 1 || modes.len() != 1) {
         return Err("--case replays one case: give --seed, one --fmu and one --mode".into());
     }
-    let seed = args.seed.unwrap_or_else(|| std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(1, |d| d.as_nanos() as u64));
-    println!("fmu-fuzz: seed {seed}, {} FMU(s), modes {:?}, {}", paths.len(), modes.iter().map(|m| m.name()).collect::<Vec<_>>(), match args.cases {
-        Some(n) => format!("{n} cases each"),
-        None => format!("{:.0} s in all", args.seconds),
-    });
+    let seed =
+        args.seed.unwrap_or_else(|| std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(1, |d| d.as_nanos() as u64));
+    println!(
+        "fmu-fuzz: seed {seed}, {} FMU(s), modes {:?}, {}",
+        paths.len(),
+        modes.iter().map(|m| m.name()).collect::<Vec<_>>(),
+        match args.cases {
+            Some(n) => format!("{n} cases each"),
+            None => format!("{:.0} s in all", args.seconds),
+        }
+    );
     watch::start_watchdog(Duration::from_secs_f64(args.hang));
     let table = table::Table::standard();
     let budget = Duration::from_secs_f64(args.seconds / (paths.len() * modes.len()) as f64);

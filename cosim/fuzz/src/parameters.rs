@@ -34,7 +34,12 @@ pub fn run(s: &Subject, w: &mut Watch, rng: &mut Rng, steps: usize, deadline: Op
     // Most cases keep every value inside its range, so that combinations,
     // not single values, are what initialization and stepping meet.
     let clean = rng.u8(..4) != 0;
-    let params: Vec<_> = s.vars.iter().filter(|v| v.causality == "parameter" && !s.is_pinned(v.vr) && if share == 0.0 { few.contains(&v.vr) } else { rng.f64() < share }).cloned().collect();
+    let params: Vec<_> = s
+        .vars
+        .iter()
+        .filter(|v| v.causality == "parameter" && !s.is_pinned(v.vr) && if share == 0.0 { few.contains(&v.vr) } else { rng.f64() < share })
+        .cloned()
+        .collect();
     for v in &params {
         let (st, accepted_wrong) = match v.kind {
             Type::Real => {
@@ -44,16 +49,34 @@ pub fn run(s: &Subject, w: &mut Watch, rng: &mut Rng, steps: usize, deadline: Op
             }
             Type::Integer | Type::Enumeration => {
                 let x = if clean { values::integer_inside(rng, v) } else { values::integer(rng, v) };
-                let st = w.call("fmi2SetInteger", || format!("{} = {x}", v.name), || inst.set_integer(live, Array::Of(&[v.vr]), Array::Of(&[x])));
+                let st = w.call(
+                    "fmi2SetInteger",
+                    || format!("{} = {x}", v.name),
+                    || inst.set_integer(live, Array::Of(&[v.vr]), Array::Of(&[x])),
+                );
                 (st, (!values::in_range(v, f64::from(x))).then(|| format!("`{}` = {x}", v.name)))
             }
             Type::Boolean => {
                 let x = i32::from(rng.bool());
-                (w.call("fmi2SetBoolean", || format!("{} = {x}", v.name), || inst.set_boolean(live, Array::Of(&[v.vr]), Array::Of(&[x]))), None)
+                (
+                    w.call(
+                        "fmi2SetBoolean",
+                        || format!("{} = {x}", v.name),
+                        || inst.set_boolean(live, Array::Of(&[v.vr]), Array::Of(&[x])),
+                    ),
+                    None,
+                )
             }
             Type::String => {
                 let x = values::string(rng);
-                (w.call("fmi2SetString", || format!("{} = {x:?}", v.name), || inst.set_string(live, Array::Of(&[v.vr]), Some(&[Some(x.as_str())]))), None)
+                (
+                    w.call(
+                        "fmi2SetString",
+                        || format!("{} = {x:?}", v.name),
+                        || inst.set_string(live, Array::Of(&[v.vr]), Some(&[Some(x.as_str())])),
+                    ),
+                    None,
+                )
             }
         };
         explained(w, &inst, "fmi2SetXXX", st);

@@ -73,7 +73,8 @@ fn same_bits(a: &[f64], b: &[f64]) -> bool {
 /// `max_calls` random actions, free.
 pub fn run(s: &Subject, table: &Table, w: &mut Watch, rng: &mut Rng, max_calls: usize) {
     let mut args = s.valid_args();
-    let wrong_guid = std::ffi::CString::new(s.guid.to_str().unwrap_or("").replace(|c: char| c.is_ascii_hexdigit(), "0")).unwrap_or_default();
+    let wrong_guid =
+        std::ffi::CString::new(s.guid.to_str().unwrap_or("").replace(|c: char| c.is_ascii_hexdigit(), "0")).unwrap_or_default();
     // Some(what): the arguments are wrong and the FMU must refuse them.
     let mut either = false;
     let expect_refusal = match rng.u8(..40) {
@@ -113,7 +114,12 @@ pub fn run(s: &Subject, table: &Table, w: &mut Watch, rng: &mut Rng, max_calls: 
         }
         _ => None,
     };
-    let (inst, log) = w.timed("fmi2Instantiate", || format!("{args:?}"), || RawInstance::instantiate(&s.api, &args), |(i, _)| if i.is_some() { 0 } else { 3 });
+    let (inst, log) = w.timed(
+        "fmi2Instantiate",
+        || format!("{args:?}"),
+        || RawInstance::instantiate(&s.api, &args),
+        |(i, _)| if i.is_some() { 0 } else { 3 },
+    );
     let mut inst = match (inst, expect_refusal) {
         (Some(i), Some(what)) => {
             w.find("instantiate", format!("fmi2Instantiate accepted {what}"));
@@ -155,7 +161,10 @@ impl Case<'_> {
         }
         let allowed = self.machine != Machine::Fatal && self.table.allows(name, self.machine);
         if !allowed && status <= 2 {
-            self.w.find("state table", format!("{name} returned {} in state {}, where the standard does not allow it", status_name(status), self.machine.name()));
+            self.w.find(
+                "state table",
+                format!("{name} returned {} in state {}, where the standard does not allow it", status_name(status), self.machine.name()),
+            );
         }
         self.machine = after(name, self.machine, status);
     }
@@ -250,7 +259,12 @@ impl Case<'_> {
             1 => Some(values::special(self.rng)),
             _ => None,
         };
-        let st = self.call("fmi2SetupExperiment", || format!("tol {tolerance:?}, start {start}, stop {stop:?}"), t, |i| i.setup_experiment(t, tolerance, start, stop));
+        let st = self.call(
+            "fmi2SetupExperiment",
+            || format!("tol {tolerance:?}, start {start}, stop {stop:?}"),
+            t,
+            |i| i.setup_experiment(t, tolerance, start, stop),
+        );
         if t == Target::Live && st <= 1 {
             if !start.is_finite() || stop.is_some_and(|s| !s.is_finite() || s < start) {
                 self.w.find("argument", format!("fmi2SetupExperiment accepted start {start}, stop {stop:?}"));
@@ -299,7 +313,13 @@ impl Case<'_> {
         let known = self.time;
         let at = if wrong_time {
             let off = known.abs().max(1.0) * 10f64.powf(self.rng.f64() * 6.0 - 3.0);
-            if self.rng.u8(..5) == 0 { f64::NAN } else if self.rng.bool() { known + off } else { known - off }
+            if self.rng.u8(..5) == 0 {
+                f64::NAN
+            } else if self.rng.bool() {
+                known + off
+            } else {
+                known - off
+            }
         } else {
             known
         };
@@ -358,8 +378,10 @@ impl Case<'_> {
     /// a NULL array); for a Set the settable ones mostly, never the pinned.
     fn pick(&mut self, kind: Type, for_set: bool) -> Picked {
         let s = self.s;
-        let of_kind: Vec<usize> = (0..s.vars.len()).filter(|&k| s.vars[k].kind == kind && !(for_set && s.is_pinned(s.vars[k].vr))).collect();
-        let settable: Vec<usize> = of_kind.iter().copied().filter(|&k| matches!(s.vars[k].causality.as_str(), "parameter" | "input")).collect();
+        let of_kind: Vec<usize> =
+            (0..s.vars.len()).filter(|&k| s.vars[k].kind == kind && !(for_set && s.is_pinned(s.vars[k].vr))).collect();
+        let settable: Vec<usize> =
+            of_kind.iter().copied().filter(|&k| matches!(s.vars[k].causality.as_str(), "parameter" | "input")).collect();
         let unknown = s.vars.iter().map(|v| v.vr).max().map_or(0, |m| m + 1);
         let mut p = Picked { vrs: Vec::new(), vars: Vec::new(), null: self.rng.u8(..30) == 0 };
         for _ in 0..self.rng.usize(1..=4) {
@@ -416,11 +438,19 @@ impl Case<'_> {
             }
             Type::Integer | Type::Enumeration => {
                 let mut out = vec![0; n];
-                (self.call("fmi2GetInteger", shown, t, |i| i.get_integer(t, vr, (!to_null).then_some(&mut out[..]))), Vec::new(), Vec::new())
+                (
+                    self.call("fmi2GetInteger", shown, t, |i| i.get_integer(t, vr, (!to_null).then_some(&mut out[..]))),
+                    Vec::new(),
+                    Vec::new(),
+                )
             }
             Type::Boolean => {
                 let mut out = vec![0; n];
-                (self.call("fmi2GetBoolean", shown, t, |i| i.get_boolean(t, vr, (!to_null).then_some(&mut out[..]))), Vec::new(), Vec::new())
+                (
+                    self.call("fmi2GetBoolean", shown, t, |i| i.get_boolean(t, vr, (!to_null).then_some(&mut out[..]))),
+                    Vec::new(),
+                    Vec::new(),
+                )
             }
             Type::String => {
                 let inst = &mut self.inst;
@@ -447,7 +477,8 @@ impl Case<'_> {
             for (x, k) in reals.iter().zip(&p.vars) {
                 if !x.is_finite() {
                     let which = k.map_or("?".to_string(), |k| self.s.vars[k].name.clone());
-                    self.w.find("NaN with OK", format!("fmi2GetReal returned `{which}` = {x} with fmi2OK in state {}", self.machine.name()));
+                    self.w
+                        .find("NaN with OK", format!("fmi2GetReal returned `{which}` = {x} with fmi2OK in state {}", self.machine.name()));
                 }
             }
         }
@@ -462,7 +493,10 @@ impl Case<'_> {
         for k in p.vars.iter().flatten() {
             let v = &self.s.vars[*k];
             if !v.settable(initialized) {
-                self.w.find("state table", format!("{name} set the {} {} `{}` in state {}", v.variability, v.causality, v.name, before.name()));
+                self.w.find(
+                    "state table",
+                    format!("{name} set the {} {} `{}` in state {}", v.variability, v.causality, v.name, before.name()),
+                );
             }
         }
     }
@@ -631,7 +665,9 @@ impl Case<'_> {
                     self.w.find("argument", "fmi2FreeFMUstate left the freed state's pointer set".into());
                 }
             }
-            None if given.0 != 0 => self.w.find("argument", format!("fmi2FreeFMUstate accepted {given:?}, which is no live state of the instance")),
+            None if given.0 != 0 => {
+                self.w.find("argument", format!("fmi2FreeFMUstate accepted {given:?}, which is no live state of the instance"))
+            }
             None => {}
         }
     }
@@ -664,12 +700,23 @@ impl Case<'_> {
         };
         let null = self.rng.u8(..20) == 0;
         let mut buf = vec![0u8; len];
-        let st = self.call("fmi2SerializeFMUstate", || format!("{h:?}, {len} of {size} bytes"), t, |i| i.serialize(t, h, (!null).then_some(&mut buf[..])));
+        let st = self.call(
+            "fmi2SerializeFMUstate",
+            || format!("{h:?}, {len} of {size} bytes"),
+            t,
+            |i| i.serialize(t, h, (!null).then_some(&mut buf[..])),
+        );
         if st > 1 {
             return;
         }
         if null || short {
-            self.w.find("argument", format!("fmi2SerializeFMUstate accepted {} for a state of {size} bytes", if null { "a NULL buffer".into() } else { format!("a buffer of {len} bytes") }));
+            self.w.find(
+                "argument",
+                format!(
+                    "fmi2SerializeFMUstate accepted {} for a state of {size} bytes",
+                    if null { "a NULL buffer".into() } else { format!("a buffer of {len} bytes") }
+                ),
+            );
             return;
         }
         buf.truncate(size);
@@ -695,7 +742,12 @@ impl Case<'_> {
         let mut h = StateHandle(0);
         let allowed = self.machine != Machine::Fatal && self.table.allows("fmi2DeSerializeFMUstate", self.machine);
         let bytes = if null_bytes { Array::Null(data.len()) } else { Array::Of(&data) };
-        let st = self.call("fmi2DeSerializeFMUstate", || format!("{what}, {} bytes", data.len()), t, |i| i.deserialize(t, bytes, (!null_out).then_some(&mut h)));
+        let st = self.call(
+            "fmi2DeSerializeFMUstate",
+            || format!("{what}, {} bytes", data.len()),
+            t,
+            |i| i.deserialize(t, bytes, (!null_out).then_some(&mut h)),
+        );
         if t != Target::Live {
             return;
         }
@@ -724,17 +776,24 @@ impl Case<'_> {
                 let n = self.rng.usize(..3);
                 let st = self.call("fmi2GetDirectionalDerivative", || format!("{n} NULL"), t, |i| i.directional_derivative(t, n));
                 if t == Target::Live && st <= 1 && !self.s.directional {
-                    self.w.find("capability", "fmi2GetDirectionalDerivative returned fmi2OK, but providesDirectionalDerivative = false".into());
+                    self.w.find(
+                        "capability",
+                        "fmi2GetDirectionalDerivative returned fmi2OK, but providesDirectionalDerivative = false".into(),
+                    );
                 }
             }
             1 => {
                 let p = self.pick(Type::Real, true);
                 let orders: Vec<i32> = p.vrs.iter().map(|_| [1, 1, 2, 0, -1, 3][self.rng.usize(..6)]).collect();
-                let vals: Vec<f64> = p.vrs.iter().map(|_| if self.rng.u8(..5) == 0 { values::special(self.rng) } else { values::wild(self.rng) }).collect();
+                let vals: Vec<f64> =
+                    p.vrs.iter().map(|_| if self.rng.u8(..5) == 0 { values::special(self.rng) } else { values::wild(self.rng) }).collect();
                 let vr = Self::vr_array(&p);
-                let st = self.call("fmi2SetRealInputDerivatives", || format!("{:?} {orders:?} {vals:?}", p.vrs), t, |i| {
-                    i.set_input_derivatives(t, vr, Array::Of(&orders), Array::Of(&vals))
-                });
+                let st = self.call(
+                    "fmi2SetRealInputDerivatives",
+                    || format!("{:?} {orders:?} {vals:?}", p.vrs),
+                    t,
+                    |i| i.set_input_derivatives(t, vr, Array::Of(&orders), Array::Of(&vals)),
+                );
                 if t != Target::Live || st > 1 {
                     return;
                 }
@@ -754,9 +813,12 @@ impl Case<'_> {
                 let orders: Vec<i32> = p.vrs.iter().map(|_| [1, 1, 2, 0, -1, 3][self.rng.usize(..6)]).collect();
                 let mut out = vec![0.0; p.vrs.len()];
                 let vr = Self::vr_array(&p);
-                let st = self.call("fmi2GetRealOutputDerivatives", || format!("{:?} {orders:?}", p.vrs), t, |i| {
-                    i.get_output_derivatives(t, vr, Array::Of(&orders), Some(&mut out))
-                });
+                let st = self.call(
+                    "fmi2GetRealOutputDerivatives",
+                    || format!("{:?} {orders:?}", p.vrs),
+                    t,
+                    |i| i.get_output_derivatives(t, vr, Array::Of(&orders), Some(&mut out)),
+                );
                 if t != Target::Live || st > 1 {
                     return;
                 }
@@ -765,7 +827,10 @@ impl Case<'_> {
                 for ((o, x), k) in orders.iter().zip(&out).zip(&p.vars) {
                     let output = k.is_some_and(|k| self.s.vars[k].causality == "output");
                     if *o < 1 || *o > max || !output || (st == 0 && !x.is_finite()) {
-                        self.w.find("argument", format!("fmi2GetRealOutputDerivatives returned {x} for order {o} (max {max}, output: {output})"));
+                        self.w.find(
+                            "argument",
+                            format!("fmi2GetRealOutputDerivatives returned {x} for order {o} (max {max}, output: {output})"),
+                        );
                     }
                 }
             }
@@ -794,9 +859,9 @@ impl Case<'_> {
         let on = self.rng.bool();
         let cats: Vec<&std::ffi::CStr> = match self.rng.u8(..5) {
             0 => vec![c"no-such-category"],
-            1 | 2 if !self.s.categories.is_empty() => {
-                (0..self.rng.usize(1..=self.s.categories.len())).map(|_| self.s.categories[self.rng.usize(..self.s.categories.len())].as_c_str()).collect()
-            }
+            1 | 2 if !self.s.categories.is_empty() => (0..self.rng.usize(1..=self.s.categories.len()))
+                .map(|_| self.s.categories[self.rng.usize(..self.s.categories.len())].as_c_str())
+                .collect(),
             _ => Vec::new(),
         };
         let null = self.rng.u8(..20) == 0 && !cats.is_empty();
@@ -856,7 +921,8 @@ impl Case<'_> {
             return;
         }
         let mut h2 = StateHandle(0);
-        let st = self.call("fmi2DeSerializeFMUstate", String::new, Target::Live, |i| i.deserialize(Target::Live, Array::Of(&buf), Some(&mut h2)));
+        let st = self
+            .call("fmi2DeSerializeFMUstate", String::new, Target::Live, |i| i.deserialize(Target::Live, Array::Of(&buf), Some(&mut h2)));
         if st != 0 {
             let log = complaints(&self.inst.take_log());
             self.w.find("state round trip", format!("fmi2DeSerializeFMUstate refused the state just serialized: {log}"));
@@ -896,7 +962,10 @@ impl Case<'_> {
             }
         }
         if st[0] != st[1] || !same_bits(&next[0], &next[1]) {
-            self.w.find("state round trip", format!("a step from the deserialized state differs from one from the original (statuses {st:?})"));
+            self.w.find(
+                "state round trip",
+                format!("a step from the deserialized state differs from one from the original (statuses {st:?})"),
+            );
         }
     }
 }

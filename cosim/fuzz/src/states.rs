@@ -119,7 +119,8 @@ pub fn run(s: &Subject, w: &mut Watch, rng: &mut Rng, bases: &[Vec<u8>]) {
     let mut data = bases[rng.usize(..bases.len())].clone();
     mutate(rng, &mut data);
     let mut h = StateHandle(0);
-    let st = w.call("fmi2DeSerializeFMUstate", || format!("{} bytes", data.len()), || inst.deserialize(live, Array::Of(&data), Some(&mut h)));
+    let st =
+        w.call("fmi2DeSerializeFMUstate", || format!("{} bytes", data.len()), || inst.deserialize(live, Array::Of(&data), Some(&mut h)));
     if st > 1 {
         w.count("states: refused by fmi2DeSerializeFMUstate");
         return;

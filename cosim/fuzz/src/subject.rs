@@ -88,13 +88,8 @@ impl Subject {
                 max: v.real.as_ref().and_then(|r| r.max).or(v.integer.as_ref().and_then(|i| i.max.map(f64::from))),
             })
             .collect::<Vec<_>>();
-        let categories = fmu
-            .md
-            .log_categories
-            .iter()
-            .flat_map(|c| c.categories.iter())
-            .filter_map(|c| CString::new(c.name.as_str()).ok())
-            .collect();
+        let categories =
+            fmu.md.log_categories.iter().flat_map(|c| c.categories.iter()).filter_map(|c| CString::new(c.name.as_str()).ok()).collect();
         let text = |s: &str| CString::new(s).map_err(|e| e.to_string());
         let mut subject = Subject {
             name: cs.model_identifier.clone(),

@@ -107,7 +107,13 @@ impl Watch {
     }
 
     /// Runs one FMI call whose result holds a status (`status_of`).
-    pub fn timed<T>(&mut self, name: &'static str, args: impl FnOnce() -> String, f: impl FnOnce() -> T, status_of: impl Fn(&T) -> u32) -> T {
+    pub fn timed<T>(
+        &mut self,
+        name: &'static str,
+        args: impl FnOnce() -> String,
+        f: impl FnOnce() -> T,
+        status_of: impl Fn(&T) -> u32,
+    ) -> T {
         let shown = if self.trace { args() } else { String::new() };
         *RUNNING.lock().unwrap_or_else(|p| p.into_inner()) = Some(Running { case: self.case.clone(), call: name, since: Instant::now() });
         let start = Instant::now();

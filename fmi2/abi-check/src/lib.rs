@@ -7,7 +7,6 @@
 //! signatures do not depend on the model; so the check exports a minimal
 //! model here and checks its 34 functions, which are every FMU's.
 #![forbid(unsafe_code)]
-
 #![allow(non_snake_case)]
 
 use fmi_sys::fmi2 as std_abi;

@@ -57,8 +57,14 @@ pub trait ContinuousPlant<const N: usize>: Send + 'static {
     }
     /// Integrates `y` over `h` with the inputs in `v`; an adaptive solver
     /// starts from and updates the step proposal `h_next`.
-    fn integrate(physics: &Self::Physics, v: &Values, y: &mut [f64; N], h: f64, h_next: &mut f64, tolerance: &Tolerance<N>)
-    -> Result<(), IntegrationError>;
+    fn integrate(
+        physics: &Self::Physics,
+        v: &Values,
+        y: &mut [f64; N],
+        h: f64,
+        h_next: &mut f64,
+        tolerance: &Tolerance<N>,
+    ) -> Result<(), IntegrationError>;
     /// Writes every output from the state.
     fn write_outputs(physics: &Self::Physics, y: &[f64; N], v: &mut Values);
     /// Why a state lies outside the domain where the model holds, if it

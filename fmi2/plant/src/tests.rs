@@ -72,7 +72,14 @@ impl ContinuousPlant<2> for Oscillator {
     fn start(_k: &f64, _v: &Values) -> Result<[f64; 2], ModelError> {
         Ok([0.0, 0.0])
     }
-    fn integrate(k: &f64, v: &Values, y: &mut [f64; 2], h: f64, h_next: &mut f64, tolerance: &Tolerance<2>) -> Result<(), IntegrationError> {
+    fn integrate(
+        k: &f64,
+        v: &Values,
+        y: &mut [f64; 2],
+        h: f64,
+        h_next: &mut f64,
+        tolerance: &Tolerance<2>,
+    ) -> Result<(), IntegrationError> {
         let limits = Limits { max_steps: v.integer(MAX_STEPS) as u32, ..Limits::default() };
         ode::dopri5(&Driven { k: *k, u: v.real(U) }, y, h, h_next, tolerance, limits).map(|_| ())
     }

@@ -46,11 +46,7 @@ fn unit_definition(u: &Unit) -> md::Unit {
     md::Unit {
         name: u.name.into(),
         base: u.base.map(BaseUnit::of),
-        display_units: u
-            .display
-            .iter()
-            .map(|d| md::DisplayUnit { name: d.name.into(), factor: d.factor, offset: d.offset })
-            .collect(),
+        display_units: u.display.iter().map(|d| md::DisplayUnit { name: d.name.into(), factor: d.factor, offset: d.offset }).collect(),
     }
 }
 
@@ -72,12 +68,8 @@ pub fn used_units(info: &ModelInfo) -> Vec<&'static Unit> {
 pub fn describe(info: &ModelInfo) -> Result<md::ModelDescription, String> {
     check_declaration(info.variables, info.units)?;
     let vars = info.variables;
-    let input_indices: Vec<String> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Input)
-        .map(|(i, _)| (i + 1).to_string())
-        .collect();
+    let input_indices: Vec<String> =
+        vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Input).map(|(i, _)| (i + 1).to_string()).collect();
     let output_deps = if info.outputs_depend_on_inputs { input_indices.join(" ") } else { String::new() };
     let unknowns = |keep: &dyn Fn(&Variable) -> bool, deps: Option<&str>| md::Unknowns {
         unknowns: vars

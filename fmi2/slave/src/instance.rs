@@ -4,7 +4,7 @@
 
 use crate::guid;
 use crate::log::{Category, Enabled, MessageBuffer};
-use crate::model::{Restored, Experiment, Model, ModelError, ModelInfo};
+use crate::model::{Experiment, Model, ModelError, ModelInfo, Restored};
 use crate::snapshot::{self, SnapshotError, StateReader, StateWriter};
 use crate::state::{Call, State};
 use crate::values::{Values, Vr};
@@ -77,12 +77,7 @@ pub struct Instance<M: Model> {
 
 impl<M: Model> Instance<M> {
     /// The part of fmi2Instantiate after the C arguments have been decoded.
-    pub fn new(
-        info: &'static ModelInfo,
-        sink: Box<dyn LogSink>,
-        logging_on: bool,
-        resource_dir: Option<PathBuf>,
-    ) -> Instance<M> {
+    pub fn new(info: &'static ModelInfo, sink: Box<dyn LogSink>, logging_on: bool, resource_dir: Option<PathBuf>) -> Instance<M> {
         let values = Values::at_start(info.variables);
         let n = info.variables.len();
         Instance {
@@ -162,11 +157,7 @@ impl<M: Model> Instance<M> {
         self.log(Status::Ok, Category::Calls, format_args!("{}({})", call.name(), args));
         if !call.allowed().contains(self.state) {
             let state = self.state;
-            self.log(
-                Status::Error,
-                Category::StatusError,
-                format_args!("{}: illegal call sequence in state {}", call.name(), state),
-            );
+            self.log(Status::Error, Category::StatusError, format_args!("{}: illegal call sequence in state {}", call.name(), state));
             if self.state != State::Fatal {
                 self.state = State::Error;
             }
@@ -208,10 +199,9 @@ impl<M: Model> Instance<M> {
     fn variable(&mut self, call: Call, vr: Vr, kind: Kind) -> Result<&'static Variable, Fail> {
         match self.info.variables.get(vr as usize) {
             None => Err(self.fail(call, format_args!("unknown value reference {vr}"))),
-            Some(v) if v.kind != kind => Err(self.fail(
-                call,
-                format_args!("value reference {vr} is `{}` of type {}, not {}", v.name, v.kind.name(), kind.name()),
-            )),
+            Some(v) if v.kind != kind => {
+                Err(self.fail(call, format_args!("value reference {vr} is `{}` of type {}, not {}", v.name, v.kind.name(), kind.name())))
+            }
             Some(v) => Ok(v),
         }
     }
@@ -274,10 +264,10 @@ impl<M: Model> Instance<M> {
                 self.enabled = e;
                 Ok(Status::Ok)
             }
-            Err(bad) => Err(self.fail(
-                Call::SetDebugLogging,
-                format_args!("unknown log category `{bad}` (see LogCategories in modelDescription.xml)"),
-            )),
+            Err(bad) => {
+                Err(self
+                    .fail(Call::SetDebugLogging, format_args!("unknown log category `{bad}` (see LogCategories in modelDescription.xml)")))
+            }
         }
     }
 
@@ -329,7 +319,12 @@ impl<M: Model> Instance<M> {
         }
         if let Some(bad) = self.audit() {
             let t = self.time;
-            return Err(self.fail_audit(call, bad, format_args!("at the start time {t}"), "the model cannot start from these parameters and inputs"));
+            return Err(self.fail_audit(
+                call,
+                bad,
+                format_args!("at the start time {t}"),
+                "the model cannot start from these parameters and inputs",
+            ));
         }
         self.dirty = false;
         self.not_computed = None;
@@ -375,7 +370,9 @@ impl<M: Model> Instance<M> {
         let status = self.get(Call::GetReal, Kind::Real, vrs, out, Values::real)?;
         if let Some((&vr, &x)) = vrs.iter().zip(out.iter()).find(|(_, x)| !x.is_finite()) {
             let name = self.info.variables[vr as usize].name;
-            return Err(self.fail(Call::GetReal, format_args!("`{name}` (vr {vr}) = {x} is not a finite number: the model could not compute it")));
+            return Err(
+                self.fail(Call::GetReal, format_args!("`{name}` (vr {vr}) = {x} is not a finite number: the model could not compute it"))
+            );
         }
         Ok(status)
     }
@@ -496,10 +493,7 @@ impl<M: Model> Instance<M> {
             let v = self.variable(call, vr, Kind::Boolean)?;
             self.check_settable(call, v)?;
             if x != 0 && x != 1 {
-                return Err(self.fail(
-                    call,
-                    format_args!("`{}` (vr {vr}) = {x} is not a Boolean (fmi2True = 1, fmi2False = 0)", v.name),
-                ));
+                return Err(self.fail(call, format_args!("`{}` (vr {vr}) = {x} is not a Boolean (fmi2True = 1, fmi2False = 0)", v.name)));
             }
             if v.causality == Causality::Parameter && self.state == State::StepComplete {
                 return Err(self.fail(call, format_args!("tunable Boolean parameters are not supported by this layer")));
@@ -555,19 +549,13 @@ impl<M: Model> Instance<M> {
         let call = Call::GetRealOutputDerivatives;
         if let Some(&vr) = vrs.first() {
             let v = self.variable(call, vr, Kind::Real)?;
-            return Err(self.fail(
-                call,
-                format_args!("no derivatives of `{}`: this FMU has maxOutputDerivativeOrder = 0", v.name),
-            ));
+            return Err(self.fail(call, format_args!("no derivatives of `{}`: this FMU has maxOutputDerivativeOrder = 0", v.name)));
         }
         Ok(Status::Ok)
     }
 
     pub fn get_directional_derivative(&mut self) -> Outcome {
-        Err(self.fail(
-            Call::GetDirectionalDerivative,
-            format_args!("not provided by this FMU (providesDirectionalDerivative = false)"),
-        ))
+        Err(self.fail(Call::GetDirectionalDerivative, format_args!("not provided by this FMU (providesDirectionalDerivative = false)")))
     }
 
     // ------------------------------------------------------------- stepping
@@ -577,7 +565,9 @@ impl<M: Model> Instance<M> {
         if !t.is_finite() || !h.is_finite() || h <= 0.0 || !(t + h).is_finite() {
             return Err(self.fail(
                 call,
-                format_args!("currentCommunicationPoint = {t} and communicationStepSize = {h}: need finite values, h > 0 and a finite end t + h"),
+                format_args!(
+                    "currentCommunicationPoint = {t} and communicationStepSize = {h}: need finite values, h > 0 and a finite end t + h"
+                ),
             ));
         }
         // Masters accumulate time differently (t += h over millions of
@@ -587,10 +577,9 @@ impl<M: Model> Instance<M> {
         let tol = 1e-6 * h.min(1.0) + 1e-9 * t.abs().max(self.time.abs());
         if (t - self.time).abs() > tol {
             let now = self.time;
-            return Err(self.fail(
-                call,
-                format_args!("currentCommunicationPoint = {t} does not match the instance time {now} (tolerance {tol:e})"),
-            ));
+            return Err(
+                self.fail(call, format_args!("currentCommunicationPoint = {t} does not match the instance time {now} (tolerance {tol:e})"))
+            );
         }
         if let Some(stop) = self.stop_time {
             if t + h > stop + tol {
@@ -722,7 +711,14 @@ impl<M: Model> Instance<M> {
             }
         }
         let mut model = M::new(self.info, self.resource_dir.as_deref());
-        self.check_restored(state, [time, start_time, last_successful_time], has_stop.then_some(stop), has_tol.then_some(tol), &values, &model)?;
+        self.check_restored(
+            state,
+            [time, start_time, last_successful_time],
+            has_stop.then_some(stop),
+            has_tol.then_some(tol),
+            &values,
+            &model,
+        )?;
         let initialized = matches!(state, State::StepComplete | State::StepFailed | State::StepCanceled | State::Terminated);
         model.restore(&mut r, &values, Restored { time, initialized })?;
         r.finish()?;

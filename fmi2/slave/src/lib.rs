@@ -26,9 +26,9 @@ pub mod variables;
 
 /// The C types of the FMI 2.0 headers (from `fmi2-schema`).
 pub use fmi2_schema::c_api as ffi;
+pub use fmi2_schema::units::{self, Unit, si};
 pub use instance::{Instance, LogSink, Status};
 pub use model::{Experiment, Model, ModelError, ModelInfo, ParameterSet, Restored};
 pub use snapshot::{Integration, SnapshotError, StateReader, StateWriter};
-pub use fmi2_schema::units::{self, Unit, si};
 pub use values::{Values, Vr};
 pub use variables::Variable;

@@ -46,9 +46,7 @@ impl ModelInfo {
     /// an error that names it.
     pub fn lookup<'a>(&'static self, values: &'a Values) -> impl Fn(&str) -> Result<f64, String> + 'a {
         move |name| {
-            self.variable(name)
-                .map(|v| values.number(v))
-                .ok_or_else(|| format!("{} has no variable `{name}`", self.model_identifier))
+            self.variable(name).map(|v| values.number(v)).ok_or_else(|| format!("{} has no variable `{name}`", self.model_identifier))
         }
     }
 }

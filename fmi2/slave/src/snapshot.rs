@@ -21,12 +21,23 @@ pub const FORMAT_VERSION: u16 = 1;
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum SnapshotError {
-    TooShort { len: usize },
+    TooShort {
+        len: usize,
+    },
     BadMagic,
     UnsupportedVersion(u16),
-    WrongGuid { found: String, expected: String },
-    LengthMismatch { declared: usize, actual: usize },
-    Checksum { stored: u32, computed: u32 },
+    WrongGuid {
+        found: String,
+        expected: String,
+    },
+    LengthMismatch {
+        declared: usize,
+        actual: usize,
+    },
+    Checksum {
+        stored: u32,
+        computed: u32,
+    },
     Truncated,
     TrailingBytes(usize),
     Invalid(&'static str),
@@ -214,10 +225,7 @@ pub fn open<'a>(guid: &str, data: &'a [u8]) -> Result<&'a [u8], SnapshotError> {
     let glen = r.u16()? as usize;
     let found = r.bytes(glen)?;
     if found != guid.as_bytes() {
-        return Err(SnapshotError::WrongGuid {
-            found: String::from_utf8_lossy(found).into_owned(),
-            expected: guid.to_owned(),
-        });
+        return Err(SnapshotError::WrongGuid { found: String::from_utf8_lossy(found).into_owned(), expected: guid.to_owned() });
     }
     let declared = r.u32()? as usize;
     let payload = r.bytes(r.data.len())?;

@@ -109,45 +109,22 @@ pub enum Call {
 
 use State::*;
 
-const ANY_LIVE: States = States::of(&[
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-]);
-const READABLE: States =
-    States::of(&[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+const ANY_LIVE: States = States::of(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+const READABLE: States = States::of(&[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
 const STATUS: States = States::of(&[StepComplete, StepInProgress, StepFailed, Terminated]);
 
 impl Call {
     /// The states in which the standard allows this call.
     pub const fn allowed(self) -> States {
         match self {
-            Call::SetDebugLogging => States::of(&[
-                Instantiated,
-                InitializationMode,
-                StepComplete,
-                StepInProgress,
-                StepFailed,
-                StepCanceled,
-                Terminated,
-                Error,
-            ]),
+            Call::SetDebugLogging => {
+                States::of(&[Instantiated, InitializationMode, StepComplete, StepInProgress, StepFailed, StepCanceled, Terminated, Error])
+            }
             // FreeInstance is also accepted after fmi2Fatal: the standard lets
             // nothing else run, but refusing to free would leak the instance.
-            Call::FreeInstance => States::of(&[
-                Instantiated,
-                InitializationMode,
-                StepComplete,
-                StepFailed,
-                StepCanceled,
-                Terminated,
-                Error,
-                Fatal,
-            ]),
+            Call::FreeInstance => {
+                States::of(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error, Fatal])
+            }
             Call::SetupExperiment | Call::EnterInitializationMode => States::of(&[Instantiated]),
             Call::ExitInitializationMode => States::of(&[InitializationMode]),
             Call::Terminate => States::of(&[StepComplete, StepFailed]),
@@ -164,16 +141,10 @@ impl Call {
                 States::of(&[Instantiated, InitializationMode, StepComplete])
             }
             Call::SetRealInputDerivatives => States::of(&[Instantiated, InitializationMode, StepComplete]),
-            Call::GetRealOutputDerivatives => {
-                States::of(&[StepComplete, StepFailed, StepCanceled, Terminated, Error])
-            }
+            Call::GetRealOutputDerivatives => States::of(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]),
             Call::DoStep => States::of(&[StepComplete]),
             Call::CancelStep => States::of(&[StepInProgress]),
-            Call::GetStatus
-            | Call::GetRealStatus
-            | Call::GetIntegerStatus
-            | Call::GetBooleanStatus
-            | Call::GetStringStatus => STATUS,
+            Call::GetStatus | Call::GetRealStatus | Call::GetIntegerStatus | Call::GetBooleanStatus | Call::GetStringStatus => STATUS,
         }
     }
 

@@ -220,17 +220,12 @@ impl Variable {
     pub fn settable_in(&self, state: State) -> bool {
         let has_start_value = matches!(self.initial, Some(Initial::Exact | Initial::Approx));
         match state {
-            State::Instantiated => {
-                self.variability != Variability::Constant
-                    && (has_start_value || self.causality == Causality::Input)
-            }
+            State::Instantiated => self.variability != Variability::Constant && (has_start_value || self.causality == Causality::Input),
             State::InitializationMode => {
-                self.variability != Variability::Constant
-                    && (self.initial == Some(Initial::Exact) || self.causality == Causality::Input)
+                self.variability != Variability::Constant && (self.initial == Some(Initial::Exact) || self.causality == Causality::Input)
             }
             State::StepComplete => {
-                self.causality == Causality::Input
-                    || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
+                self.causality == Causality::Input || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
             }
             _ => false,
         }
@@ -243,9 +238,7 @@ impl Variable {
             (Causality::CalculatedParameter, _, _) => "it is a calculated parameter",
             (Causality::Local, _, _) => "it is a calculated local variable",
             (_, Variability::Constant, _) => "it is a constant",
-            (Causality::Parameter, Variability::Fixed, State::StepComplete) => {
-                "it is a fixed parameter and initialization has ended"
-            }
+            (Causality::Parameter, Variability::Fixed, State::StepComplete) => "it is a fixed parameter and initialization has ended",
             _ => "the standard does not allow it in this state",
         }
     }
@@ -281,11 +274,7 @@ pub fn check_declaration(vars: &[Variable], units: &[crate::units::Unit]) -> Res
             Causality::Local => true,
         };
         if !ok {
-            return Err(format!(
-                "{here}: causality {} with variability {} is not allowed",
-                v.causality.name(),
-                v.variability.name()
-            ));
+            return Err(format!("{here}: causality {} with variability {} is not allowed", v.causality.name(), v.variability.name()));
         }
         if v.kind != Kind::Real && v.variability == Variability::Continuous {
             return Err(format!("{here}: only Real variables can be continuous"));

@@ -298,11 +298,9 @@ mod tests {
         let mut eight = [5.0; 8];
         assert_eq!(Answer::decode_into(&b, &mut eight), None);
         assert_eq!(eight, [5.0; 8]);
-        for bad in [
-            Reply { outputs: vec![f64::NAN; 3], ..r.clone() },
-            Reply { t: f64::INFINITY, ..r.clone() },
-            Reply { session: 0, ..r.clone() },
-        ] {
+        for bad in
+            [Reply { outputs: vec![f64::NAN; 3], ..r.clone() }, Reply { t: f64::INFINITY, ..r.clone() }, Reply { session: 0, ..r.clone() }]
+        {
             bad.encode_into(&mut b);
             assert_eq!(Reply::decode(&b), None, "{bad:?}");
         }

@@ -62,7 +62,13 @@ pub fn proxy_info(plant: &ModelInfo) -> Result<&'static ModelInfo, String> {
     let mut vars: Vec<Variable> = Vec::new();
     for v in plant.variables.iter().filter(|v| matches!(v.causality, Causality::Input | Causality::Output)) {
         if v.kind != Kind::Real {
-            return Err(format!("{}: `{}` is a {} {}; the bench protocol carries Real values only", plant.model_identifier, v.name, v.kind.name(), v.causality.name()));
+            return Err(format!(
+                "{}: `{}` is a {} {}; the bench protocol carries Real values only",
+                plant.model_identifier,
+                v.name,
+                v.kind.name(),
+                v.causality.name()
+            ));
         }
         if OWN.iter().any(|o| o.name == v.name) {
             return Err(format!("{}: `{}` is also a variable of the proxy", plant.model_identifier, v.name));

@@ -28,11 +28,11 @@ use crate::interface::Layout;
 use bench_protocol::{Answer, Request};
 use fmi2_schema::ModelDescription;
 use fmi2_slave::{Experiment, Model, ModelError, ModelInfo, Restored, SnapshotError, StateReader, StateWriter, Values};
+use std::io::ErrorKind;
 use std::net::{Ipv4Addr, SocketAddr, SocketAddrV4, UdpSocket};
 use std::path::Path;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicU32, Ordering};
-use std::io::ErrorKind;
 use std::time::{Duration, Instant};
 
 /// The shortest and the longest sleep while a reply is awaited: a reply is
@@ -195,9 +195,10 @@ impl Proxy {
         let Some(bench) = self.bench else {
             return Err(ModelError::Error("the proxy is not connected (initialization has not ended)".into()));
         };
-        self.seq = self.seq.checked_add(1).ok_or_else(|| {
-            ModelError::Error(format!("session {:08x} has used every sequence number: initialize again", self.session))
-        })?;
+        self.seq = self
+            .seq
+            .checked_add(1)
+            .ok_or_else(|| ModelError::Error(format!("session {:08x} has used every sequence number: initialize again", self.session)))?;
         note_link(bench, self.session, self.seq);
         self.request.session = self.session;
         self.request.seq = self.seq;

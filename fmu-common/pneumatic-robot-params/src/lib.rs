@@ -84,22 +84,8 @@ pub const fn place<const N: usize, const K: usize>(mut vars: [Variable; N], at: 
 pub const EMPTY: Variable = Variable::real(0, "");
 
 /// The units the shared parameters use (each FMU adds its own).
-pub const UNITS: [Unit; 14] = [
-    si::M,
-    si::KG,
-    si::KG_M2,
-    si::RAD,
-    si::ONE,
-    si::M2,
-    si::M3,
-    si::N,
-    si::PA,
-    si::M3_PER_S_PA,
-    si::V,
-    si::J_PER_KG_K,
-    si::K,
-    si::S,
-];
+pub const UNITS: [Unit; 14] =
+    [si::M, si::KG, si::KG_M2, si::RAD, si::ONE, si::M2, si::M3, si::N, si::PA, si::M3_PER_S_PA, si::V, si::J_PER_KG_K, si::K, si::S];
 
 /// The links: lengths, masses, centres of mass, inertias, payload,
 /// inclination of the plane, neutral pose.
@@ -108,8 +94,24 @@ pub const LINKS: [Spec; 12] = [
     real("l2", H.links.l2, "m", Some("mm"), (0.01, 5.0), "Length of link 2 (joint 2 to the TCP)", "[ASSUMED]"),
     real("m1", H.links.m1, "kg", None, (0.0, 100.0), "Mass of link 1", "[ASSUMED]"),
     real("m2", H.links.m2, "kg", None, (0.0, 100.0), "Mass of link 2", "[ASSUMED]"),
-    real("lc1", H.links.lc1, "m", Some("mm"), (0.0, 5.0), "Distance of link 1's centre of mass from joint 1 (at most l1)", "[ASSUMED] mid-link"),
-    real("lc2", H.links.lc2, "m", Some("mm"), (0.0, 5.0), "Distance of link 2's centre of mass from joint 2 (at most l2)", "[ASSUMED] mid-link"),
+    real(
+        "lc1",
+        H.links.lc1,
+        "m",
+        Some("mm"),
+        (0.0, 5.0),
+        "Distance of link 1's centre of mass from joint 1 (at most l1)",
+        "[ASSUMED] mid-link",
+    ),
+    real(
+        "lc2",
+        H.links.lc2,
+        "m",
+        Some("mm"),
+        (0.0, 5.0),
+        "Distance of link 2's centre of mass from joint 2 (at most l2)",
+        "[ASSUMED] mid-link",
+    ),
     real("I1", H.links.i1, "kg.m2", None, (1e-6, 100.0), "Moment of inertia of link 1 about its centre of mass", "[DERIVED] m1 l1^2/12"),
     real("I2", H.links.i2, "kg.m2", None, (1e-6, 100.0), "Moment of inertia of link 2 about its centre of mass", "[DERIVED] m2 l2^2/12"),
     real("m_p", H.links.m_p, "kg", None, (0.0, 100.0), "Payload, a point mass at the TCP", "[ASSUMED]"),
@@ -147,17 +149,68 @@ const D: pneumatic_robot::Drive = H.drive;
 /// The muscle drives: pulley, muscle polynomials (Eq. 4, 5), valves (Eq. 2,
 /// 3) and the air (Eq. 1).
 pub const DRIVE: [Spec; 25] = [
-    real("r", D.pair.r, "m", Some("mm"), (1e-3, 1.0), "Pulley radius of both joints' muscle pairs", "[ASSUMED] +-15 deg = +-6.5 % contraction"),
+    real(
+        "r",
+        D.pair.r,
+        "m",
+        Some("mm"),
+        (1e-3, 1.0),
+        "Pulley radius of both joints' muscle pairs",
+        "[ASSUMED] +-15 deg = +-6.5 % contraction",
+    ),
     real("l_n", D.pair.l_n, "m", Some("mm"), (0.01, 10.0), "Rated (nominal) muscle length", "[ASSUMED]"),
     real("z0", D.pair.z0, "1", Some("%"), (0.0, 0.3), "Contraction of both muscles of a pair at the neutral pose", "[ASSUMED] mid-stroke"),
-    real("A0", D.muscle.a[0], "m2", Some("cm2"), (1e-6, 0.1), "Virtual piston area A(z) = A0 + A1 z + A2 z^2: constant term", "[DERIVED] 6 bar A(0) = 1800 N [H05]"),
-    real("A1", D.muscle.a[1], "m2", Some("cm2"), (-1.0, 1.0), "Virtual piston area: coefficient of z", "[DERIVED] braided cylinder, r0 = 10 mm"),
-    real("A2", D.muscle.a[2], "m2", Some("cm2"), (-1.0, 1.0), "Virtual piston area: coefficient of z^2", "[DERIVED] braided cylinder, r0 = 10 mm"),
-    nominal(real("c0", D.muscle.c[0], "m3", Some("ml"), (1e-8, 0.1), "Muscle volume V(z) = c0 + c1 z + c2 z^2 + c3 z^3 (Eq. 4): constant term", "[DERIVED] dV/dz = l_n A"), 1e-4),
+    real(
+        "A0",
+        D.muscle.a[0],
+        "m2",
+        Some("cm2"),
+        (1e-6, 0.1),
+        "Virtual piston area A(z) = A0 + A1 z + A2 z^2: constant term",
+        "[DERIVED] 6 bar A(0) = 1800 N [H05]",
+    ),
+    real(
+        "A1",
+        D.muscle.a[1],
+        "m2",
+        Some("cm2"),
+        (-1.0, 1.0),
+        "Virtual piston area: coefficient of z",
+        "[DERIVED] braided cylinder, r0 = 10 mm",
+    ),
+    real(
+        "A2",
+        D.muscle.a[2],
+        "m2",
+        Some("cm2"),
+        (-1.0, 1.0),
+        "Virtual piston area: coefficient of z^2",
+        "[DERIVED] braided cylinder, r0 = 10 mm",
+    ),
+    nominal(
+        real(
+            "c0",
+            D.muscle.c[0],
+            "m3",
+            Some("ml"),
+            (1e-8, 0.1),
+            "Muscle volume V(z) = c0 + c1 z + c2 z^2 + c3 z^3 (Eq. 4): constant term",
+            "[DERIVED] dV/dz = l_n A",
+        ),
+        1e-4,
+    ),
     nominal(real("c1", D.muscle.c[1], "m3", Some("ml"), (-1.0, 1.0), "Muscle volume: coefficient of z", "[DERIVED] dV/dz = l_n A"), 1e-3),
     nominal(real("c2", D.muscle.c[2], "m3", Some("ml"), (-1.0, 1.0), "Muscle volume: coefficient of z^2", "[DERIVED] dV/dz = l_n A"), 1e-3),
     nominal(real("c3", D.muscle.c[3], "m3", Some("ml"), (-1.0, 1.0), "Muscle volume: coefficient of z^3", "[DERIVED] dV/dz = l_n A"), 1e-3),
-    real("f1", D.muscle.f[0], "N", None, (-1e6, 1e6), "Membrane force F(z) = f1 z + f2 z^2 + f3 z^3 + f4 z^f5: coefficient of z", "[ASSUMED] no force at 25 % and 6 bar"),
+    real(
+        "f1",
+        D.muscle.f[0],
+        "N",
+        None,
+        (-1e6, 1e6),
+        "Membrane force F(z) = f1 z + f2 z^2 + f3 z^3 + f4 z^f5: coefficient of z",
+        "[ASSUMED] no force at 25 % and 6 bar",
+    ),
     real("f2", D.muscle.f[1], "N", None, (-1e6, 1e6), "Membrane force: coefficient of z^2", "[ASSUMED]"),
     real("f3", D.muscle.f[2], "N", None, (-1e6, 1e6), "Membrane force: coefficient of z^3", "[ASSUMED]"),
     real("f4", D.muscle.f[3], "N", None, (-1e6, 1e6), "Membrane force: factor of the power term f4 max(z, 0)^f5", "[ASSUMED]"),
@@ -178,11 +231,38 @@ pub const DRIVE: [Spec; 25] = [
     real("p_s", D.p_s, "Pa", Some("bar"), (1e4, 1e6), "Supply pressure, gauge", "[ASSUMED] Festo muscles: 6 bar max"),
     real("p_atm", D.ports.p_atm, "Pa", Some("bar"), (5e4, 1.2e5), "Atmospheric pressure, absolute", "[EXT]"),
     nominal(
-        real("C_max", D.valve.c_max, "m3/(s.Pa)", Some("L/(min.bar)"), (1e-12, 1e-6), "Sonic conductance of a fully open valve edge (ISO 6358)", "[DERIVED] 350 L/min MPYE-5-1/8-LF, b = 0.32; [H05 Fig. 2] 1.4e-8"),
+        real(
+            "C_max",
+            D.valve.c_max,
+            "m3/(s.Pa)",
+            Some("L/(min.bar)"),
+            (1e-12, 1e-6),
+            "Sonic conductance of a fully open valve edge (ISO 6358)",
+            "[DERIVED] 350 L/min MPYE-5-1/8-LF, b = 0.32; [H05 Fig. 2] 1.4e-8",
+        ),
         1e-8,
     ),
-    real("u_ov", D.valve.u_ov, "V", None, (0.0, 0.5), "Overlap of the valve edges around the centre (normalised spool)", "[ASSUMED] after [H05 Fig. 2]"),
-    nominal(real("C_l", D.valve.c_l, "m3/(s.Pa)", Some("L/(min.bar)"), (0.0, 1e-7), "Leakage conductance of each valve edge", "[ASSUMED] 1 % of C_max"), 1e-10),
+    real(
+        "u_ov",
+        D.valve.u_ov,
+        "V",
+        None,
+        (0.0, 0.5),
+        "Overlap of the valve edges around the centre (normalised spool)",
+        "[ASSUMED] after [H05 Fig. 2]",
+    ),
+    nominal(
+        real(
+            "C_l",
+            D.valve.c_l,
+            "m3/(s.Pa)",
+            Some("L/(min.bar)"),
+            (0.0, 1e-7),
+            "Leakage conductance of each valve edge",
+            "[ASSUMED] 1 % of C_max",
+        ),
+        1e-10,
+    ),
     real("b", D.valve.b, "1", None, (0.0, 0.99), "Critical pressure ratio of both valve edges", "[H05 Fig. 3] 0.32 at large openings"),
     real("chi", D.ports.gas.chi, "1", None, (1.0, 1.67), "Polytropic exponent of the air in the muscles", "[H05] identified 1.26"),
     real("R_air", D.ports.gas.r, "J/(kg.K)", None, (100.0, 5000.0), "Specific gas constant", "[EXT] air"),
@@ -265,9 +345,7 @@ mod tests {
 
     #[test]
     fn the_declared_defaults_read_back_as_the_set_h_spec() {
-        let get = |name: &str| {
-            LINKS.iter().chain(DRIVE.iter()).find(|s| s.name == name).map(|s| s.start).ok_or(format!("no {name}"))
-        };
+        let get = |name: &str| LINKS.iter().chain(DRIVE.iter()).find(|s| s.name == name).map(|s| s.start).ok_or(format!("no {name}"));
         let links = two_link_links(&get);
         assert_eq!(links, H.links);
         assert_eq!(pneumatic_robot::Drive::from_lookup(&get).unwrap(), H.drive);

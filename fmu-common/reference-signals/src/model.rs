@@ -98,9 +98,11 @@ impl Model for Reference {
         if !restored.initialized {
             return Ok(()); // initialization builds the channels
         }
-        self.channels = self.build(v).map_err(|e| SnapshotError::Rejected(match e {
-            ModelError::Error(m) | ModelError::Discard(m) | ModelError::Warning(m) => m,
-        }))?;
+        self.channels = self.build(v).map_err(|e| {
+            SnapshotError::Rejected(match e {
+                ModelError::Error(m) | ModelError::Discard(m) | ModelError::Warning(m) => m,
+            })
+        })?;
         Ok(())
     }
 }

@@ -68,13 +68,10 @@ const fn channel(k: usize) -> [Variable; PER_CHANNEL] {
         real(k, Y).output().describe("Value of the channel's signal (SI, in the unit of the input it drives)"),
         real(k, Y_DER).output().describe("First time derivative of the channel's signal, per second"),
         real(k, Y_DER2).output().describe("Second time derivative of the channel's signal, per second squared"),
-        Variable::integer(vr(k, KIND), n[KIND as usize])
-            .parameter(0.0)
-            .range(0.0, 6.0)
-            .describe(
-                "Signal kind: 0 constant (offset), 1 step, 2 smooth step (Eq. 9 of Meller 2018), 3 ramp, 4 sine, 5 chirp, \
+        Variable::integer(vr(k, KIND), n[KIND as usize]).parameter(0.0).range(0.0, 6.0).describe(
+            "Signal kind: 0 constant (offset), 1 step, 2 smooth step (Eq. 9 of Meller 2018), 3 ramp, 4 sine, 5 chirp, \
                  6 table (CSV file); steps and ramps start at offset and rise by amplitude",
-            ),
+        ),
         // The bounds keep every value and both derivatives of every kind
         // finite (e.g. amplitude (2 pi f)^2 of a sine) with room to spare.
         real(k, OFFSET).parameter(0.0).range(-1e12, 1e12).describe("Start value (steps, ramps), centre (sine, chirp) or value (constant)"),

@@ -59,26 +59,18 @@ const fn declare() -> [Variable; COUNT] {
     v[5] = out(DDQ_REF[1], "ddq2_ref", "rad/s2", "deg/s2", "Second derivative of q2_ref (exact)");
     v[6] = out(X_REF, "x_ref", "m", "mm", "x of the TCP on the path (joint 1 at the origin)");
     v[7] = out(Y_REF, "y_ref", "m", "mm", "y of the TCP on the path");
-    v[8] = Variable::integer(PATH, "path")
-        .parameter(1.0)
-        .range(1.0, 3.0)
-        .describe(
-            "Path: 1 = hold (x_a, y_a); 2 = straight line from (x_a, y_a) to (x_b, y_b) over duration from t0, rest to rest \
+    v[8] = Variable::integer(PATH, "path").parameter(1.0).range(1.0, 3.0).describe(
+        "Path: 1 = hold (x_a, y_a); 2 = straight line from (x_a, y_a) to (x_b, y_b) over duration from t0, rest to rest \
              (quintic time law); 3 = circle around (x_c, y_c) of radius and frequency from phase, its speed rising smoothly \
              over duration from t0",
-        );
+    );
     v[9] = point(X_A, "x_a", -0.4, "x of the hold point and the line's start (default: the TCP of the neutral pose)");
     v[10] = point(Y_A, "y_a", 0.5, "y of the hold point and the line's start");
     v[11] = point(X_B, "x_b", -0.35, "x of the line's end");
     v[12] = point(Y_B, "y_b", 0.45, "y of the line's end");
     v[13] = point(X_C, "x_c", -0.42, "x of the circle's centre (default: the circle through the neutral TCP)");
     v[14] = point(Y_C, "y_c", 0.5, "y of the circle's centre");
-    v[15] = Variable::real(RADIUS, "radius")
-        .parameter(0.02)
-        .unit("m")
-        .display("mm")
-        .range(0.0, 10.0)
-        .describe("Radius of the circle");
+    v[15] = Variable::real(RADIUS, "radius").parameter(0.02).unit("m").display("mm").range(0.0, 10.0).describe("Radius of the circle");
     v[16] = Variable::real(FREQUENCY, "frequency")
         .parameter(0.5)
         .unit("Hz")
@@ -90,7 +82,8 @@ const fn declare() -> [Variable; COUNT] {
         .display("deg")
         .range(-2.0 * PI, 2.0 * PI)
         .describe("Angle of the circle's start point seen from its centre (0: to the right of the centre)");
-    v[18] = Variable::real(T0, "t0").parameter(0.0).unit("s").range(-1e9, 1e9).describe("Time at which the line or the circle starts to move");
+    v[18] =
+        Variable::real(T0, "t0").parameter(0.0).unit("s").range(-1e9, 1e9).describe("Time at which the line or the circle starts to move");
     v[19] = Variable::real(DURATION, "duration")
         .parameter(1.0)
         .unit("s")

@@ -3,9 +3,9 @@
 #![forbid(unsafe_code)]
 
 use fmi2_slave::boundary::testing::{CountingAllocator, Slave, allocations};
+use std::time::{Duration, Instant};
 use tcp_path::TcpPathModel;
 use tcp_path::variables::*;
-use std::time::{Duration, Instant};
 
 #[global_allocator]
 static A: CountingAllocator = CountingAllocator;

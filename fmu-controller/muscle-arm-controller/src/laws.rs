@@ -204,7 +204,8 @@ mod tests {
 
     #[test]
     fn fast_forward_equals_the_samples_one_by_one() {
-        let cases = [(Mode::Pi, 0.01, 0.0, 0.0), (Mode::PiFf, -0.02, 0.0, 0.4), (Mode::PiPFf, 0.003, 2.2e5, 0.1), (Mode::PiPFf, -0.01, 2.0e5, 0.0)];
+        let cases =
+            [(Mode::Pi, 0.01, 0.0, 0.0), (Mode::PiFf, -0.02, 0.0, 0.4), (Mode::PiPFf, 0.003, 2.2e5, 0.1), (Mode::PiPFf, -0.01, 2.0e5, 0.0)];
         for (mode, e, p_m, u_ff) in cases {
             for count in [1u64, 2, 17, 5000, 40_000] {
                 let i0 = bumpless_integrator(mode, 2.13e5, G.p_s);

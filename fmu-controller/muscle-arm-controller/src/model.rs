@@ -122,9 +122,7 @@ impl Controller {
     /// The reference derivative at a sample, from the selected source.
     fn reference_derivative(&self, v: &Values, g: &Gains, theta_ref: f64, dt: f64, first: bool) -> f64 {
         match self.ref_der_source {
-            DER_FROM_INPUT_DERIVATIVES => {
-                v.input_derivative(THETA_REF, 1) + v.input_derivative(THETA_REF, 2) * dt
-            }
+            DER_FROM_INPUT_DERIVATIVES => v.input_derivative(THETA_REF, 1) + v.input_derivative(THETA_REF, 2) * dt,
             DER_BACKWARD_DIFFERENCE if !first => (theta_ref - self.previous_ref) / g.ts,
             DER_BACKWARD_DIFFERENCE => 0.0,
             _ => v.real_extrapolated(THETA_REF_DER, dt),
@@ -179,11 +177,7 @@ impl Model for Controller {
             return Err(ModelError::parameter("alpha0", alpha0, "must lie in (0, 54.7356 deg) = (0, 0.955317 rad)"));
         }
         if v.real(U_MIN) >= v.real(U_MAX) {
-            return Err(ModelError::parameter(
-                "u_min",
-                v.real(U_MIN),
-                &format!("must be below u_max = {}", v.real(U_MAX)),
-            ));
+            return Err(ModelError::parameter("u_min", v.real(U_MIN), &format!("must be below u_max = {}", v.real(U_MAX))));
         }
         Ok(())
     }

@@ -4,8 +4,8 @@
 
 use fmi2_slave::units::display;
 use fmi2_slave::{Unit, Variable, Vr, si};
-use hydraulics::servovalve::{C_V_DISPLAY, C_V_UNIT};
 use hydraulics::PlantParameters;
+use hydraulics::servovalve::{C_V_DISPLAY, C_V_UNIT};
 use std::f64::consts::PI;
 
 const DEG: f64 = PI / 180.0;
@@ -85,11 +85,7 @@ pub static VARIABLES: [Variable; 25] = [
         .unit("Pa")
         .display("bar")
         .describe("Measured muscle gauge pressure (used by mode 3; its start value is the M-CAL holding pressure at -10 deg)"),
-    Variable::real(U_V, "u_v")
-        .output()
-        .discrete()
-        .unit("V")
-        .describe("Valve command, saturated to [u_min, u_max], held between samples"),
+    Variable::real(U_V, "u_v").output().discrete().unit("V").describe("Valve command, saturated to [u_min, u_max], held between samples"),
     Variable::real(U_FF, "u_ff")
         .output()
         .discrete()
@@ -171,13 +167,10 @@ pub static VARIABLES: [Variable; 25] = [
         .display("ms")
         .describe("Sample period: inputs are sampled and outputs updated at start time + k Ts")
         .source("[M18 p.6] 1 kHz"),
-    Variable::integer(REF_DER_SOURCE, "ref_der_source")
-        .parameter(1.0)
-        .range(1.0, 3.0)
-        .describe(
-            "Reference derivative for the feedforward: 1 = input theta_ref_der, 2 = derivative of theta_ref given by \
+    Variable::integer(REF_DER_SOURCE, "ref_der_source").parameter(1.0).range(1.0, 3.0).describe(
+        "Reference derivative for the feedforward: 1 = input theta_ref_der, 2 = derivative of theta_ref given by \
              fmi2SetRealInputDerivatives, 3 = backward difference of theta_ref over one sample",
-        ),
+    ),
     Variable::integer(N, "N")
         .parameter(M.geometry.n)
         .range(1.0, 1000.0)

@@ -265,7 +265,12 @@ impl Model for Controller {
             return Ok(()); // initialization sets all of it again
         }
         let m = self.memory;
-        for (name, x) in [("integrator", m.integrator), ("derivative", m.derivative), ("previous derivative input", m.previous), ("t_start", self.t_start)] {
+        for (name, x) in [
+            ("integrator", m.integrator),
+            ("derivative", m.derivative),
+            ("previous derivative input", m.previous),
+            ("t_start", self.t_start),
+        ] {
             if !x.is_finite() {
                 return Err(SnapshotError::Rejected(format!("{name} = {x} is not a finite number")));
             }

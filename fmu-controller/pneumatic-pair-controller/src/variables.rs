@@ -73,7 +73,12 @@ pub static VARIABLES: [Variable; 27] = [
         .unit("rad/s")
         .display("deg/s")
         .describe("Time derivative of the reference: extrapolates phi_ref to the samples inside a communication step"),
-    Variable::real(PHI, "phi").input(0.0).range(-PI, PI).unit("rad").display("deg").describe("Measured arm angle (connect the plant's phi_m)"),
+    Variable::real(PHI, "phi")
+        .input(0.0)
+        .range(-PI, PI)
+        .unit("rad")
+        .display("deg")
+        .describe("Measured arm angle (connect the plant's phi_m)"),
     Variable::real(U, "u")
         .output()
         .discrete()
@@ -189,7 +194,9 @@ pub static VARIABLES: [Variable; 27] = [
         .describe("Largest pressure command (mode 4): dp is limited to 2 min(p_max - p_mean, p_mean)")
         .source("[T20 Table 1] 0.5 MPa"),
     model_par(R0, "r0", M.muscle.r0, "m", "Braid radius at full extension (feedforward model)").display("mm").range(1e-3, 0.1),
-    model_par(ALPHA0, "alpha0", M.muscle.alpha0, "rad", "Braid angle at full extension (feedforward model)").display("deg").range(1e-3, ALPHA_NEUTRAL),
+    model_par(ALPHA0, "alpha0", M.muscle.alpha0, "rad", "Braid angle at full extension (feedforward model)")
+        .display("deg")
+        .range(1e-3, ALPHA_NEUTRAL),
     model_par(K_TL, "k_tl", M.muscle.k, "1", "Contraction correction of the Tondu-Lopez law (feedforward model)").range(0.1, 10.0),
     model_par(L_MAX, "L_max", M.muscle.l_max, "m", "Fully extended muscle length (feedforward model)").display("mm").range(0.01, 10.0),
     model_par(L_N, "L_n", M.muscle.l_n, "m", "Nominal muscle length (feedforward model)").display("mm").range(0.01, 10.0),

@@ -44,10 +44,14 @@ fn valve_model() -> Fopdt {
 
 /// The regulators' step: the pressure difference from 0 to 0.2 bar around 2.5 bar.
 fn regulator_model() -> Fopdt {
-    identified(pv::VALVE_REGULATORS, |t| if t >= 1.0 - 1e-9 { 2e4 } else { 0.0 }, |v, dp| {
-        v.set_real(pv::P1_CMD, 2.5e5 + dp / 2.0);
-        v.set_real(pv::P2_CMD, 2.5e5 - dp / 2.0);
-    })
+    identified(
+        pv::VALVE_REGULATORS,
+        |t| if t >= 1.0 - 1e-9 { 2e4 } else { 0.0 },
+        |v, dp| {
+            v.set_real(pv::P1_CMD, 2.5e5 + dp / 2.0);
+            v.set_real(pv::P2_CMD, 2.5e5 - dp / 2.0);
+        },
+    )
 }
 
 #[test]

@@ -23,10 +23,10 @@
 //! torques and means stay those of the last sample before; the pressure
 //! loops go on holding them.
 
+use pneumatic_robot::Drive;
 use pneumatic_robot::allocation::{MeanPressure, PressureRange};
 use pneumatic_robot::pressure_loop::PressureDemand;
 use pneumatic_robot::two_link::Dynamics;
-use pneumatic_robot::Drive;
 
 /// The control law, as selected by `mode`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -11,9 +11,9 @@
 use crate::laws::{Command, Law, Measurement, Memory, Mode};
 use crate::variables::*;
 use fmi2_slave::{Experiment, Model, ModelError, ModelInfo, Restored, SnapshotError, StateReader, StateWriter, Values, Vr};
+use pneumatic_robot::Drive;
 use pneumatic_robot::allocation::PressureRange;
 use pneumatic_robot::two_link::{Dynamics, Links};
-use pneumatic_robot::Drive;
 use std::path::Path;
 
 /// The most samples one doStep takes (about 0.1 s of work); a longer step
@@ -60,7 +60,8 @@ fn law(v: &Values) -> Result<Law, ModelError> {
     let get = INFO.lookup(v);
     let links = Links::from_lookup(&get).map_err(lookup_err)?;
     let drive = Drive::from_lookup(&get).map_err(lookup_err)?;
-    let mode = Mode::from_parameter(v.integer(MODE)).ok_or_else(|| ModelError::parameter("mode", f64::from(v.integer(MODE)), "must be 1, 2 or 3"))?;
+    let mode = Mode::from_parameter(v.integer(MODE))
+        .ok_or_else(|| ModelError::parameter("mode", f64::from(v.integer(MODE)), "must be 1, 2 or 3"))?;
     let (w, zeta, ts) = (v.real(OMEGA), v.real(ZETA), v.real(TS));
     let pole = |tau: f64| if tau > 0.0 { (-ts / tau).exp() } else { 0.0 };
     Ok(Law {
@@ -274,7 +275,10 @@ impl Model for Controller {
             }
         }
         if m.started != (self.next_sample > 0) {
-            return Err(SnapshotError::Rejected(format!("{} samples taken, but the memory says started = {}", self.next_sample, m.started)));
+            return Err(SnapshotError::Rejected(format!(
+                "{} samples taken, but the memory says started = {}",
+                self.next_sample, m.started
+            )));
         }
         self.derive(v);
         Ok(())

@@ -131,31 +131,60 @@ const fn declare() -> [Variable; COUNT] {
         .display("ms")
         .describe("Sample period: inputs are sampled and outputs updated at start time + k Ts")
         .source("[ASSUMED] 1 kHz for a 20 Hz torque loop [H05]");
-    v[28] = gain(OMEGA, "omega_n", OMEGA_N, "rad/s", "Natural frequency of the computed-torque error dynamics: K_P = omega_n^2", "[ASSUMED] 3 Hz")
-        .display("Hz")
-        .range(0.0, 1e3);
+    v[28] = gain(
+        OMEGA,
+        "omega_n",
+        OMEGA_N,
+        "rad/s",
+        "Natural frequency of the computed-torque error dynamics: K_P = omega_n^2",
+        "[ASSUMED] 3 Hz",
+    )
+    .display("Hz")
+    .range(0.0, 1e3);
     v[29] = gain(ZETA, "zeta", 1.0, "1", "Damping ratio of the computed-torque error dynamics: K_D = 2 zeta omega_n", "[ASSUMED] critical")
         .range(0.0, 10.0);
-    v[30] = gain(KP_PD[0], "Kp_pd1", M11 * OMEGA_N * OMEGA_N, "N.m/rad", "Proportional gain of joint 1 (mode 3)", "[DERIVED] M11(0) omega_n^2")
-        .range(0.0, 1e6);
-    v[31] = gain(KP_PD[1], "Kp_pd2", M22 * OMEGA_N * OMEGA_N, "N.m/rad", "Proportional gain of joint 2 (mode 3)", "[DERIVED] M22 omega_n^2")
-        .range(0.0, 1e6);
-    v[32] = gain(KD_PD[0], "Kd_pd1", M11 * 2.0 * OMEGA_N, "N.m.s/rad", "Derivative gain of joint 1 (mode 3)", "[DERIVED] M11(0) 2 zeta omega_n")
-        .range(0.0, 1e5);
-    v[33] = gain(KD_PD[1], "Kd_pd2", M22 * 2.0 * OMEGA_N, "N.m.s/rad", "Derivative gain of joint 2 (mode 3)", "[DERIVED] M22 2 zeta omega_n")
-        .range(0.0, 1e5);
-    v[34] = gain(P_MIN, "p_min", 0.3e5, "Pa", "Lowest pressure reference, gauge", "[ASSUMED] 0.3 bar")
-        .display("bar")
-        .range(0.0, 1e6);
-    v[35] = gain(P_MAX, "p_max", 5e5, "Pa", "Highest pressure reference, gauge (at most p_s)", "[ASSUMED] 1 bar below p_s: the valve keeps 60 % of its filling flow there")
-        .display("bar")
-        .range(0.0, 1e6);
+    v[30] =
+        gain(KP_PD[0], "Kp_pd1", M11 * OMEGA_N * OMEGA_N, "N.m/rad", "Proportional gain of joint 1 (mode 3)", "[DERIVED] M11(0) omega_n^2")
+            .range(0.0, 1e6);
+    v[31] =
+        gain(KP_PD[1], "Kp_pd2", M22 * OMEGA_N * OMEGA_N, "N.m/rad", "Proportional gain of joint 2 (mode 3)", "[DERIVED] M22 omega_n^2")
+            .range(0.0, 1e6);
+    v[32] = gain(
+        KD_PD[0],
+        "Kd_pd1",
+        M11 * 2.0 * OMEGA_N,
+        "N.m.s/rad",
+        "Derivative gain of joint 1 (mode 3)",
+        "[DERIVED] M11(0) 2 zeta omega_n",
+    )
+    .range(0.0, 1e5);
+    v[33] =
+        gain(KD_PD[1], "Kd_pd2", M22 * 2.0 * OMEGA_N, "N.m.s/rad", "Derivative gain of joint 2 (mode 3)", "[DERIVED] M22 2 zeta omega_n")
+            .range(0.0, 1e5);
+    v[34] = gain(P_MIN, "p_min", 0.3e5, "Pa", "Lowest pressure reference, gauge", "[ASSUMED] 0.3 bar").display("bar").range(0.0, 1e6);
+    v[35] = gain(
+        P_MAX,
+        "p_max",
+        5e5,
+        "Pa",
+        "Highest pressure reference, gauge (at most p_s)",
+        "[ASSUMED] 1 bar below p_s: the valve keeps 60 % of its filling flow there",
+    )
+    .display("bar")
+    .range(0.0, 1e6);
     v[36] = gain(P_MEAN, "p_mean", 3e5, "Pa", "Mean pressure of each pair in mode 2, gauge (within [p_min, p_max])", "[ASSUMED]")
         .display("bar")
         .range(0.0, 1e6);
-    v[37] = gain(K_P, "k_p", 2.0 * PI * 20.0, "rad/s", "Bandwidth of the pressure loops (rate of the pressure error's decay)", "[ASSUMED] 20 Hz [H05]")
-        .display("Hz")
-        .range(0.0, 1e5);
+    v[37] = gain(
+        K_P,
+        "k_p",
+        2.0 * PI * 20.0,
+        "rad/s",
+        "Bandwidth of the pressure loops (rate of the pressure error's decay)",
+        "[ASSUMED] 20 Hz [H05]",
+    )
+    .display("Hz")
+    .range(0.0, 1e5);
     v[38] = Variable::real(TAU_DQ, "tau_dq")
         .parameter(10e-3)
         .range(0.0, 1.0)
@@ -163,14 +192,10 @@ const fn declare() -> [Variable; COUNT] {
         .display("ms")
         .describe("Time constant of the low-pass on the encoder difference that estimates the joint velocity (0 = plain difference)")
         .source("[ASSUMED]");
-    v[39] = Variable::real(FREEZE_AT, "freeze_at")
-        .parameter(NEVER)
-        .range(0.0, NEVER)
-        .unit("s")
-        .describe(
-            "From the first sample at or after this time the pressure references (and tau_d, p_mean) are held and only \
+    v[39] = Variable::real(FREEZE_AT, "freeze_at").parameter(NEVER).range(0.0, NEVER).unit("s").describe(
+        "From the first sample at or after this time the pressure references (and tau_d, p_mean) are held and only \
              the pressure loops run: the position loop is opened, for the static-stiffness experiment (1e9 s: never)",
-        );
+    );
     v[40] = Variable::real(Q_MAX, "q_max")
         .parameter(H.stops.q_max)
         .range(0.1 * DEG, 90.0 * DEG)

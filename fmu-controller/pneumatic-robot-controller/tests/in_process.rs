@@ -19,7 +19,8 @@ fn inputs(k: usize) -> [f64; 12] {
 }
 
 fn drive(s: &Slave<Controller>, from: usize, to: usize) -> Vec<u64> {
-    let outputs = [U[0], U[1], U[2], U[3], TAU_D[0], TAU_D[1], P_D[0], P_D[1], P_D[2], P_D[3], P_MEAN_OUT[0], P_MEAN_OUT[1], DQ_EST[0], DQ_EST[1]];
+    let outputs =
+        [U[0], U[1], U[2], U[3], TAU_D[0], TAU_D[1], P_D[0], P_D[1], P_D[2], P_D[3], P_MEAN_OUT[0], P_MEAN_OUT[1], DQ_EST[0], DQ_EST[1]];
     let mut out = [0.0; 14];
     let mut trace = Vec::new();
     for k in from..to {

@@ -86,58 +86,58 @@ impl ContinuousPlant<{ plant::N }> for Arm {
         HydraulicArm::new(&parameters(v)).with_ports(ports)
     }
 
-        fn validate(v: &Values) -> Result<(), ModelError> {
-            positive(
-                v,
-                &[
-                    (L0, "l0"),
-                    (R0, "r0"),
-                    (R, "R"),
-                    (L, "L"),
-                    (M_LOAD, "m_load"),
-                    (G, "g"),
-                    (W_EPS, "w_eps"),
-                    (P_S, "p_s"),
-                    (C_V, "c_v"),
-                    (TAU_V, "tau_v"),
-                    (Q_SAT, "q_sat"),
-                    (BETA_E, "beta_e"),
-                    (V_H, "V_h"),
-                    (DP_REG, "dp_reg"),
-                ],
-            )?;
-            let alpha0 = v.real(ALPHA0);
-            if !(alpha0 > 0.0 && alpha0 < ALPHA_NEUTRAL) {
-                return Err(ModelError::parameter("alpha0", alpha0, "must lie in (0, 54.7356 deg) = (0, 0.955317 rad)"));
-            }
-            let (p_s, p_t, p_floor) = (v.real(P_S), v.real(P_T), v.real(P_FLOOR));
-            if p_t >= p_s {
-                return Err(ModelError::parameter("p_t", p_t, &format!("must be below p_s = {p_s}")));
-            }
-            if p_floor >= p_t {
-                return Err(ModelError::parameter("p_floor", p_floor, &format!("must be below p_t = {p_t}")));
-            }
-            let (lo, start, hi) = (v.real(THETA0), v.real(THETA_START), v.real(THETA_MAX));
-            if !(lo < start && start < hi) {
-                return Err(ModelError::parameter(
-                    "theta_start",
-                    start,
-                    &format!("must lie strictly between theta0 = {lo} and theta_max = {hi}"),
-                ));
-            }
-            let arm = HydraulicArm::new(&parameters(v));
-            let p_hold = arm.holding_pressure(start);
-            if p_hold.is_nan() || p_hold >= p_s {
-                return Err(ModelError::parameter(
-                    "m_load",
-                    v.real(M_LOAD),
-                    &format!(
-                        "the muscles cannot hold it at theta_start = {start} rad: holding pressure {p_hold} Pa is not below p_s = {p_s} Pa"
-                    ),
-                ));
-            }
-            Ok(())
+    fn validate(v: &Values) -> Result<(), ModelError> {
+        positive(
+            v,
+            &[
+                (L0, "l0"),
+                (R0, "r0"),
+                (R, "R"),
+                (L, "L"),
+                (M_LOAD, "m_load"),
+                (G, "g"),
+                (W_EPS, "w_eps"),
+                (P_S, "p_s"),
+                (C_V, "c_v"),
+                (TAU_V, "tau_v"),
+                (Q_SAT, "q_sat"),
+                (BETA_E, "beta_e"),
+                (V_H, "V_h"),
+                (DP_REG, "dp_reg"),
+            ],
+        )?;
+        let alpha0 = v.real(ALPHA0);
+        if !(alpha0 > 0.0 && alpha0 < ALPHA_NEUTRAL) {
+            return Err(ModelError::parameter("alpha0", alpha0, "must lie in (0, 54.7356 deg) = (0, 0.955317 rad)"));
         }
+        let (p_s, p_t, p_floor) = (v.real(P_S), v.real(P_T), v.real(P_FLOOR));
+        if p_t >= p_s {
+            return Err(ModelError::parameter("p_t", p_t, &format!("must be below p_s = {p_s}")));
+        }
+        if p_floor >= p_t {
+            return Err(ModelError::parameter("p_floor", p_floor, &format!("must be below p_t = {p_t}")));
+        }
+        let (lo, start, hi) = (v.real(THETA0), v.real(THETA_START), v.real(THETA_MAX));
+        if !(lo < start && start < hi) {
+            return Err(ModelError::parameter(
+                "theta_start",
+                start,
+                &format!("must lie strictly between theta0 = {lo} and theta_max = {hi}"),
+            ));
+        }
+        let arm = HydraulicArm::new(&parameters(v));
+        let p_hold = arm.holding_pressure(start);
+        if p_hold.is_nan() || p_hold >= p_s {
+            return Err(ModelError::parameter(
+                "m_load",
+                v.real(M_LOAD),
+                &format!(
+                    "the muscles cannot hold it at theta_start = {start} rad: holding pressure {p_hold} Pa is not below p_s = {p_s} Pa"
+                ),
+            ));
+        }
+        Ok(())
+    }
 
     fn start(arm: &HydraulicArm, v: &Values) -> Result<State, ModelError> {
         Ok(arm.equilibrium(v.real(THETA_START)))
@@ -156,7 +156,14 @@ impl ContinuousPlant<{ plant::N }> for Arm {
         Ok(())
     }
 
-    fn integrate(arm: &HydraulicArm, v: &Values, y: &mut State, h: f64, h_next: &mut f64, tolerance: &Tolerance<{ plant::N }>) -> Result<(), IntegrationError> {
+    fn integrate(
+        arm: &HydraulicArm,
+        v: &Values,
+        y: &mut State,
+        h: f64,
+        h_next: &mut f64,
+        tolerance: &Tolerance<{ plant::N }>,
+    ) -> Result<(), IntegrationError> {
         let sys = Driven { arm, u: v.real(U_V) };
         let substeps = ((h / v.real(H_FIXED)) * (1.0 - 1e-12)).ceil().max(1.0) as u32;
         match v.integer(SOLVER) {

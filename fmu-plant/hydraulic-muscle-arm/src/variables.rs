@@ -123,13 +123,11 @@ pub static VARIABLES: [Variable; 42] = [
         .source("[M18 p.5]"),
     par(L0, "l0", M.geometry.l0, "m", "Active muscle length at rest", "[M18 p.5] 7 in").display("mm").range(1e-3, 10.0),
     par(R0, "r0", M.geometry.r0, "m", "Initial muscle radius", "[ASSUMED] half the bladder OD 12.7 mm [M18 p.5]")
-        
         .display("mm").range(1e-4, 1.0),
     par(ALPHA0, "alpha0", M.geometry.alpha0, "rad", "Initial braid angle, below the neutral 54.7 deg", "[M18 4.1] fit to Fig. 6")
         .range(0.0, 54.735_610_317_245_35 * DEG)
         .display("deg"),
     par(R, "R", M.geometry.r, "m", "Moment arm of the muscle attachment", "[ASSUMED] 33.5 mm stroke over -40..+20 deg")
-        
         .display("mm").range(1e-3, 10.0),
     par(THETA0, "theta0", M.geometry.theta0, "rad", "Angle at rest length of the muscles; lower end stop", "[ASSUMED] Fig. 6")
         .range(-90.0 * DEG, 90.0 * DEG)
@@ -150,24 +148,19 @@ pub static VARIABLES: [Variable; 42] = [
     par(P_S, "p_s", M.valve.p_s, "Pa", "Supply gauge pressure", "[M18 p.5] 110 psi").display("bar").range(1e3, 1e8),
     par(P_T, "p_t", M.valve.p_t, "Pa", "Tank gauge pressure", "[M18 3.2]").display("bar").range(-1e5, 1e8),
     par(C_V, "c_v", M.valve.c_v, C_V_UNIT_NAME, "Valve flow coefficient", "[M18 4.2] 1.34 L/min/(V sqrt(bar))")
-        
         .nominal(1e-7)
         .display("L/(min.V.bar0.5)").range(1e-12, 1e-3),
     par(TAU_V, "tau_v", M.valve.tau_v, "s", "Spool time constant (10 Hz first-order lag)", "[M18 p.12]")
-        
         .display("ms").range(1e-5, 10.0),
     par(Q_SAT, "q_sat", M.valve.q_sat, "m3/s", "Inflow limit of valve and pump", "[CAL] PI+FF step rise 0.61 s")
-        
         .display("L/min").range(1e-9, 1.0),
     par(BETA_E, "beta_e", M.beta_e, "Pa", "Effective bulk modulus (oil, air, bladder, hoses)", "[CAL]")
-        
         .nominal(1e7)
         .display("bar").range(1e4, 1e12),
     par(V_H, "V_h", M.v_h, "m3", "Hose and manifold volume", "[ASSUMED]").display("ml").range(1e-9, 1.0),
     par(G_L, "G_L", M.valve.g_l, "m3/(s.Pa)", "Null leakage conductance of the valve", "[ASSUMED] critically centred")
         .range(0.0, 1e-6),
     par(DP_REG, "dp_reg", M.valve.dp_reg, "Pa", "Regularisation pressure of the orifice square root", "[ASSUMED] 0.02 bar")
-        
         .display("bar").range(1.0, 1e6),
     par(P_FLOOR, "p_floor", M.p_floor, "Pa", "Pressure floor (vapour and air release)", "[ASSUMED]").display("bar").range(-1.01325e5, 1e8),
     Variable::integer(ENC_COUNTS, "enc_counts")

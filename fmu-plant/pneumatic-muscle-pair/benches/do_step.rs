@@ -16,7 +16,9 @@ use std::sync::Arc;
 fn bench(c: &mut Criterion) {
     let api = Arc::new(Api::load(&release_library("pneumatic_muscle_pair")).unwrap());
     let guid = fmi2_slave::guid::guid(&pneumatic_muscle_pair::INFO);
-    for (label, set, valve) in [("P-CAL", &P_CAL, VALVE_MPYE), ("P-NOM", &P_NOM, VALVE_MPYE), ("P-CAL, regulators", &P_CAL, VALVE_REGULATORS)] {
+    for (label, set, valve) in
+        [("P-CAL", &P_CAL, VALVE_MPYE), ("P-NOM", &P_NOM, VALVE_MPYE), ("P-CAL, regulators", &P_CAL, VALVE_REGULATORS)]
+    {
         let mut fmu = Instance::new(Arc::clone(&api), "bench", &guid, "", false).unwrap();
         for &(name, value) in set.values {
             fmu.set_real(&[pneumatic_muscle_pair::INFO.variable(name).unwrap().vr], &[value]).unwrap();

@@ -13,7 +13,19 @@ use ode::{IntegrationError, Limits, Tolerance};
 /// Scales of the states for the absolute tolerance: φ, ω, p1, p2, s, the
 /// line pressures, the two filter stages, the regulator pressures.
 const NOMINAL: State = [1.0, 1.0, 1e5, 1e5, 1.0, 1e5, 1e5, 1.0, 1.0, 1e5, 1e5];
-const NAMES: [&str; N] = ["phi", "omega", "p1", "p2", "s", "line pressure 1", "line pressure 2", "filter stage 1", "phi_m", "regulator pressure 1", "regulator pressure 2"];
+const NAMES: [&str; N] = [
+    "phi",
+    "omega",
+    "p1",
+    "p2",
+    "s",
+    "line pressure 1",
+    "line pressure 2",
+    "filter stage 1",
+    "phi_m",
+    "regulator pressure 1",
+    "regulator pressure 2",
+];
 /// First step proposal of the integrator.
 const H_START: f64 = 1e-4;
 /// The most integrator steps one doStep may take: about 20 ms of work, so
@@ -136,7 +148,14 @@ impl ContinuousPlant<N> for Pair {
         steady_state(pair, rest(v)).map_err(|e| start_error(v, &e))
     }
 
-    fn integrate(pair: &MusclePair, v: &Values, y: &mut State, h: f64, h_next: &mut f64, tolerance: &Tolerance<N>) -> Result<(), IntegrationError> {
+    fn integrate(
+        pair: &MusclePair,
+        v: &Values,
+        y: &mut State,
+        h: f64,
+        h_next: &mut f64,
+        tolerance: &Tolerance<N>,
+    ) -> Result<(), IntegrationError> {
         let command = Command { u: v.real(U), p1_cmd: v.real(P1_CMD), p2_cmd: v.real(P2_CMD) };
         let sys = Driven { pair, setpoint: pair.setpoint(&command) };
         ode::dopri5(&sys, y, h, h_next, tolerance, LIMITS).map(|_| ())

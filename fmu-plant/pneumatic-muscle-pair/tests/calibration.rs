@@ -101,7 +101,8 @@ fn calibrate_and_show_the_sensitivities() {
         let (tg, _) = identify(&P_CAL, &[(G_V, g), (TAU_F, tf)]);
         [tg.model.t - 0.64, tg.model.t0 - 0.11]
     };
-    let (mut g, mut tf) = (pneumatic_muscle_pair::variables::VARIABLES[G_V as usize].start.unwrap(), P_CAL.values.iter().find(|v| v.0 == "tau_f").unwrap().1);
+    let (mut g, mut tf) =
+        (pneumatic_muscle_pair::variables::VARIABLES[G_V as usize].start.unwrap(), P_CAL.values.iter().find(|v| v.0 == "tau_f").unwrap().1);
     for it in 0..6 {
         let r = target(g, tf);
         println!("iteration {it}: g_v = {g:.5}, tau_f = {tf:.5} s: T - 0.64 = {:+.5}, T0 - 0.11 = {:+.5}", r[0], r[1]);
@@ -126,7 +127,9 @@ fn calibrate_and_show_the_sensitivities() {
         let (tg, ls) = identify(&P_NOM, &o);
         show(label, &tg, &ls);
     }
-    for (label, o) in [("P-CAL, J = 0.2", vec![(J, 0.2)]), ("P-CAL, b_v = 2", vec![(B_V, 2.0)]), ("P-CAL, no line", vec![(V_LINE, 0.0), (V_D, 20e-6)])] {
+    for (label, o) in
+        [("P-CAL, J = 0.2", vec![(J, 0.2)]), ("P-CAL, b_v = 2", vec![(B_V, 2.0)]), ("P-CAL, no line", vec![(V_LINE, 0.0), (V_D, 20e-6)])]
+    {
         let (tg, ls) = identify(&P_CAL, &o);
         show(label, &tg, &ls);
     }

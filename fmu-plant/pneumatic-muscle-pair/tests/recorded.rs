@@ -11,7 +11,12 @@ use pneumatic_muscle_pair::variables::*;
 
 #[test]
 fn every_output_is_the_recorded_bits() {
-    let recorded: [(&str, i32, u64); 4] = [("P-NOM", VALVE_MPYE, 14358055032433810060), ("P-CAL", VALVE_MPYE, 7689579034738483009), ("P-NOM", VALVE_REGULATORS, 8883121815893674876), ("P-CAL", VALVE_REGULATORS, 548787438617510696)];
+    let recorded: [(&str, i32, u64); 4] = [
+        ("P-NOM", VALVE_MPYE, 14358055032433810060),
+        ("P-CAL", VALVE_MPYE, 7689579034738483009),
+        ("P-NOM", VALVE_REGULATORS, 8883121815893674876),
+        ("P-CAL", VALVE_REGULATORS, 548787438617510696),
+    ];
     let mut got = Vec::new();
     for (set, valve, _) in recorded {
         let s = Slave::<Plant>::new();

@@ -186,11 +186,16 @@ impl ContinuousPlant<{ plant::N }> for Arm {
         Ok(if physics.clamped { physics.robot.with_pressures(q, [p_mean; 4]) } else { physics.robot.at_rest(q, p_mean).state })
     }
 
-    fn integrate(physics: &Physics, v: &Values, y: &mut State, h: f64, h_next: &mut f64, tolerance: &Tolerance<{ plant::N }>) -> Result<(), IntegrationError> {
-        let inputs = Inputs {
-            u: [v.real(U[0]), v.real(U[1]), v.real(U[2]), v.real(U[3])],
-            tau_ext: [v.real(TAU_EXT[0]), v.real(TAU_EXT[1])],
-        };
+    fn integrate(
+        physics: &Physics,
+        v: &Values,
+        y: &mut State,
+        h: f64,
+        h_next: &mut f64,
+        tolerance: &Tolerance<{ plant::N }>,
+    ) -> Result<(), IntegrationError> {
+        let inputs =
+            Inputs { u: [v.real(U[0]), v.real(U[1]), v.real(U[2]), v.real(U[3])], tau_ext: [v.real(TAU_EXT[0]), v.real(TAU_EXT[1])] };
         let sys = Driven { robot: &physics.robot, inputs, clamped: physics.clamped };
         let limits = Limits { max_steps: MAX_STEPS, ..Limits::default() };
         ode::dopri5(&sys, y, h, h_next, tolerance, limits).map(|_| ())
@@ -220,7 +225,10 @@ impl ContinuousPlant<{ plant::N }> for Arm {
     }
 
     fn check_restored(_physics: &Physics, y: &State) -> Option<String> {
-        (0..4).map(|i| y[plant::S + i]).position(|s| s.abs() > 1.0).map(|i| format!("spool s{} = {} lies outside [-1, 1]", i + 1, y[plant::S + i]))
+        (0..4)
+            .map(|i| y[plant::S + i])
+            .position(|s| s.abs() > 1.0)
+            .map(|i| format!("spool s{} = {} lies outside [-1, 1]", i + 1, y[plant::S + i]))
     }
 }
 

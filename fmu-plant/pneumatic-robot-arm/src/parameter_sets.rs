@@ -8,13 +8,8 @@ use pneumatic_robot_params::with;
 const H: RobotParameters = RobotParameters::H_SPEC;
 
 /// Every model parameter of the set: the shared ones and the plant's own.
-static H_SPEC_VALUES: [(&str, f64); 42] = with([
-    ("q_max", H.stops.q_max),
-    ("k_stop", H.stops.k_stop),
-    ("c_stop", H.stops.c_stop),
-    ("b_j", H.b_j),
-    ("tau_v", H.tau_v),
-]);
+static H_SPEC_VALUES: [(&str, f64); 42] =
+    with([("q_max", H.stops.q_max), ("k_stop", H.stops.k_stop), ("c_stop", H.stops.c_stop), ("b_j", H.b_j), ("tau_v", H.tau_v)]);
 
 /// H-SPEC: the defaults, listed so that a master can return to them after
 /// changing the plant (every link, joint, muscle, valve and air value).

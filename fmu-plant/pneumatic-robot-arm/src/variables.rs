@@ -105,10 +105,11 @@ const fn declare() -> [Variable; COUNT] {
     v[Q_MAX as usize] = par(Q_MAX, "q_max", H.stops.q_max, "rad", "Angle of the end stops of both joints, +-q_max", "[H05] +-15 deg")
         .display("deg")
         .range(0.1 * DEG, 90.0 * DEG);
-    v[K_STOP as usize] = par(K_STOP, "k_stop", H.stops.k_stop, "N.m/rad", "Stiffness of the end stops (push only)", "[ASSUMED]")
-        .range(0.0, 1e6);
-    v[C_STOP as usize] = par(C_STOP, "c_stop", H.stops.c_stop, "N.m.s/rad", "Damping of the end stops, while the joint presses in", "[ASSUMED]")
-        .range(0.0, 1e4);
+    v[K_STOP as usize] =
+        par(K_STOP, "k_stop", H.stops.k_stop, "N.m/rad", "Stiffness of the end stops (push only)", "[ASSUMED]").range(0.0, 1e6);
+    v[C_STOP as usize] =
+        par(C_STOP, "c_stop", H.stops.c_stop, "N.m.s/rad", "Damping of the end stops, while the joint presses in", "[ASSUMED]")
+            .range(0.0, 1e4);
     v[B_J as usize] = par(B_J, "b_j", H.b_j, "N.m.s/rad", "Viscous damping of each joint", "[ASSUMED]").range(0.0, 1e3);
     v[TAU_V as usize] = par(TAU_V, "tau_v", H.tau_v, "s", "Time constant of the spool's position loop (first order)", "[H05] about 100 Hz")
         .display("ms")

@@ -20,7 +20,8 @@ fn commands(k: usize) -> [f64; 4] {
 }
 
 fn drive(s: &Slave<Plant>, from: usize, to: usize) -> Vec<u64> {
-    let outputs = [Q[0], Q[1], DQ[0], DQ[1], Q_ENC[0], Q_ENC[1], P[0], P[1], P[2], P[3], F[0], F[1], F[2], F[3], X_TCP, Y_TCP, TAU[0], TAU[1]];
+    let outputs =
+        [Q[0], Q[1], DQ[0], DQ[1], Q_ENC[0], Q_ENC[1], P[0], P[1], P[2], P[3], F[0], F[1], F[2], F[3], X_TCP, Y_TCP, TAU[0], TAU[1]];
     let mut out = [0.0; 18];
     let mut trace = Vec::new();
     for k in from..to {

@@ -54,15 +54,7 @@ impl PlantParameters {
         w_eps: 0.01,
         k_stop: 5e3,
         c_stop: 50.0,
-        valve: Valve {
-            p_s: 7.6e5,
-            p_t: 0.0,
-            c_v: 7.062e-8,
-            tau_v: 1.0 / (2.0 * PI * 10.0),
-            q_sat: 4.0 / 6e4,
-            g_l: 0.0,
-            dp_reg: 2000.0,
-        },
+        valve: Valve { p_s: 7.6e5, p_t: 0.0, c_v: 7.062e-8, tau_v: 1.0 / (2.0 * PI * 10.0), q_sat: 4.0 / 6e4, g_l: 0.0, dp_reg: 2000.0 },
         beta_e: 6e6,
         v_h: 30e-6,
         p_floor: -0.9e5,
@@ -209,11 +201,7 @@ impl HydraulicArm {
             Ports::Muscles => self.valve.flow(y[X_V], y[P_M]).q,
             Ports::Connected => self.valve.no_load_flow(y[X_V]).0,
         };
-        Observation {
-            q_v,
-            volume: m.volume,
-            force: y[P_M].max(0.0) * m.effective_area.max(0.0),
-        }
+        Observation { q_v, volume: m.volume, force: y[P_M].max(0.0) * m.effective_area.max(0.0) }
     }
 
     /// dy/dt at valve command u.
@@ -222,9 +210,8 @@ impl HydraulicArm {
         let m = self.kin.at(theta);
         let force = p.max(0.0) * m.effective_area.max(0.0);
         let (stop, _, _) = self.stop(theta, omega);
-        let torque = force * m.stroke_rate - self.gravity_moment * m.cos - self.b_v * omega
-            - self.tau_c * (omega / self.w_eps).tanh()
-            + stop;
+        let torque =
+            force * m.stroke_rate - self.gravity_moment * m.cos - self.b_v * omega - self.tau_c * (omega / self.w_eps).tanh() + stop;
         let (flow, q_v) = match self.ports {
             Ports::Muscles => {
                 let f = self.valve.flow(x_v, p);
@@ -411,14 +398,8 @@ pub(crate) mod tests {
     #[test]
     fn linearisation_at_minus_10_degrees_matches_spec_1_6() {
         let m = linearisation();
-        let spec = [
-            ((1, 0), -20.836),
-            ((1, 1), -4.1301),
-            ((1, 2), 1.10274e-4),
-            ((2, 1), -2.50068e6),
-            ((2, 3), 1.16842e6),
-            ((3, 3), -62.832),
-        ];
+        let spec =
+            [((1, 0), -20.836), ((1, 1), -4.1301), ((1, 2), 1.10274e-4), ((2, 1), -2.50068e6), ((2, 3), 1.16842e6), ((3, 3), -62.832)];
         for ((i, k), want) in spec {
             assert!((m[(i, k)] / want - 1.0).abs() < 2e-3, "A[{i}][{k}] = {} vs {want}", m[(i, k)]);
         }

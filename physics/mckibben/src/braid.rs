@@ -36,14 +36,7 @@ impl MuscleArmGeometry {
     /// The geometry from the names the FMUs give these parameters (`N`,
     /// `l0`, `r0`, `alpha0`, `R`, `theta0`), SI.
     pub fn from_lookup(get: &impl Fn(&str) -> Result<f64, String>) -> Result<MuscleArmGeometry, String> {
-        Ok(MuscleArmGeometry {
-            n: get("N")?,
-            l0: get("l0")?,
-            r0: get("r0")?,
-            alpha0: get("alpha0")?,
-            r: get("R")?,
-            theta0: get("theta0")?,
-        })
+        Ok(MuscleArmGeometry { n: get("N")?, l0: get("l0")?, r0: get("r0")?, alpha0: get("alpha0")?, r: get("R")?, theta0: get("theta0")? })
     }
 
     /// The formulas with the parameter-only factors computed once, for use

@@ -1,7 +1,7 @@
 //! Dormand–Prince 5(4) with FSAL and the classical step-size controller
 //! (Hairer, Nørsett, Wanner, Solving ODE I, §II.4–5).
 
-use super::{IntegrationError, Limits, StepControl, Stats, System, Tolerance, all_finite, next_step};
+use super::{IntegrationError, Limits, Stats, StepControl, System, Tolerance, all_finite, next_step};
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;

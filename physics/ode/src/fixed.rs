@@ -32,12 +32,7 @@ pub fn rk4<S: System<N>, const N: usize>(sys: &S, y: &mut [f64; N], span: f64, n
 
 /// RODAS with `n` equal substeps and no error control: L-stable, so it
 /// stays stable on stiff sets at any substep size.
-pub fn rodas4_fixed<S: System<N>, const N: usize>(
-    sys: &S,
-    y: &mut [f64; N],
-    span: f64,
-    n: u32,
-) -> Result<Stats, IntegrationError>
+pub fn rodas4_fixed<S: System<N>, const N: usize>(sys: &S, y: &mut [f64; N], span: f64, n: u32) -> Result<Stats, IntegrationError>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {

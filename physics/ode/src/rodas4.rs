@@ -3,7 +3,7 @@
 //! order-3 solution, stiffly accurate and L-stable. One Jacobian and one LU
 //! decomposition per step; the Jacobian is kept for a rejected step.
 
-use super::{IntegrationError, Limits, StepControl, Stats, System, Tolerance, all_finite, next_step};
+use super::{IntegrationError, Limits, Stats, StepControl, System, Tolerance, all_finite, next_step};
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 
 pub(super) const GAMMA: f64 = 0.25;

@@ -167,8 +167,7 @@ mod tests {
                     let n = 200_000;
                     for i in 0..=n {
                         let pa = RANGE.p_min + (RANGE.p_max - RANGE.p_min) * i as f64 / n as f64;
-                        let pb = (pa * d.muscle.area(za) - d.muscle.offset(za) - tau / d.pair.r + d.muscle.offset(zb))
-                            / d.muscle.area(zb);
+                        let pb = (pa * d.muscle.area(za) - d.muscle.offset(za) - tau / d.pair.r + d.muscle.offset(zb)) / d.muscle.area(zb);
                         let taut = d.muscle.tension(za, pa) >= 0.0 && d.muscle.tension(zb, pb) >= 0.0;
                         if (RANGE.p_min..=RANGE.p_max).contains(&pb) && taut {
                             best = best.max(0.5 * (pa + pb));

@@ -150,8 +150,8 @@ impl Robot {
             let dq = [y[DQ], y[DQ + 1]];
             let mut tau = [0.0; 2];
             for j in 0..2 {
-                tau[j] = d.pair.torque(m.force[2 * j], m.force[2 * j + 1]) + par.stops.torque(q[j], dq[j]) - par.b_j * dq[j]
-                    + inputs.tau_ext[j];
+                tau[j] =
+                    d.pair.torque(m.force[2 * j], m.force[2 * j + 1]) + par.stops.torque(q[j], dq[j]) - par.b_j * dq[j] + inputs.tau_ext[j];
             }
             let ddq = self.dynamics.acceleration(q, dq, tau);
             dy[Q] = dq[0];
@@ -221,8 +221,7 @@ impl Robot {
         let d = &self.parameters.drive;
         let m = self.muscles(y);
         let chi = d.ports.gas.chi;
-        let mut e = self.dynamics.kinetic_energy([y[Q], y[Q + 1]], [y[DQ], y[DQ + 1]])
-            + self.dynamics.potential_energy([y[Q], y[Q + 1]]);
+        let mut e = self.dynamics.kinetic_energy([y[Q], y[Q + 1]], [y[DQ], y[DQ + 1]]) + self.dynamics.potential_energy([y[Q], y[Q + 1]]);
         for i in 0..4 {
             let v = d.muscle.volume(m.z[i]);
             let membrane = match d.muscle.model {

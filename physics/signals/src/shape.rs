@@ -10,10 +10,26 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Shape {
-    Constant { value: f64 },
-    Step { from: f64, to: f64, t0: f64 },
-    SmoothStep { from: f64, to: f64, t0: f64, tau: f64 },
-    Ramp { from: f64, to: f64, t0: f64, duration: f64 },
+    Constant {
+        value: f64,
+    },
+    Step {
+        from: f64,
+        to: f64,
+        t0: f64,
+    },
+    SmoothStep {
+        from: f64,
+        to: f64,
+        t0: f64,
+        tau: f64,
+    },
+    Ramp {
+        from: f64,
+        to: f64,
+        t0: f64,
+        duration: f64,
+    },
     Sine {
         offset: f64,
         amplitude: f64,
@@ -21,9 +37,17 @@ pub enum Shape {
         #[serde(default)]
         phase: f64,
     },
-    Chirp { offset: f64, amplitude: f64, f0: f64, f1: f64, duration: f64 },
+    Chirp {
+        offset: f64,
+        amplitude: f64,
+        f0: f64,
+        f1: f64,
+        duration: f64,
+    },
     /// A CSV file of `time,value` lines.
-    Table { file: String },
+    Table {
+        file: String,
+    },
 }
 
 /// A channel parameter's value: a number, or the table's file name.
@@ -67,18 +91,12 @@ impl Shape {
         match self {
             Shape::Constant { value } => p.push(("offset", Real(*value))),
             Shape::Step { from, to, t0 } => p.extend([("offset", Real(*from)), ("amplitude", Real(to - from)), ("t0", Real(*t0))]),
-            Shape::SmoothStep { from, to, t0, tau } => p.extend([
-                ("offset", Real(*from)),
-                ("amplitude", Real(to - from)),
-                ("t0", Real(*t0)),
-                ("tau", Real(*tau)),
-            ]),
-            Shape::Ramp { from, to, t0, duration } => p.extend([
-                ("offset", Real(*from)),
-                ("amplitude", Real(to - from)),
-                ("t0", Real(*t0)),
-                ("duration", Real(*duration)),
-            ]),
+            Shape::SmoothStep { from, to, t0, tau } => {
+                p.extend([("offset", Real(*from)), ("amplitude", Real(to - from)), ("t0", Real(*t0)), ("tau", Real(*tau))])
+            }
+            Shape::Ramp { from, to, t0, duration } => {
+                p.extend([("offset", Real(*from)), ("amplitude", Real(to - from)), ("t0", Real(*t0)), ("duration", Real(*duration))])
+            }
             Shape::Sine { offset, amplitude, frequency, phase } => p.extend([
                 ("offset", Real(*offset)),
                 ("amplitude", Real(*amplitude)),
@@ -114,16 +132,21 @@ impl Shape {
             Shape::Ramp { from, to, t0, duration } => {
                 finite("from", from).and(finite("to", to)).and(finite("t0", t0)).and(positive("duration", duration))
             }
-            Shape::Sine { offset, amplitude, frequency, phase } => {
-                finite("offset", offset).and(finite("amplitude", amplitude)).and(positive("frequency", frequency)).and(finite("phase", phase))
-            }
+            Shape::Sine { offset, amplitude, frequency, phase } => finite("offset", offset)
+                .and(finite("amplitude", amplitude))
+                .and(positive("frequency", frequency))
+                .and(finite("phase", phase)),
             Shape::Chirp { offset, amplitude, f0, f1, duration } => finite("offset", offset)
                 .and(finite("amplitude", amplitude))
                 .and(positive("f0", f0))
                 .and(positive("f1", f1))
                 .and(positive("duration", duration)),
             Shape::Table { ref file } => {
-                if file.is_empty() { Err("table signal: `file` is empty".into()) } else { Ok(()) }
+                if file.is_empty() {
+                    Err("table signal: `file` is empty".into())
+                } else {
+                    Ok(())
+                }
             }
         }
     }
@@ -138,9 +161,7 @@ impl Shape {
             Shape::Ramp { from, to, t0, duration } => Waveform::Ramp(Ramp::between(from, to, t0, duration)),
             Shape::Sine { offset, amplitude, frequency, phase } => Waveform::Sine(Sine { offset, amplitude, frequency, phase }),
             Shape::Chirp { offset, amplitude, f0, f1, duration } => Waveform::Chirp(Chirp { offset, amplitude, f0, f1, duration }),
-            Shape::Table { ref file } => {
-                Waveform::Table(Table::from_csv(&resolve(file)?).map_err(|e| format!("table {file}: {e}"))?)
-            }
+            Shape::Table { ref file } => Waveform::Table(Table::from_csv(&resolve(file)?).map_err(|e| format!("table {file}: {e}"))?),
         })
     }
 }

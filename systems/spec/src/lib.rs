@@ -364,11 +364,7 @@ impl SystemSpec {
         match set {
             None => Ok(c.parameter_sets.first().map(String::as_str)),
             Some(s) if c.parameter_sets.iter().any(|x| x == s) => Ok(Some(s)),
-            Some(s) => Err(format!(
-                "`{s}` is not a parameter set of {} (choose from: {})",
-                c.name,
-                c.parameter_sets.join(", ")
-            )),
+            Some(s) => Err(format!("`{s}` is not a parameter set of {} (choose from: {})", c.name, c.parameter_sets.join(", "))),
         }
     }
 }

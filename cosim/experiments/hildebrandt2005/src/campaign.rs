@@ -21,23 +21,10 @@ pub struct Study {
 }
 
 enum Job {
-    Torque {
-        joint: usize,
-        condition: Condition,
-        f: f64,
-    },
-    Tcp {
-        experiment: &'static str,
-        variant: &'static str,
-    },
-    Joint {
-        variant: &'static str,
-    },
-    Stiffness {
-        joint: usize,
-        mean: Mean,
-        measure: Measure,
-    },
+    Torque { joint: usize, condition: Condition, f: f64 },
+    Tcp { experiment: &'static str, variant: &'static str },
+    Joint { variant: &'static str },
+    Stiffness { joint: usize, mean: Mean, measure: Measure },
 }
 
 enum Done {
@@ -48,60 +35,34 @@ enum Done {
 
 fn name(j: &Job) -> String {
     match j {
-        Job::Torque {
-            joint,
-            condition,
-            f,
-        } => format!("torque loop, joint {joint}, {}, {f} Hz", condition.label()),
-        Job::Tcp {
-            experiment,
-            variant,
-        } => format!("{experiment}, {variant}"),
+        Job::Torque { joint, condition, f } => format!("torque loop, joint {joint}, {}, {f} Hz", condition.label()),
+        Job::Tcp { experiment, variant } => format!("{experiment}, {variant}"),
         Job::Joint { variant } => format!("joint 2 over 10 deg, {variant}"),
-        Job::Stiffness {
-            joint,
-            mean,
-            measure,
-        } => format!("stiffness, joint {joint}, {}, {measure:?}", mean.label()),
+        Job::Stiffness { joint, mean, measure } => format!("stiffness, joint {joint}, {}, {measure:?}", mean.label()),
     }
 }
 
 /// Runs the study on `threads` threads; `progress(n, total, name)` after each job.
-pub fn run(
-    dist: &std::path::Path,
-    threads: usize,
-    progress: &(dyn Fn(usize, usize, &str) + Sync),
-) -> Result<Study, String> {
+pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Result<Study, String> {
     let tcp = crate::setup(dist)?;
     let joints = crate::joints_setup(dist)?;
     let mut jobs = Vec::new();
     // The longest runs first, so that the threads finish together.
     for variant in tracking::VARIANTS {
         for experiment in tracking::TCP_EXPERIMENTS {
-            jobs.push(Job::Tcp {
-                experiment,
-                variant,
-            });
+            jobs.push(Job::Tcp { experiment, variant });
         }
         jobs.push(Job::Joint { variant });
     }
     for joint in [1, 2] {
         for mean in Mean::all() {
             for measure in Measure::ALL {
-                jobs.push(Job::Stiffness {
-                    joint,
-                    mean,
-                    measure,
-                });
+                jobs.push(Job::Stiffness { joint, mean, measure });
             }
         }
         for condition in Condition::ALL {
             for f in torque::FREQUENCIES {
-                jobs.push(Job::Torque {
-                    joint,
-                    condition,
-                    f,
-                });
+                jobs.push(Job::Torque { joint, condition, f });
             }
         }
     }
@@ -111,21 +72,10 @@ pub fn run(
         threads,
         &|j: &Job| -> Result<Done, String> {
             Ok(match j {
-                Job::Torque {
-                    joint,
-                    condition,
-                    f,
-                } => Done::Point(torque::point(&joints, *joint, *condition, *f)?),
-                Job::Tcp {
-                    experiment,
-                    variant,
-                } => Done::Track(tracking::tcp(&tcp, experiment, variant)?),
+                Job::Torque { joint, condition, f } => Done::Point(torque::point(&joints, *joint, *condition, *f)?),
+                Job::Tcp { experiment, variant } => Done::Track(tracking::tcp(&tcp, experiment, variant)?),
                 Job::Joint { variant } => Done::Track(tracking::joints(&joints, variant)?),
-                Job::Stiffness {
-                    joint,
-                    mean,
-                    measure,
-                } => Done::Stiffness(stiffness::run(&joints, *joint, *mean, *measure)?),
+                Job::Stiffness { joint, mean, measure } => Done::Stiffness(stiffness::run(&joints, *joint, *mean, *measure)?),
             })
         },
         &|n, j, _| progress(n, total, &name(j)),
@@ -135,64 +85,33 @@ pub fn run(
     let mut stiff: Vec<(usize, Mean, stiffness::Runs)> = Vec::new();
     for (j, d) in jobs.iter().zip(done) {
         match (j, d.map_err(|e| format!("{}: {e}", name(j)))?) {
-            (
-                Job::Torque {
-                    joint, condition, ..
-                },
-                Done::Point(p),
-            ) => {
-                match sweeps
-                    .iter_mut()
-                    .find(|s| s.joint == *joint && s.condition == *condition)
-                {
+            (Job::Torque { joint, condition, .. }, Done::Point(p)) => {
+                match sweeps.iter_mut().find(|s| s.joint == *joint && s.condition == *condition) {
                     Some(s) => s.points.push(p),
-                    None => sweeps.push(Sweep {
-                        joint: *joint,
-                        condition: *condition,
-                        points: vec![p],
-                    }),
+                    None => sweeps.push(Sweep { joint: *joint, condition: *condition, points: vec![p] }),
                 }
             }
             (_, Done::Track(r)) => tracks.push(r),
-            (
-                Job::Stiffness {
-                    joint,
-                    mean,
-                    measure,
-                },
-                Done::Stiffness(t),
-            ) => match stiff.iter_mut().find(|(a, b, _)| a == joint && b == mean) {
-                Some((_, _, v)) => v.push((*measure, t)),
-                None => stiff.push((*joint, *mean, vec![(*measure, t)])),
-            },
+            (Job::Stiffness { joint, mean, measure }, Done::Stiffness(t)) => {
+                match stiff.iter_mut().find(|(a, b, _)| a == joint && b == mean) {
+                    Some((_, _, v)) => v.push((*measure, t)),
+                    None => stiff.push((*joint, *mean, vec![(*measure, t)])),
+                }
+            }
             _ => return Err("a job returned the wrong kind of result".into()),
         }
     }
-    let stiffness = stiff
-        .into_iter()
-        .map(|(j, m, t)| stiffness::measure(j, m, t))
-        .collect::<Result<Vec<_>, _>>()?;
+    let stiffness = stiff.into_iter().map(|(j, m, t)| stiffness::measure(j, m, t)).collect::<Result<Vec<_>, _>>()?;
     let (k_p, _) = torque::gains(&joints)?;
-    Ok(Study {
-        sweeps,
-        tracking: tracks,
-        stiffness,
-        k_p,
-        tcp,
-        joints,
-    })
+    Ok(Study { sweeps, tracking: tracks, stiffness, k_p, tcp, joints })
 }
 
 impl Study {
     pub fn track(&self, experiment: &str, variant: &str) -> Option<&TrackRun> {
-        self.tracking
-            .iter()
-            .find(|r| r.experiment == experiment && r.variant == variant)
+        self.tracking.iter().find(|r| r.experiment == experiment && r.variant == variant)
     }
     pub fn sweep(&self, joint: usize, condition: Condition) -> Option<&Sweep> {
-        self.sweeps
-            .iter()
-            .find(|s| s.joint == joint && s.condition == condition)
+        self.sweeps.iter().find(|s| s.joint == joint && s.condition == condition)
     }
     /// Whether mode 1 comes out stiffest of every choice on `joint` in all
     /// three measures.
@@ -201,8 +120,8 @@ impl Study {
         let Some(m1) = of.iter().find(|s| s.mean == Mean::MaxStiffness) else {
             return false;
         };
-        of.iter().filter(|s| s.mean != Mean::MaxStiffness).all(|s| {
-            m1.k_early() > s.k_early() && m1.k_pulse() > s.k_pulse() && m1.k_static() > s.k_static()
-        })
+        of.iter()
+            .filter(|s| s.mean != Mean::MaxStiffness)
+            .all(|s| m1.k_early() > s.k_early() && m1.k_pulse() > s.k_pulse() && m1.k_static() > s.k_static())
     }
 }

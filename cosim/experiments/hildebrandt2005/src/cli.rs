@@ -24,8 +24,7 @@ pub fn run(a: Command) -> Result<(), String> {
     let started = Instant::now();
     let bar: std::sync::OnceLock<cosim::progress::Progress> = std::sync::OnceLock::new();
     let study = campaign::run(&a.dist, usize::from(a.threads), &|n, total, name| {
-        bar.get_or_init(|| cosim::progress::Progress::new(total, "runs"))
-            .finished(n, name);
+        bar.get_or_init(|| cosim::progress::Progress::new(total, "runs")).finished(n, name);
     })?;
     if let Some(b) = bar.get() {
         b.finish();
@@ -45,13 +44,7 @@ pub fn run(a: Command) -> Result<(), String> {
     write_all(&study, &a.out, &tables, simulated, started)
 }
 
-fn write_all(
-    study: &campaign::Study,
-    out: &Path,
-    tables: &[Table],
-    simulated: f64,
-    started: Instant,
-) -> Result<(), String> {
+fn write_all(study: &campaign::Study, out: &Path, tables: &[Table], simulated: f64, started: Instant) -> Result<(), String> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let write = |name: &str, text: String| {
         let path = out.join(name);
@@ -78,10 +71,6 @@ fn write_all(
         ),
     )?;
     eprintln!("  the runs in {simulated:.2} s, everything in {total:.2} s of wall time");
-    println!(
-        "\nWrote CSV files, SVG plots and {} to {}",
-        path.file_name().map_or("".into(), |f| f.to_string_lossy()),
-        out.display()
-    );
+    println!("\nWrote CSV files, SVG plots and {} to {}", path.file_name().map_or("".into(), |f| f.to_string_lossy()), out.display());
     Ok(())
 }

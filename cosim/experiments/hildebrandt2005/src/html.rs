@@ -13,16 +13,8 @@ fn find<'a>(tables: &'a [Table], id: &str) -> Option<&'a Table> {
     tables.iter().find(|t| t.id == id)
 }
 
-pub fn write(
-    study: &Study,
-    out: &Path,
-    tables: &[Table],
-    simulated: f64,
-    wall: f64,
-) -> Result<std::path::PathBuf, String> {
-    let mut page = Page::new(
-        "Hildebrandt 2005: a two-axis robot on four pneumatic muscles, cascaded torque control",
-    );
+pub fn write(study: &Study, out: &Path, tables: &[Table], simulated: f64, wall: f64) -> Result<std::path::PathBuf, String> {
+    let mut page = Page::new("Hildebrandt 2005: a two-axis robot on four pneumatic muscles, cascaded torque control");
     page.paragraph(&format!(
         "{}. Paper: {}.",
         study.tcp.spec.description,
@@ -84,10 +76,7 @@ pub fn write(
         &PARAMETER_HEADER,
         &parameter_rows(&study.tcp, "controller", &[])?,
     );
-    page.paragraph(&format!(
-        "K_P = {} 1/s2 (omega_n^2 of the controller's defaults).",
-        fixed(study.k_p, 2)
-    ));
+    page.paragraph(&format!("K_P = {} 1/s2 (omega_n^2 of the controller's defaults).", fixed(study.k_p, 2)));
 
     page.heading("FMUs");
     page.table("fmus", "The packaged FMUs", &FMU_HEADER, &fmu_rows(&study.tcp));

@@ -40,13 +40,11 @@ pub const JOINTS: &str = include_str!("../../../../systems/hildebrandt2005-joint
 pub const H: RobotParameters = RobotParameters::H_SPEC;
 
 pub fn system() -> SystemSpec {
-    SystemSpec::parse(DECLARATION, "systems/hildebrandt2005.toml")
-        .expect("the declaration is checked by the tests")
+    SystemSpec::parse(DECLARATION, "systems/hildebrandt2005.toml").expect("the declaration is checked by the tests")
 }
 
 pub fn joints_system() -> SystemSpec {
-    SystemSpec::parse(JOINTS, "systems/hildebrandt2005-joints.toml")
-        .expect("the declaration is checked by the tests")
+    SystemSpec::parse(JOINTS, "systems/hildebrandt2005-joints.toml").expect("the declaration is checked by the tests")
 }
 
 /// The TCP loop's FMUs and sets from `dist`.
@@ -68,13 +66,7 @@ mod tests {
     fn the_declarations_read() {
         let s = super::system();
         assert_eq!(s.name, "PneumaticRobotArm");
-        assert_eq!(
-            s.components
-                .iter()
-                .map(|c| c.name.as_str())
-                .collect::<Vec<_>>(),
-            ["controller", "plant", "path"]
-        );
+        assert_eq!(s.components.iter().map(|c| c.name.as_str()).collect::<Vec<_>>(), ["controller", "plant", "path"]);
         let j = super::joints_system();
         assert_eq!(j.name, "PneumaticRobotJoints");
         assert_eq!(j.signals.len(), 4);
@@ -88,27 +80,10 @@ mod tests {
         let k = Kinematics::new(&H.links, Elbow::Positive);
         for name in ["circle_05", "circle_025"] {
             let e = s.experiment(name).unwrap();
-            let get = |p: &str| {
-                e.parameters
-                    .iter()
-                    .find(|(n, _)| n == p)
-                    .and_then(|(_, v)| v.as_f64())
-                    .unwrap()
-            };
-            let (x_c, y_c, r, phase) = (
-                get("path.x_c"),
-                get("path.y_c"),
-                get("path.radius"),
-                get("path.phase"),
-            );
-            let q = k
-                .inverse([x_c + r * phase.cos(), y_c + r * phase.sin()])
-                .unwrap();
-            assert!(
-                (q[0] - get("plant.q1_start")).abs() < 1e-9
-                    && (q[1] - get("plant.q2_start")).abs() < 1e-9,
-                "{name}: {q:?}"
-            );
+            let get = |p: &str| e.parameters.iter().find(|(n, _)| n == p).and_then(|(_, v)| v.as_f64()).unwrap();
+            let (x_c, y_c, r, phase) = (get("path.x_c"), get("path.y_c"), get("path.radius"), get("path.phase"));
+            let q = k.inverse([x_c + r * phase.cos(), y_c + r * phase.sin()]).unwrap();
+            assert!((q[0] - get("plant.q1_start")).abs() < 1e-9 && (q[1] - get("plant.q2_start")).abs() < 1e-9, "{name}: {q:?}");
         }
     }
 }

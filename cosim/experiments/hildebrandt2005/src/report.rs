@@ -41,11 +41,7 @@ pub fn bandwidth(study: &Study) -> Table {
             s.joint.to_string(),
             s.condition.label().into(),
             opt(s.bandwidth(), 1),
-            opt(
-                s.bandwidth()
-                    .map(|b| 100.0 * b / paper::TORQUE_BANDWIDTH_AIM),
-                0,
-            ),
+            opt(s.bandwidth().map(|b| 100.0 * b / paper::TORQUE_BANDWIDTH_AIM), 0),
             opt(at(20.0).map(|p| p.magnitude_db), 2),
             opt(at(20.0).map(|p| p.phase_deg), 1),
             opt(at(100.0).map(|p| p.magnitude_db), 2),
@@ -58,13 +54,7 @@ pub fn frequency_response(study: &Study) -> Table {
     let mut t = Table::new(
         "torque-frequency-response",
         "Torque loop frequency response, every test frequency",
-        &[
-            ("joint", ""),
-            ("condition", ""),
-            ("frequency", "Hz"),
-            ("magnitude", "dB"),
-            ("phase", "deg"),
-        ],
+        &[("joint", ""), ("condition", ""), ("frequency", "Hz"), ("magnitude", "dB"), ("phase", "deg")],
     );
     for s in &study.sweeps {
         for p in &s.points {
@@ -117,11 +107,7 @@ pub fn tracking(study: &Study) -> Table {
     for experiment in std::iter::once(tracking::JOINT_EXPERIMENT).chain(tracking::TCP_EXPERIMENTS) {
         for variant in ["max_stiffness", "fixed_mean"] {
             if let Some(r) = study.track(experiment, variant) {
-                let mut row = vec![
-                    experiment.to_owned(),
-                    variant.to_owned(),
-                    fixed(r.from(), 1),
-                ];
+                let mut row = vec![experiment.to_owned(), variant.to_owned(), fixed(r.from(), 1)];
                 row.extend(track_cells(r));
                 t.rows.push(row);
             }
@@ -150,12 +136,7 @@ pub fn modelling(study: &Study) -> Table {
             continue;
         };
         let b = base.tcp_errors();
-        for variant in [
-            "max_stiffness",
-            "plant_proportional",
-            "controller_proportional",
-            "both_proportional",
-        ] {
+        for variant in ["max_stiffness", "plant_proportional", "controller_proportional", "both_proportional"] {
             if let Some(r) = study.track(experiment, variant) {
                 let e = r.tcp_errors();
                 t.rows.push(vec![
@@ -208,10 +189,7 @@ pub fn stiffness(study: &Study) -> Table {
             fixed(s.frozen * 1e3, 4),
             fixed(s.k_static(), 1),
             fixed(s.settled * 1e3, 4),
-            fixed(
-                stiffness::settled_prediction(s.joint, study.k_p, s.settled_q) * 1e3,
-                4,
-            ),
+            fixed(stiffness::settled_prediction(s.joint, study.k_p, s.settled_q) * 1e3, 4),
         ]);
     }
     t

@@ -43,9 +43,7 @@ impl Mean {
     }
     /// Every choice of the study, mode 1 first.
     pub fn all() -> Vec<Mean> {
-        std::iter::once(Mean::MaxStiffness)
-            .chain(MEANS.iter().map(|p| Mean::Fixed(*p)))
-            .collect()
+        std::iter::once(Mean::MaxStiffness).chain(MEANS.iter().map(|p| Mean::Fixed(*p))).collect()
     }
 }
 
@@ -67,46 +65,16 @@ pub type Runs = Vec<(Measure, Trace)>;
 pub fn run(setup: &Setup, joint: usize, mean: Mean, measure: Measure) -> Result<Trace, String> {
     let mut r = match mean {
         Mean::MaxStiffness => setup.run("stiffness")?.variant("max_stiffness")?,
-        Mean::Fixed(p) => setup
-            .run("stiffness")?
-            .variant("fixed_mean")?
-            .set("controller.p_mean", p),
+        Mean::Fixed(p) => setup.run("stiffness")?.variant("fixed_mean")?.set("controller.p_mean", p),
     };
-    let (on, off) = if joint == 1 {
-        ("tau_ext1", "tau_ext2")
-    } else {
-        ("tau_ext2", "tau_ext1")
-    };
-    r = r.shape(off, Shape::Constant { value: 0.0 }).shape(
-        on,
-        Shape::Step {
-            from: 0.0,
-            to: TAU,
-            t0: T_STEP,
-        },
-    );
+    let (on, off) = if joint == 1 { ("tau_ext1", "tau_ext2") } else { ("tau_ext2", "tau_ext1") };
+    r = r.shape(off, Shape::Constant { value: 0.0 }).shape(on, Shape::Step { from: 0.0, to: TAU, t0: T_STEP });
     r = match measure {
-        Measure::Pulse => r
-            .signal(
-                on,
-                Arc::new(Pulse {
-                    height: TAU,
-                    t0: T_STEP,
-                    width: PULSE,
-                }),
-            )
-            .stop_time(T_STEP + 0.4),
-        Measure::Static => r
-            .set("controller.freeze_at", T_STEP)
-            .set("plant.b_j", B_FROZEN)
-            .stop_time(T_STEP + 2.5),
+        Measure::Pulse => r.signal(on, Arc::new(Pulse { height: TAU, t0: T_STEP, width: PULSE })).stop_time(T_STEP + 0.4),
+        Measure::Static => r.set("controller.freeze_at", T_STEP).set("plant.b_j", B_FROZEN).stop_time(T_STEP + 2.5),
         Measure::Settled => r.stop_time(T_STEP + 1.5),
     };
-    r.log("plant.q1", "q1")
-        .log("plant.q2", "q2")
-        .log("controller.p_mean1", "p_mean1")
-        .log("controller.p_mean2", "p_mean2")
-        .execute()
+    r.log("plant.q1", "q1").log("plant.q2", "q2").log("controller.p_mean1", "p_mean1").log("controller.p_mean2", "p_mean2").execute()
 }
 
 /// One joint, one mean-pressure choice, every measure.
@@ -151,21 +119,11 @@ fn deflection(trace: &Trace, joint: usize) -> Vec<f64> {
 
 /// Evaluates the three runs of one joint and choice.
 pub fn measure(joint: usize, mean: Mean, traces: Runs) -> Result<Stiffness, String> {
-    let get = |m: Measure| {
-        traces
-            .iter()
-            .find(|(x, _)| *x == m)
-            .map(|(_, t)| t)
-            .ok_or(format!("no {m:?} run"))
-    };
-    let pulse_peak = deflection(get(Measure::Pulse)?, joint)
-        .iter()
-        .fold(0.0f64, |m, v| m.max(*v));
+    let get = |m: Measure| traces.iter().find(|(x, _)| *x == m).map(|(_, t)| t).ok_or(format!("no {m:?} run"));
+    let pulse_peak = deflection(get(Measure::Pulse)?, joint).iter().fold(0.0f64, |m, v| m.max(*v));
     let frozen_trace = get(Measure::Static)?;
     let d = deflection(frozen_trace, joint);
-    let tail = frozen_trace
-        .time
-        .partition_point(|&t| t < frozen_trace.time.last().copied().unwrap_or(0.0) - 0.5);
+    let tail = frozen_trace.time.partition_point(|&t| t < frozen_trace.time.last().copied().unwrap_or(0.0) - 0.5);
     let frozen = d[tail..].iter().sum::<f64>() / (d.len() - tail).max(1) as f64;
     let s = get(Measure::Settled)?;
     let d = deflection(s, joint);
@@ -175,17 +133,7 @@ pub fn measure(joint: usize, mean: Mean, traces: Runs) -> Result<Stiffness, Stri
     let settled_q = [last("q1"), last("q2")];
     let k0 = s.time.partition_point(|&t| t < T_STEP - 1e-9);
     let p_mean = s.column(&format!("p_mean{joint}"))[k0];
-    Ok(Stiffness {
-        joint,
-        mean,
-        p_mean,
-        early,
-        pulse_peak,
-        frozen,
-        settled,
-        settled_q,
-        traces,
-    })
+    Ok(Stiffness { joint, mean, p_mean, early, pulse_peak, frozen, settled, settled_q, traces })
 }
 
 /// The settled deflection computed torque predicts at the settled pose q:

@@ -13,9 +13,7 @@ use signals::Shape;
 use two_link::Dynamics;
 
 /// The test frequencies (Hz).
-pub const FREQUENCIES: [f64; 12] = [
-    1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 70.0, 100.0,
-];
+pub const FREQUENCIES: [f64; 12] = [1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 70.0, 100.0];
 /// The torque demand's amplitude (N m): small against what the pressure
 /// bounds allow (about 80 N m at the neutral pose), so that the loop stays linear.
 pub const TAU_AMPLITUDE: f64 = 2.0;
@@ -40,11 +38,7 @@ pub enum Condition {
 }
 
 impl Condition {
-    pub const ALL: [Condition; 3] = [
-        Condition::Clamped,
-        Condition::Free,
-        Condition::ClampedIdealValve,
-    ];
+    pub const ALL: [Condition; 3] = [Condition::Clamped, Condition::Free, Condition::ClampedIdealValve];
     pub fn label(self) -> &'static str {
         match self {
             Condition::Clamped => "clamped",
@@ -69,11 +63,7 @@ pub fn window(f: f64) -> f64 {
 /// The gains of the computed-torque law, K_P and K_D, from the controller FMU's defaults.
 pub fn gains(setup: &Setup) -> Result<(f64, f64), String> {
     let md = &setup.fmu("controller")?.md;
-    let start = |n: &str| {
-        md.variable(n)
-            .and_then(|v| v.numeric_start())
-            .ok_or(format!("the controller has no start value of `{n}`"))
-    };
+    let start = |n: &str| md.variable(n).and_then(|v| v.numeric_start()).ok_or(format!("the controller has no start value of `{n}`"));
     let (w, zeta) = (start("omega_n")?, start("zeta")?);
     Ok((w * w, 2.0 * zeta * w))
 }
@@ -87,31 +77,18 @@ pub fn amplitude(joint: usize, f: f64, k_p: f64, k_d: f64) -> f64 {
 }
 
 /// One sine run's point of tau_j against tau_d,j.
-pub fn point(
-    setup: &Setup,
-    joint: usize,
-    condition: Condition,
-    f: f64,
-) -> Result<FrequencyPoint, String> {
+pub fn point(setup: &Setup, joint: usize, condition: Condition, f: f64) -> Result<FrequencyPoint, String> {
     let (k_p, k_d) = gains(setup)?;
     let settle = if condition == Condition::Free { SETTLE_FREE } else { SETTLE_CLAMPED };
     let stop = settle + window(f);
-    let sine = Shape::Sine {
-        offset: 0.0,
-        amplitude: amplitude(joint, f, k_p, k_d),
-        frequency: f,
-        phase: 0.0,
-    };
+    let sine = Shape::Sine { offset: 0.0, amplitude: amplitude(joint, f, k_p, k_d), frequency: f, phase: 0.0 };
     let other = if joint == 1 { "q2_ref" } else { "q1_ref" };
     let mut run = setup
         .run("torque_sine")?
         .variant("max_stiffness")?
         .shape(&format!("q{joint}_ref"), sine)
         .shape(other, Shape::Constant { value: 0.0 })
-        .set_value(
-            "plant.clamp",
-            cosim::Value::Boolean(condition != Condition::Free),
-        )
+        .set_value("plant.clamp", cosim::Value::Boolean(condition != Condition::Free))
         .stop_time(stop)
         .log(&format!("controller.tau{joint}_d"), "tau_d")
         .log(&format!("plant.tau{joint}"), "tau");
@@ -119,14 +96,7 @@ pub fn point(
         run = run.set("plant.tau_v", IDEAL_SPOOL);
     }
     let trace: Trace = run.execute()?;
-    Ok(metrics::frequency_point(
-        &trace.time,
-        trace.column("tau_d"),
-        trace.column("tau"),
-        f,
-        stop,
-        window(f),
-    ))
+    Ok(metrics::frequency_point(&trace.time, trace.column("tau_d"), trace.column("tau"), f, stop, window(f)))
 }
 
 /// A sweep: one joint under one condition over FREQUENCIES.

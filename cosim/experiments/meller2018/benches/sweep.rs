@@ -21,7 +21,8 @@ use std::time::Instant;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let points: usize = args.iter().position(|a| a == "--points").and_then(|i| args.get(i + 1)).map_or(200, |n| n.parse().expect("--points N"));
+    let points: usize =
+        args.iter().position(|a| a == "--points").and_then(|i| args.get(i + 1)).map_or(200, |n| n.parse().expect("--points N"));
     let dist = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../dist");
     let setup = meller2018::setup(&dist, "M-CAL").unwrap_or_else(|e| panic!("{e} (build-scripts/build-fmus.sh first)"));
     let controllers: Vec<String> = setup.spec.variants.iter().map(|v| v.key.clone()).collect();

@@ -198,7 +198,11 @@ fn meller(a: SuiteArgs) -> Result<(), String> {
         format!("Tyreus-Luyben by linearisation of {} (marked `this run` below)", a.set)
     };
     let html = crate::html::write(&setup, &results, &crate::html::Context { gains_note: &note, gains: &gains, wall, out })?;
-    println!("\nWrote CSV time series, metrics, SVG plots and {} to {}", html.file_name().map_or("".into(), |f| f.to_string_lossy()), out.display());
+    println!(
+        "\nWrote CSV time series, metrics, SVG plots and {} to {}",
+        html.file_name().map_or("".into(), |f| f.to_string_lossy()),
+        out.display()
+    );
     Ok(())
 }
 
@@ -234,7 +238,8 @@ fn tune(dist: &Path, set: &str, method: &str) -> Result<(), String> {
         rows.push(row("cascade outer PI, nonlinear P-only experiment", &tuning::nonlinear(&setup, "pipff", lin_outer.ku)?, true));
     }
     let header = ["method", "Ku", "tu", "Kp", "Ki", "Tyreus-Luyben gains in SI"];
-    let widths: Vec<usize> = (0..6).map(|c| rows.iter().map(|r| r[c].chars().count()).chain([header[c].len()]).max().unwrap_or(0)).collect();
+    let widths: Vec<usize> =
+        (0..6).map(|c| rows.iter().map(|r| r[c].chars().count()).chain([header[c].len()]).max().unwrap_or(0)).collect();
     let line = |cells: &[&str]| {
         let mut s = format!("{:<w$}", cells[0], w = widths[0]);
         for (c, x) in cells.iter().enumerate().skip(1) {
@@ -332,7 +337,12 @@ fn robustness(a: RobustnessArgs) -> Result<(), String> {
     let setup = crate::setup(&a.dist, &a.set)?;
     let threads = a.threads.map_or_else(all_cores, usize::from);
     let runs = a.runs as usize;
-    println!("Robustness: {runs} plants around {} (seed {}), 3 controllers, step and 1 Hz sine each: {} co-simulations on {threads} threads.", a.set, a.seed, runs * 6);
+    println!(
+        "Robustness: {runs} plants around {} (seed {}), 3 controllers, step and 1 Hz sine each: {} co-simulations on {threads} threads.",
+        a.set,
+        a.seed,
+        runs * 6
+    );
     let (an, wall) = rb::campaign(&setup, runs, a.seed, threads, &a.out, true)?;
     println!("  {wall:.1} s of wall time for the points this run computed");
     let label = |k: &str| setup.spec.variant(k).map_or(k.to_owned(), |v| v.label.clone());
@@ -340,10 +350,22 @@ fn robustness(a: RobustnessArgs) -> Result<(), String> {
     for (m, (_, title, unit, _)) in rb::BADNESS.iter().enumerate() {
         for (c, k) in an.controllers.iter().enumerate() {
             let s = &an.summaries[c][m];
-            println!("{:<24} {:<10} {:>10.4} {:>10.4} {:>10.4} {:>10.4}", format!("{title} [{unit}]"), label(k), s.p5, s.median, s.p95, s.p90_range());
+            println!(
+                "{:<24} {:<10} {:>10.4} {:>10.4} {:>10.4} {:>10.4}",
+                format!("{title} [{unit}]"),
+                label(k),
+                s.p5,
+                s.median,
+                s.p95,
+                s.p90_range()
+            );
         }
     }
-    println!("Runs that did not settle: {}; failed points: {}", an.controllers.iter().zip(&an.unsettled).map(|(c, n)| format!("{} {n}", label(c))).collect::<Vec<_>>().join(", "), an.failed);
+    println!(
+        "Runs that did not settle: {}; failed points: {}",
+        an.controllers.iter().zip(&an.unsettled).map(|(c, n)| format!("{} {n}", label(c))).collect::<Vec<_>>().join(", "),
+        an.failed
+    );
     println!("{}", rb::verdict(&setup, &an));
     println!("Wrote sweep.csv, summary.csv, boxes.svg, histograms.svg and report.html to {}", a.out.display());
     Ok(())

@@ -138,7 +138,9 @@ pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<s
 
     let messages: Vec<String> = results
         .iter()
-        .flat_map(|r| r.trace.messages.iter().map(move |(i, m)| format!("{} {} {i}: [{}] {}", r.controller, r.test.key(), m.category, m.message)))
+        .flat_map(|r| {
+            r.trace.messages.iter().map(move |(i, m)| format!("{} {} {i}: [{}] {}", r.controller, r.test.key(), m.category, m.message))
+        })
         .collect();
     if !messages.is_empty() {
         page.heading("What the FMUs logged");

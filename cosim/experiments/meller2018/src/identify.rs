@@ -283,9 +283,18 @@ pub fn flow_gain(test: &NoLoadTest, from: f64) -> Result<GainPoint, String> {
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
     let (u_plus, u_minus) = (mean(&up), mean(&down));
     if u_plus.is_nan() || u_minus.is_nan() || u_plus <= u_minus {
-        return Err(format!("the test at {bar:.2} bar: the flow does not rise with the command (+40 % at {u_plus} V, -40 % at {u_minus} V)"));
+        return Err(format!(
+            "the test at {bar:.2} bar: the flow does not rise with the command (+40 % at {u_plus} V, -40 % at {u_minus} V)"
+        ));
     }
-    Ok(GainPoint { p_s: test.p_s, q_sat, u_plus, u_minus, gain: 2.0 * LEVEL * q_sat / (u_plus - u_minus), crossings: (up.len(), down.len()) })
+    Ok(GainPoint {
+        p_s: test.p_s,
+        q_sat,
+        u_plus,
+        u_minus,
+        gain: 2.0 * LEVEL * q_sat / (u_plus - u_minus),
+        crossings: (up.len(), down.len()),
+    })
 }
 
 /// The fit of c_v to the gains.
@@ -303,9 +312,8 @@ pub fn fit_cv(points: Vec<GainPoint>) -> Result<CvFit, String> {
         return Err(format!("{} flow gains cannot give c_v with an interval (at least 2)", points.len()));
     }
     let scale = 6e4;
-    let residual = |x: &[f64]| -> Result<Vec<f64>, String> {
-        Ok(points.iter().map(|g| (x[0] * (g.p_s / 2.0).sqrt() - g.gain) * scale).collect())
-    };
+    let residual =
+        |x: &[f64]| -> Result<Vec<f64>, String> { Ok(points.iter().map(|g| (x[0] * (g.p_s / 2.0).sqrt() - g.gain) * scale).collect()) };
     // Start from the datasheet's 1.07 L/min/(V sqrt(bar)).
     let c0 = 1.07 / hydraulics::servovalve::C_V_DISPLAY.1;
     let s = fit::levenberg_marquardt(residual, &[c0], &[1e-12], &[1e-3], &Options::default())?;

@@ -47,10 +47,8 @@ pub fn alpha0_files(out: &Path, geometry: &MuscleArmGeometry, fit: &Alpha0Fit, d
     let points: Vec<(f64, f64)> = data.theta.iter().zip(&data.volume).step_by(step).map(|(t, v)| (t * DEG, v * 1e6)).collect();
     let (lo, hi) = (data.theta[0], data.theta[data.theta.len() - 1]);
     let line: Vec<(f64, f64)> = (0..=200).map(|k| lo + (hi - lo) * k as f64 / 200.0).map(|t| (t * DEG, model(t) * 1e6)).collect();
-    let series: Vec<Series> = vec![
-        ("data".into(), PALETTE[1], points),
-        (format!("Eq. 8, alpha0 {} deg", fixed(fit.alpha0 * DEG, 2)), PALETTE[0], line),
-    ];
+    let series: Vec<Series> =
+        vec![("data".into(), PALETTE[1], points), (format!("Eq. 8, alpha0 {} deg", fixed(fit.alpha0 * DEG, 2)), PALETTE[0], line)];
     panel_styled(
         &root,
         &format!("Volume delivered against arm angle (like Fig. 6), {set}"),
@@ -63,7 +61,15 @@ pub fn alpha0_files(out: &Path, geometry: &MuscleArmGeometry, fit: &Alpha0Fit, d
 }
 
 pub fn cv_files(out: &Path, fit: &CvFit, tests: &[NoLoadTest], set: &str) -> Result<(), String> {
-    let mut csv = [column("p_s", "bar"), column("q_sat", "L/min"), column("u_plus", "V"), column("u_minus", "V"), column("K_q0", "L/min/V"), column("model", "L/min/V")].join(",");
+    let mut csv = [
+        column("p_s", "bar"),
+        column("q_sat", "L/min"),
+        column("u_plus", "V"),
+        column("u_minus", "V"),
+        column("K_q0", "L/min/V"),
+        column("model", "L/min/V"),
+    ]
+    .join(",");
     csv.push('\n');
     for g in &fit.points {
         let model = fit.c_v * (g.p_s / 2.0).sqrt();
@@ -96,17 +102,33 @@ pub fn cv_files(out: &Path, fit: &CvFit, tests: &[NoLoadTest], set: &str) -> Res
     let a: Vec<Series> = vec![
         ("+-40 % points".into(), PALETTE[0], vec![(g.u_minus, -level), (g.u_plus, level)]),
         (format!("no-load flow, {} bar", fixed(test.p_s / 1e5, 2)), PALETTE[1], flow),
-        (format!("gain {} L/min/V", fixed(g.gain * LPM, 3)), PALETTE[0], vec![(g.u_minus * 1.6, -level * 1.6), (g.u_plus * 1.6, level * 1.6)]),
+        (
+            format!("gain {} L/min/V", fixed(g.gain * LPM, 3)),
+            PALETTE[0],
+            vec![(g.u_minus * 1.6, -level * 1.6), (g.u_plus * 1.6, level * 1.6)],
+        ),
     ];
-    panel_styled(&top, &format!("(a) No-load flow against command (like Fig. 7 a), {set}"), "commanded valve voltage [V]", "valve no-load flow [L/min]", &a, Style { points_only: 1, ..Style::default() })?;
+    panel_styled(
+        &top,
+        &format!("(a) No-load flow against command (like Fig. 7 a), {set}"),
+        "commanded valve voltage [V]",
+        "valve no-load flow [L/min]",
+        &a,
+        Style { points_only: 1, ..Style::default() },
+    )?;
     let p_max = fit.points.iter().map(|g| g.p_s).fold(0.0, f64::max) * 1.1;
     let data: Vec<(f64, f64)> = fit.points.iter().map(|g| (g.p_s / 1e5, g.gain * LPM)).collect();
     let model: Vec<(f64, f64)> = (0..=100).map(|k| p_max * k as f64 / 100.0).map(|p| (p / 1e5, fit.c_v * (p / 2.0).sqrt() * LPM)).collect();
-    let b: Vec<Series> = vec![
-        ("flow gain data".into(), PALETTE[1], data),
-        (format!("Eq. 5, c_v {}", fixed(fit.c_v * C_V_DISPLAY.1, 3)), PALETTE[0], model),
-    ];
-    panel_styled(&bottom, &format!("(b) Null flow gain against supply pressure (like Fig. 7 b), {set}"), "supply pressure [bar]", "flow gain [L/min/V]", &b, Style { points_only: 1, ..Style::default() })?;
+    let b: Vec<Series> =
+        vec![("flow gain data".into(), PALETTE[1], data), (format!("Eq. 5, c_v {}", fixed(fit.c_v * C_V_DISPLAY.1, 3)), PALETTE[0], model)];
+    panel_styled(
+        &bottom,
+        &format!("(b) Null flow gain against supply pressure (like Fig. 7 b), {set}"),
+        "supply pressure [bar]",
+        "flow gain [L/min/V]",
+        &b,
+        Style { points_only: 1, ..Style::default() },
+    )?;
     root.present().map_err(err)
 }
 
@@ -155,7 +177,12 @@ pub fn page(r: &Results, out: &Path) -> Result<std::path::PathBuf, String> {
     let header = ["quantity", "identified", "± 95 %", "unit", "the FMU's value", "paper", "data"];
     let rows: Vec<Vec<Cell>> = summary(r)
         .into_iter()
-        .map(|row| row.into_iter().enumerate().map(|(k, c)| if (1..=2).contains(&k) || (4..=5).contains(&k) { Cell::number(c) } else { Cell::text(c) }).collect())
+        .map(|row| {
+            row.into_iter()
+                .enumerate()
+                .map(|(k, c)| if (1..=2).contains(&k) || (4..=5).contains(&k) { Cell::number(c) } else { Cell::text(c) })
+                .collect()
+        })
         .collect();
     p.table("identified", "Identified parameters", &header, &rows);
     if let Some((f, data, from)) = &r.alpha0 {
@@ -202,8 +229,16 @@ pub fn page(r: &Results, out: &Path) -> Result<std::path::PathBuf, String> {
                 ]
             })
             .collect();
-        p.table("gains", "Flow gain at each supply pressure", &["p_s [bar]", "q_sat [L/min]", "u at +40 % [V]", "u at -40 % [V]", "K_q0 [L/min/V]", "Eq. 5 [L/min/V]"], &rows);
-        p.svg_file("No-load flow against command at the highest pressure, and the flow gain against supply pressure (like Fig. 7)", &out.join("cv.svg"))?;
+        p.table(
+            "gains",
+            "Flow gain at each supply pressure",
+            &["p_s [bar]", "q_sat [L/min]", "u at +40 % [V]", "u at -40 % [V]", "K_q0 [L/min/V]", "Eq. 5 [L/min/V]"],
+            &rows,
+        );
+        p.svg_file(
+            "No-load flow against command at the highest pressure, and the flow gain against supply pressure (like Fig. 7)",
+            &out.join("cv.svg"),
+        )?;
     }
     let path = out.join("report.html");
     std::fs::write(&path, p.finish()).map_err(|e| format!("{}: {e}", path.display()))?;

@@ -122,7 +122,11 @@ pub fn frequency_table(setup: &Setup, results: &[RunResult]) -> String {
         let (label, index) = controller(setup, &v.key);
         let _ = writeln!(s, "\nFrequency response, {label} (10 deg peak-to-peak around -10 deg, last 16 s of 40 s)");
         let _ = writeln!(s, "  paper: {}", paper::OBSERVATIONS[index]);
-        let _ = writeln!(s, "  {:>8} {:>9} {:>11} {:>9} {:>10} {:>15}", "f [Hz]", "mag [dB]", "phase [deg]", "RMS [deg]", "max|u| [V]", "p_m/p_s [%]");
+        let _ = writeln!(
+            s,
+            "  {:>8} {:>9} {:>11} {:>9} {:>10} {:>15}",
+            "f [Hz]", "mag [dB]", "phase [deg]", "RMS [deg]", "max|u| [V]", "p_m/p_s [%]"
+        );
         for (r, p) in rows {
             let c = frequency_cells(r, &p);
             let (lo, hi) = pressure_range(setup, r);

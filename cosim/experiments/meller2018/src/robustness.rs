@@ -79,10 +79,8 @@ pub struct Analysis {
 }
 
 pub fn analyse(rows: &[Row], outputs: &[(String, String)], controllers: &[String]) -> Analysis {
-    let summaries = controllers
-        .iter()
-        .map(|c| BADNESS.iter().map(|(m, _, _, f)| Summary::of(&badness(rows, outputs, c, m, *f))).collect())
-        .collect();
+    let summaries =
+        controllers.iter().map(|c| BADNESS.iter().map(|(m, _, _, f)| Summary::of(&badness(rows, outputs, c, m, *f))).collect()).collect();
     let unsettled = controllers
         .iter()
         .map(|c| {
@@ -116,17 +114,34 @@ impl Analysis {
 
     /// The summary as CSV: one row per controller and metric.
     pub fn csv(&self) -> String {
-        let mut s = ["controller", "metric", "unit", "n", "unsettled or failed", "mean", "sd", "min", "p5", "q1", "median", "q3", "p95", "max", "spread p5-p95"]
-            .iter()
-            .map(|h| column(h, if matches!(*h, "controller" | "metric" | "unit" | "n" | "unsettled or failed") { "" } else { "unit" }))
-            .collect::<Vec<_>>()
-            .join(",");
+        let mut s = [
+            "controller",
+            "metric",
+            "unit",
+            "n",
+            "unsettled or failed",
+            "mean",
+            "sd",
+            "min",
+            "p5",
+            "q1",
+            "median",
+            "q3",
+            "p95",
+            "max",
+            "spread p5-p95",
+        ]
+        .iter()
+        .map(|h| column(h, if matches!(*h, "controller" | "metric" | "unit" | "n" | "unsettled or failed") { "" } else { "unit" }))
+        .collect::<Vec<_>>()
+        .join(",");
         s.push('\n');
         for (c, name) in self.controllers.iter().enumerate() {
             for (m, (metric, _, unit, _)) in BADNESS.iter().enumerate() {
                 let x = &self.summaries[c][m];
                 let missing = if *metric == "settling" { self.unsettled[c] } else { x.missing };
-                let nums: Vec<String> = [x.mean, x.sd, x.min, x.p5, x.q1, x.median, x.q3, x.p95, x.max, x.p90_range()].iter().map(|v| sig(*v, 10)).collect();
+                let nums: Vec<String> =
+                    [x.mean, x.sd, x.min, x.p5, x.q1, x.median, x.q3, x.p95, x.max, x.p90_range()].iter().map(|v| sig(*v, 10)).collect();
                 s.push_str(&format!("{name},{metric},{unit},{},{missing},{}\n", x.n, nums.join(",")));
             }
         }
@@ -244,11 +259,18 @@ fn page(setup: &Setup, design: &Design, a: &Analysis, wall: f64, threads: usize,
             ]);
         }
     }
-    p.table("robustness", "Distributions of the metrics per controller", &["metric", "controller", "p5", "median", "p95", "spread p5-p95", "unsettled / failed", ""], &rows);
+    p.table(
+        "robustness",
+        "Distributions of the metrics per controller",
+        &["metric", "controller", "p5", "median", "p95", "spread p5-p95", "unsettled / failed", ""],
+        &rows,
+    );
     p.paragraph(&verdict(setup, a));
     p.svg_file("Box plots: box from the first to the third quartile, line at the median, whiskers from the 5th to the 95th percentile, dots at the extremes", &out.join("boxes.svg"))?;
     p.svg_file("Histograms of the same metrics (fraction of the runs per bin)", &out.join("histograms.svg"))?;
-    p.note("Files: sweep.csv (every point: sampled parameters and the metrics of every controller, SI), summary.csv (the statistics above).");
+    p.note(
+        "Files: sweep.csv (every point: sampled parameters and the metrics of every controller, SI), summary.csv (the statistics above).",
+    );
     std::fs::write(out.join("report.html"), p.finish()).map_err(|e| format!("{}: {e}", out.display()))
 }
 
@@ -265,14 +287,21 @@ pub fn verdict(setup: &Setup, a: &Analysis) -> String {
         .enumerate()
         .map(|(m, (_, title, unit, _))| {
             let (b, ratio) = best[m];
-            format!("{title}: {} ({} {unit} at the 95th percentile; the next {}x as much)", label(setup, &a.controllers[b]), sig(a.summaries[b][m].p95, 3), fixed(ratio, 2))
+            format!(
+                "{title}: {} ({} {unit} at the 95th percentile; the next {}x as much)",
+                label(setup, &a.controllers[b]),
+                sig(a.summaries[b][m].p95, 3),
+                fixed(ratio, 2)
+            )
         })
         .collect();
     let spread: Vec<String> = BADNESS
         .iter()
         .enumerate()
         .map(|(m, (_, title, unit, _))| {
-            let c = (0..a.controllers.len()).min_by(|&x, &y| a.summaries[x][m].p90_range().total_cmp(&a.summaries[y][m].p90_range())).unwrap_or(0);
+            let c = (0..a.controllers.len())
+                .min_by(|&x, &y| a.summaries[x][m].p90_range().total_cmp(&a.summaries[y][m].p90_range()))
+                .unwrap_or(0);
             format!("{title}: {} ({} {unit})", label(setup, &a.controllers[c]), sig(a.summaries[c][m].p90_range(), 3))
         })
         .collect();

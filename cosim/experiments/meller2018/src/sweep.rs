@@ -70,9 +70,13 @@ impl<'a> MellerSweep<'a> {
         METRICS.iter().enumerate().filter(move |(k, _)| if *k < STEP_METRICS { step } else { sine }).map(|(_, m)| m)
     }
 
-    fn variable(&self, path: &str) -> Result<(&fmi2_schema::model_description::ModelDescription, &fmi2_schema::model_description::ScalarVariable), String> {
+    fn variable(
+        &self,
+        path: &str,
+    ) -> Result<(&fmi2_schema::model_description::ModelDescription, &fmi2_schema::model_description::ScalarVariable), String> {
         let (inst, var) = path.split_once('.').ok_or(format!("`{path}` must be instance.variable (plant.beta_e)"))?;
-        let md = &self.setup.fmu(inst).map_err(|_| format!("`{path}`: the system has no component `{inst}` (plant, controller, reference)"))?.md;
+        let md =
+            &self.setup.fmu(inst).map_err(|_| format!("`{path}`: the system has no component `{inst}` (plant, controller, reference)"))?.md;
         let v = md.variable(var).ok_or(format!("`{path}`: {inst} has no variable `{var}`"))?;
         if v.causality != "parameter" {
             return Err(format!("`{path}` is a {} {}, not a parameter", v.variability, v.causality));

@@ -83,12 +83,23 @@ fn temp(name: &str, text: &str) -> PathBuf {
 fn bad_tables_are_refused_with_what_is_wrong() {
     let e = |name: &str, text: &str| id::alpha0_from_csv(&temp(name, text)).unwrap_err();
     assert!(e("a.csv", "theta [deg],vol [ml]\n-40,0\n-30,10\n").ends_with("a.csv: no column `volume` (it has `theta`: vol)"));
-    assert!(e("b.csv", "theta [deg],volume [ml]\n-40,0\n-45,10\n").ends_with("b.csv: line 3: `theta` must increase from row to row (-45 after -40)"));
-    assert!(e("c.csv", "theta [deg],volume [ml]\n-40,0\n-30,nan\n").ends_with("c.csv: line 3, column `volume`: nan is not a finite number"));
-    assert!(e("d.csv", "theta [deg],volume [gal]\n-40,0\n-30,1\n").ends_with("d.csv: column `volume` must be in one of ml, mL, cm3, L, m3 (it is `[gal]`)"));
+    assert!(
+        e("b.csv", "theta [deg],volume [ml]\n-40,0\n-45,10\n")
+            .ends_with("b.csv: line 3: `theta` must increase from row to row (-45 after -40)")
+    );
+    assert!(
+        e("c.csv", "theta [deg],volume [ml]\n-40,0\n-30,nan\n").ends_with("c.csv: line 3, column `volume`: nan is not a finite number")
+    );
+    assert!(
+        e("d.csv", "theta [deg],volume [gal]\n-40,0\n-30,1\n")
+            .ends_with("d.csv: column `volume` must be in one of ml, mL, cm3, L, m3 (it is `[gal]`)")
+    );
     let c = |name: &str, text: &str| id::no_load_from_csv(&temp(name, text)).unwrap_err();
     assert!(c("e.csv", "time [s],u_v [V],q_v [L/min]\n0,0,0\n1,1,1\n").ends_with("e.csv: no column `p_s` (it has `time`: u_v, q_v)"));
-    assert!(c("f.csv", "time [s],u_v [V],q_v [L/min],p_s [bar]\n0,0,0,3\n1,1,1,3\n").ends_with("tests at 1 supply pressure(s); c_v needs at least 2"));
+    assert!(
+        c("f.csv", "time [s],u_v [V],q_v [L/min],p_s [bar]\n0,0,0,3\n1,1,1,3\n")
+            .ends_with("tests at 1 supply pressure(s); c_v needs at least 2")
+    );
 }
 
 /// A recorded step of the closed loop with β_e = 4 MPa: the fit starts
@@ -97,7 +108,16 @@ fn bad_tables_are_refused_with_what_is_wrong() {
 fn the_general_fit_recovers_a_known_parameter_of_the_closed_loop() {
     let s = setup();
     let truth = 4e6;
-    let trace = s.run("step").unwrap().variant("pi").unwrap().stop_time(7.0).set("plant.beta_e", truth).log("plant.theta", "plant.theta").execute().unwrap();
+    let trace = s
+        .run("step")
+        .unwrap()
+        .variant("pi")
+        .unwrap()
+        .stop_time(7.0)
+        .set("plant.beta_e", truth)
+        .log("plant.theta", "plant.theta")
+        .execute()
+        .unwrap();
     let every = trace.every(10);
     let recorded = Recorded::parse(&every.to_csv(), "step.csv", Some(("time", "s"))).unwrap();
     let problem = FitProblem {

@@ -27,10 +27,8 @@ fn sixteen_closed_loops_at_once_on_threads_equal_one() {
     let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let s = setup();
     let cases = [("pi", Test::Step), ("piff", Test::Sine(1.0)), ("pipff", Test::Sine(0.25))];
-    let solo: Vec<Vec<u64>> = cases
-        .iter()
-        .map(|&(c, t)| bits(suite::run_for(&s, c, t, &[], Some(6.0), 1).unwrap().trace.column("theta")))
-        .collect();
+    let solo: Vec<Vec<u64>> =
+        cases.iter().map(|&(c, t)| bits(suite::run_for(&s, c, t, &[], Some(6.0), 1).unwrap().trace.column("theta"))).collect();
     // 16 controller and 16 plant instances alive at the same time: each
     // thread creates its pair, waits for all others, then runs.
     let barrier = Barrier::new(16);
@@ -80,7 +78,8 @@ fn one_hour_at_1khz_without_drift_or_growth() {
     // No drift: the last 16 s of the hour are the periodic steady state of
     // the last 16 s of the first six minutes, to the tolerance of the plant.
     let n = short.trace.time.len();
-    let (t, r, y) = (&short.trace.time[n - 16001..], &short.trace.column("theta_ref")[n - 16001..], &short.trace.column("theta")[n - 16001..]);
+    let (t, r, y) =
+        (&short.trace.time[n - 16001..], &short.trace.column("theta_ref")[n - 16001..], &short.trace.column("theta")[n - 16001..]);
     let p_short = metrics::frequency_point(t, r, y, 0.25, 360.0, 16.0);
     let m = long.trace.time.len();
     let (tl, rl, yl) = (&long.trace.time[m - 17..], &long.trace.column("theta_ref")[m - 17..], &long.trace.column("theta")[m - 17..]);

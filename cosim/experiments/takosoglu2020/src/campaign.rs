@@ -104,17 +104,30 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
     // 1. The open-loop step on each set, and the regulators' step on P-CAL.
     let p_cal = &setups[0];
     let steps: Vec<Option<&Setup>> = setups.iter().map(Some).chain([None]).collect();
-    let records = cosim::parallel::map(&steps, threads, &|s: &Option<&Setup>| -> Result<Identification, String> {
-        let r = match s {
-            Some(s) => identification::valve_step(s.fmu("plant")?, &set_values(s), "phi_m", valve_step(STEP_FROM, STEP_TO, s.step_size))?,
-            None => identification::regulator_step(
-                p_cal.fmu("plant")?,
-                &set_values(p_cal),
-                identification::RegulatorStep { p_mean: REGULATOR_P_MEAN, dp: REGULATOR_DP, t_step: STEP_AT, t_end: STEP_END, h: p_cal.step_size },
-            )?,
-        };
-        identification::identify(r)
-    }, &|_, _, _| {});
+    let records = cosim::parallel::map(
+        &steps,
+        threads,
+        &|s: &Option<&Setup>| -> Result<Identification, String> {
+            let r = match s {
+                Some(s) => {
+                    identification::valve_step(s.fmu("plant")?, &set_values(s), "phi_m", valve_step(STEP_FROM, STEP_TO, s.step_size))?
+                }
+                None => identification::regulator_step(
+                    p_cal.fmu("plant")?,
+                    &set_values(p_cal),
+                    identification::RegulatorStep {
+                        p_mean: REGULATOR_P_MEAN,
+                        dp: REGULATOR_DP,
+                        t_step: STEP_AT,
+                        t_end: STEP_END,
+                        h: p_cal.step_size,
+                    },
+                )?,
+            };
+            identification::identify(r)
+        },
+        &|_, _, _| {},
+    );
     let mut identification: Vec<Identification> = records.into_iter().collect::<Result<_, _>>()?;
     let regulators = identification.pop().ok_or("no regulator step")?;
     // 2. Their Ziegler–Nichols gains.
@@ -157,7 +170,9 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
     };
     let execute = |j: &Job| -> Result<Done, String> {
         Ok(match j {
-            Job::Physical { set, experiment, variant, gains } => Done::Run(Box::new(loops::physical(&setups[*set], experiment, variant, gains)?)),
+            Job::Physical { set, experiment, variant, gains } => {
+                Done::Run(Box::new(loops::physical(&setups[*set], experiment, variant, gains)?))
+            }
             Job::Detune { set, experiment, variant, gains } => {
                 Done::Detuned(SETS[*set].into(), (*variant).into(), Box::new(loops::detune(&setups[*set], experiment, variant, gains)?))
             }

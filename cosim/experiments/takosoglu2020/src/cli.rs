@@ -99,7 +99,10 @@ fn identify(a: IdentifyArgs) -> Result<(), String> {
         }
         (None, None) => {
             let setup = crate::setup(&a.dist, &a.set)?;
-            let values: Vec<_> = setup.set("plant").map(|(_, v)| v.iter().map(|(n, x)| (n.clone(), cosim::setup::value_of_ssv(x))).collect()).unwrap_or_default();
+            let values: Vec<_> = setup
+                .set("plant")
+                .map(|(_, v)| v.iter().map(|(n, x)| (n.clone(), cosim::setup::value_of_ssv(x))).collect())
+                .unwrap_or_default();
             identification::valve_step(setup.fmu("plant")?, &values, "phi_m", campaign::valve_step(a.from, a.to, setup.step_size))?
         }
     };

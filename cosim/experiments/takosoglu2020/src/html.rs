@@ -58,7 +58,12 @@ pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf,
     page.heading("Parameters");
     let setup = &study.setups[0];
     page.table("plant-parameters", "Plant (P-CAL)", &PARAMETER_HEADER, &parameter_rows(setup, "plant", &[])?);
-    page.table("controller-parameters", "Controller (defaults; the runs set kp, Ti, Td as above)", &PARAMETER_HEADER, &parameter_rows(setup, "controller", &[])?);
+    page.table(
+        "controller-parameters",
+        "Controller (defaults; the runs set kp, Ti, Td as above)",
+        &PARAMETER_HEADER,
+        &parameter_rows(setup, "controller", &[])?,
+    );
 
     page.heading("FMUs");
     page.table("fmus", "The packaged FMUs of the physical loop", &FMU_HEADER, &fmu_rows(setup));

@@ -98,7 +98,12 @@ pub fn regulator_step(fmu: &Fmu, parameters: &[(String, Value)], test: Regulator
         u: trace.column("dp").to_vec(),
         y: trace.column("y").to_vec(),
         t: trace.time,
-        source: format!("{} (two regulators), dp 0 -> {} bar around {} bar at {t_step} s", fmu.model_identifier(), dp * 1e-5, p_mean * 1e-5),
+        source: format!(
+            "{} (two regulators), dp 0 -> {} bar around {} bar at {t_step} s",
+            fmu.model_identifier(),
+            dp * 1e-5,
+            p_mean * 1e-5
+        ),
     })
 }
 

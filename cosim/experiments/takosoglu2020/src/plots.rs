@@ -59,7 +59,11 @@ pub fn identification(study: &Study, path: &Path) -> Result<(), String> {
         let s: Vec<Series> = vec![
             ("phi_m, recorded".into(), BLACK, r.t.iter().zip(&r.y).map(|(t, y)| (*t, y * DEG)).collect()),
             ("tangent at the inflection".into(), PALETTE[0], vec![(t_start, tg.y0 * DEG), (t_end, tg.y_final * DEG)]),
-            ("initial and final values".into(), GREY, vec![(r.t[0], tg.y0 * DEG), (t_start, tg.y0 * DEG), (t_end, tg.y_final * DEG), (r.t[r.t.len() - 1], tg.y_final * DEG)]),
+            (
+                "initial and final values".into(),
+                GREY,
+                vec![(r.t[0], tg.y0 * DEG), (t_start, tg.y0 * DEG), (t_end, tg.y_final * DEG), (r.t[r.t.len() - 1], tg.y_final * DEG)],
+            ),
             (
                 "least-squares FOPDT".into(),
                 PALETTE[1],

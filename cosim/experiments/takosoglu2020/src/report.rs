@@ -4,8 +4,8 @@
 use crate::campaign::{SETS, Study, VARIANTS};
 use crate::loops::LoopRun;
 use crate::paper;
-pub use cosim::table::Table;
 use cosim::format::{fixed, sig};
+pub use cosim::table::Table;
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
@@ -23,11 +23,27 @@ pub fn identification(study: &Study) -> Table {
         for (method, m) in [("tangent", i.tangent.model), ("least squares", i.least_squares.model)] {
             let r = m.t0 / m.t;
             let inside = (paper::RATIO_RANGE.0..=paper::RATIO_RANGE.1).contains(&r);
-            t.rows.push(vec![(*set).into(), method.into(), fixed(m.k * DEG, 2), fixed(m.t, 3), fixed(m.t0, 3), fixed(r, 3), if inside { "yes" } else { "no" }.into()]);
+            t.rows.push(vec![
+                (*set).into(),
+                method.into(),
+                fixed(m.k * DEG, 2),
+                fixed(m.t, 3),
+                fixed(m.t0, 3),
+                fixed(r, 3),
+                if inside { "yes" } else { "no" }.into(),
+            ]);
         }
     }
     let p = paper::FOPDT;
-    t.rows.push(vec!["paper".into(), "tangent".into(), format!("{} (no unit)", p.k), fixed(p.t, 2), fixed(p.t0, 2), fixed(p.t0 / p.t, 3), "yes".into()]);
+    t.rows.push(vec![
+        "paper".into(),
+        "tangent".into(),
+        format!("{} (no unit)", p.k),
+        fixed(p.t, 2),
+        fixed(p.t0, 2),
+        fixed(p.t0 / p.t, 3),
+        "yes".into(),
+    ]);
     t
 }
 
@@ -36,7 +52,17 @@ pub fn regulator_tuning(study: &Study) -> Table {
     let mut t = Table::new(
         "regulator-tuning",
         "The two regulators (P-CAL): their open-loop step of the pressure difference, its tangent model and Ziegler-Nichols PID, detuned where it cycles",
-        &[("method", ""), ("k", "deg/bar"), ("T", "s"), ("T0", "s"), ("T0/T", "1"), ("kp_p (rule)", "bar/deg"), ("Ti", "s"), ("Td", "s"), ("kp_p factor", "1")],
+        &[
+            ("method", ""),
+            ("k", "deg/bar"),
+            ("T", "s"),
+            ("T0", "s"),
+            ("T0/T", "1"),
+            ("kp_p (rule)", "bar/deg"),
+            ("Ti", "s"),
+            ("Td", "s"),
+            ("kp_p factor", "1"),
+        ],
     );
     let r = &study.regulators;
     let factor = study.regulator_factor();
@@ -66,7 +92,14 @@ pub fn ziegler_nichols(study: &Study) -> Table {
     );
     for (set, i) in SETS.iter().zip(&study.identification) {
         for (label, form, s) in crate::identification::tables(&i.tangent.model) {
-            t.rows.push(vec![(*set).into(), label.into(), form.into(), sig6(s.kp / DEG), s.ti.map_or("n/a".into(), sig6), s.td.map_or("n/a".into(), sig6)]);
+            t.rows.push(vec![
+                (*set).into(),
+                label.into(),
+                form.into(),
+                sig6(s.kp / DEG),
+                s.ti.map_or("n/a".into(), sig6),
+                s.td.map_or("n/a".into(), sig6),
+            ]);
         }
     }
     t
@@ -76,7 +109,16 @@ pub fn blackbox(study: &Study) -> Table {
     let mut t = Table::new(
         "blackbox",
         "The paper's black-box loop: Ziegler-Nichols PID on G(s) = k e^(-T0 s)/(T s + 1), unit step, Ts = 1 ms, filter Td/10",
-        &[("derivative on", ""), ("overshoot", "%"), ("decay ratio", "1"), ("settling 5 %", "s"), ("IAE", "s"), ("ISE", "s"), ("ITSE", "s2"), ("max |u - 5 V|", "V")],
+        &[
+            ("derivative on", ""),
+            ("overshoot", "%"),
+            ("decay ratio", "1"),
+            ("settling 5 %", "s"),
+            ("IAE", "s"),
+            ("ISE", "s"),
+            ("ITSE", "s2"),
+            ("max |u - 5 V|", "V"),
+        ],
     );
     for r in &study.blackbox {
         let m = r.step_metrics();
@@ -96,7 +138,16 @@ pub fn blackbox(study: &Study) -> Table {
         ]);
     }
     let b = paper::BLACKBOX;
-    t.rows.push(vec!["reference (measurement)".into(), fixed(b[0], 0), fixed(b[1], 2), fixed(b[2], 2), fixed(b[3], 3), fixed(b[4], 3), fixed(b[5], 4), String::new()]);
+    t.rows.push(vec![
+        "reference (measurement)".into(),
+        fixed(b[0], 0),
+        fixed(b[1], 2),
+        fixed(b[2], 2),
+        fixed(b[3], 3),
+        fixed(b[4], 3),
+        fixed(b[5], 4),
+        String::new(),
+    ]);
     t
 }
 
@@ -135,7 +186,11 @@ pub const INDEX_HEADER: [(&str, &str); 10] = [
 ];
 
 pub fn indices(study: &Study) -> Table {
-    let mut t = Table::new("indices", "The paper's indices on the pair (P-CAL, Ziegler-Nichols gains; the two regulators tuned on their own step)", &INDEX_HEADER);
+    let mut t = Table::new(
+        "indices",
+        "The paper's indices on the pair (P-CAL, Ziegler-Nichols gains; the two regulators tuned on their own step)",
+        &INDEX_HEADER,
+    );
     for experiment in ["ramp", "step"] {
         for variant in VARIANTS.iter().map(|(v, _)| *v).chain(["regulators"]) {
             if let Some(r) = study.physical_run(variant, experiment) {
@@ -177,7 +232,14 @@ pub fn limit_cycles(study: &Study) -> Table {
     let mut t = Table::new(
         "limit-cycles",
         "Limit cycles at the Ziegler-Nichols gains (the last 4 s of the run), and the factor on kp that removes them",
-        &[("set", ""), ("controller", ""), ("test", ""), ("cycle amplitude", "deg"), ("cycle period", "s"), ("kp factor without a cycle", "1")],
+        &[
+            ("set", ""),
+            ("controller", ""),
+            ("test", ""),
+            ("cycle amplitude", "deg"),
+            ("cycle period", "s"),
+            ("kp factor without a cycle", "1"),
+        ],
     );
     for (set, variant, d) in &study.detuning {
         t.rows.push(vec![
@@ -193,7 +255,11 @@ pub fn limit_cycles(study: &Study) -> Table {
 }
 
 pub fn characteristic(study: &Study) -> Table {
-    let mut t = Table::new("characteristic", "Blocked-port pressures of the MPYE valve (the pair at rest)", &[("set", ""), ("u", "V"), ("p1", "bar"), ("p2", "bar")]);
+    let mut t = Table::new(
+        "characteristic",
+        "Blocked-port pressures of the MPYE valve (the pair at rest)",
+        &[("set", ""), ("u", "V"), ("p1", "bar"), ("p2", "bar")],
+    );
     for (set, pts) in &study.characteristic {
         for (u, p1, p2) in pts {
             t.rows.push(vec![set.clone(), fixed(*u, 2), fixed(p1 * 1e-5, 4), fixed(p2 * 1e-5, 4)]);
@@ -214,7 +280,9 @@ pub fn regulators_verdict(study: &Study) -> String {
     let percent = format!("{:.0} %", ratio * 100.0);
     let factor = study.regulator_factor();
     let tuning = match factor {
-        Some(f) if f < 1.0 => format!("the Ziegler-Nichols PID of their own step with kp_p at {} of the rule's (the full gain cycles)", fixed(f, 3)),
+        Some(f) if f < 1.0 => {
+            format!("the Ziegler-Nichols PID of their own step with kp_p at {} of the rule's (the full gain cycles)", fixed(f, 3))
+        }
         Some(_) => "the Ziegler-Nichols PID of their own step".to_owned(),
         None => "the Ziegler-Nichols PID of their own step, which cycles at every gain tried".to_owned(),
     };

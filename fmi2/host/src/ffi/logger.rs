@@ -21,7 +21,14 @@ unsafe extern "C" {
     /// c/logger.c: formats the message and calls `fmi2_host_record`. The
     /// signature is fmi2CallbackLogger's (the C file spells the status, a C
     /// enum, as an int).
-    fn fmi2_host_logger(env: fmi2ComponentEnvironment, instance: fmi2String, status: fmi2Status, category: fmi2String, message: fmi2String, ...);
+    fn fmi2_host_logger(
+        env: fmi2ComponentEnvironment,
+        instance: fmi2String,
+        status: fmi2Status,
+        category: fmi2String,
+        message: fmi2String,
+        ...
+    );
 }
 
 /// Called by the C logger with the formatted message.
@@ -30,7 +37,13 @@ unsafe extern "C" {
 /// `env` is the `CollectedLog` of `collecting_callbacks`, alive; the strings
 /// are NULL or NUL-terminated.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2_host_record(env: *mut c_void, _instance: *const c_char, status: c_int, category: *const c_char, message: *const c_char) {
+pub unsafe extern "C" fn fmi2_host_record(
+    env: *mut c_void,
+    _instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
     // SAFETY: see the function's contract.
     unsafe {
         let text = |p: *const c_char| if p.is_null() { String::new() } else { CStr::from_ptr(p).to_string_lossy().into_owned() };

@@ -80,9 +80,7 @@ impl Instance {
         );
         // SAFETY: valid C strings for the call; callbacks and log are boxed
         // and live as long as the instance.
-        let c = unsafe {
-            (api.instantiate)(cname.as_ptr(), fmi2CoSimulation, cguid.as_ptr(), cres.as_ptr(), &*cb, 0, logging as i32)
-        };
+        let c = unsafe { (api.instantiate)(cname.as_ptr(), fmi2CoSimulation, cguid.as_ptr(), cres.as_ptr(), &*cb, 0, logging as i32) };
         if c.is_null() {
             let msgs: Vec<String> = log.lock().map(|l| l.iter().map(|m| m.message.clone()).collect()).unwrap_or_default();
             return Err(format!("{name}: fmi2Instantiate failed: {}", msgs.join("; ")));

@@ -10,7 +10,15 @@ use fmi2_schema::c_api::*;
 use std::ffi::{CStr, CString, c_char};
 use std::path::Path;
 
-type Instantiate = unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component;
+type Instantiate = unsafe extern "C" fn(
+    fmi2String,
+    fmi2Type,
+    fmi2String,
+    fmi2String,
+    *const fmi2CallbackFunctions,
+    fmi2Boolean,
+    fmi2Boolean,
+) -> fmi2Component;
 type Simple = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
 type Io<T> = unsafe extern "C" fn(fmi2Component, *const u32, usize, T) -> fmi2Status;
 type StatusQuery<T> = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut T) -> fmi2Status;
@@ -258,7 +266,14 @@ impl<'a> RawInstance<'a> {
     pub fn setup_experiment(&mut self, t: Target, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> fmi2Status {
         // SAFETY: as for every call here: target live, NULL or readable.
         unsafe {
-            (self.api.setup)(self.target(t), tolerance.is_some() as i32, tolerance.unwrap_or(0.0), start, stop.is_some() as i32, stop.unwrap_or(0.0))
+            (self.api.setup)(
+                self.target(t),
+                tolerance.is_some() as i32,
+                tolerance.unwrap_or(0.0),
+                start,
+                stop.is_some() as i32,
+                stop.unwrap_or(0.0),
+            )
         }
     }
 

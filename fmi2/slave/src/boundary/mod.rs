@@ -14,11 +14,11 @@ pub mod kept;
 #[cfg(feature = "testing")]
 pub mod testing;
 
-use fmi2_schema::c_api::*;
 use crate::instance::{Fail, Instance, LogSink, Status, StatusKind};
 use crate::model::Model;
 use crate::resource::resource_path;
 use crate::state::Call;
+use fmi2_schema::c_api::*;
 use std::ffi::{CStr, CString, c_char};
 use std::fmt;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -75,24 +75,13 @@ impl LogSink for CLogger {
         // every string is NUL-terminated and outlives the call. The message
         // goes through "%s" so that '%' in it is never read as a format.
         unsafe {
-            (self.logger)(
-                self.environment,
-                self.instance_name.as_ptr(),
-                to_c(status),
-                category.as_ptr(),
-                c"%s".as_ptr(),
-                message.as_ptr(),
-            )
+            (self.logger)(self.environment, self.instance_name.as_ptr(), to_c(status), category.as_ptr(), c"%s".as_ptr(), message.as_ptr())
         }
     }
 }
 
 fn panic_text(payload: &(dyn std::any::Any + Send)) -> &str {
-    payload
-        .downcast_ref::<&str>()
-        .copied()
-        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
-        .unwrap_or("unknown")
+    payload.downcast_ref::<&str>().copied().or_else(|| payload.downcast_ref::<String>().map(String::as_str)).unwrap_or("unknown")
 }
 
 /// A C string argument, `None` for NULL or invalid UTF-8.
@@ -224,11 +213,7 @@ pub unsafe fn instantiate<M: Model>(
         let environment = callbacks.map_or(std::ptr::null_mut(), |f| f.componentEnvironment);
         // SAFETY: strings from the master are NULL or NUL-terminated.
         let name = unsafe { c_str(instance_name) };
-        let sink = CLogger {
-            logger,
-            environment,
-            instance_name: CString::new(name.unwrap_or("")).unwrap_or_default(),
-        };
+        let sink = CLogger { logger, environment, instance_name: CString::new(name.unwrap_or("")).unwrap_or_default() };
         let refuse = |why: fmt::Arguments<'_>| {
             let mut buf = crate::log::MessageBuffer::new();
             sink.log(Status::Error, c"logStatusError", buf.format(format_args!("fmi2Instantiate: {why}")));
@@ -256,11 +241,7 @@ pub unsafe fn instantiate<M: Model>(
         }
         let shown = format!("{resource_dir:?}");
         let mut instance = Instance::<M>::new(info, Box::new(sink), logging_on != fmi2False, resource_dir);
-        instance.log(
-            Status::Ok,
-            crate::log::Category::Calls,
-            format_args!("fmi2Instantiate: resources at {shown} (from {location:?})"),
-        );
+        instance.log(Status::Ok, crate::log::Category::Calls, format_args!("fmi2Instantiate: resources at {shown} (from {location:?})"));
         Box::into_raw(Box::new(Component { tag: INSTANCE_TAG, instance, states: Vec::new() })) as fmi2Component
     }));
     let c = result.unwrap_or(std::ptr::null_mut());
@@ -330,15 +311,13 @@ pub unsafe fn setup_experiment<M: Model>(
     stop_defined: fmi2Boolean,
     stop: fmi2Real,
 ) -> fmi2Status {
-    let args = format_args!("toleranceDefined={tolerance_defined}, tolerance={tolerance}, startTime={start}, stopTimeDefined={stop_defined}, stopTime={stop}");
+    let args = format_args!(
+        "toleranceDefined={tolerance_defined}, tolerance={tolerance}, startTime={start}, stopTimeDefined={stop_defined}, stopTime={stop}"
+    );
     // SAFETY: `c` per contract; no other pointers.
     unsafe {
         with_instance::<M>(c, Call::SetupExperiment, args, |i| {
-            i.setup_experiment(
-                (tolerance_defined != fmi2False).then_some(tolerance),
-                start,
-                (stop_defined != fmi2False).then_some(stop),
-            )
+            i.setup_experiment((tolerance_defined != fmi2False).then_some(tolerance), start, (stop_defined != fmi2False).then_some(stop))
         })
     }
 }
@@ -665,12 +644,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2F
 /// # Safety
 /// `c` per contract; `state` any pointer; `buffer` holds `size` writable
 /// bytes.
-pub unsafe fn serialize_fmu_state<M: Model>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    buffer: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
+pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, buffer: *mut fmi2Byte, size: usize) -> fmi2Status {
     let call = Call::SerializeFMUstate;
     // SAFETY: see `state_box` and `slice_mut`.
     unsafe {
@@ -715,4 +689,3 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
         })
     }
 }
-

@@ -3,8 +3,8 @@
 //! functions as the exported symbols, and an allocation counter.
 
 use super::*;
-use crate::model::Model;
 use crate::instance::Instance;
+use crate::model::Model;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::marker::PhantomData;
@@ -42,10 +42,7 @@ impl<M: Model> Slave<M> {
     }
     /// The logged lines as "status category: message".
     pub fn log(&self) -> Vec<String> {
-        self.log
-            .lock()
-            .map(|l| l.iter().map(|r| format!("{} {}: {}", r.status, r.category, r.message)).collect())
-            .unwrap_or_default()
+        self.log.lock().map(|l| l.iter().map(|r| format!("{} {}: {}", r.status, r.category, r.message)).collect()).unwrap_or_default()
     }
     pub fn set_real(&self, vr: &[u32], v: &[f64]) -> fmi2Status {
         assert_eq!(vr.len(), v.len());

@@ -1,6 +1,6 @@
 use super::*;
-use fmi2_slave::{Experiment, Model, Restored, StateReader, StateWriter};
 use fmi2_slave::variables::check_declaration;
+use fmi2_slave::{Experiment, Model, Restored, StateReader, StateWriter};
 
 const EXP: Experiment = Experiment { start_time: 0.0, stop_time: None, tolerance: None };
 const BAR: f64 = 1e5;
