@@ -69,7 +69,7 @@
     </Unit>
     <Unit name="K">
       <BaseUnit K="1"/>
-      <DisplayUnit name="degC" factor="1"/>
+      <DisplayUnit name="degC" factor="1" offset="-273.15"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -289,7 +289,7 @@
     <ScalarVariable name="f5" valueReference="68" description="Membrane force: exponent of the power term" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="10" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="force_model" valueReference="69" description="Muscle force law: 1 = F = p A(z) - F(z) (Eq. 5 of the seed), 2 = F = p A(z), proportional to the pressure (the simpler law the seed argues against); both only pull" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="force_model" valueReference="69" description="Muscle force law: 1 = F = p A(z) - F(z) (Eq. 5 of Hildebrandt et al. 2005), 2 = F = p A(z), proportional to the pressure (the simpler law that paper argues against); both only pull" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="p_s" valueReference="70" description="Supply pressure, gauge" causality="parameter" variability="fixed" initial="exact">

@@ -131,7 +131,7 @@ pub const LINKS: [Spec; 12] = [
         Some("deg"),
         (-180.0 * DEG, 180.0 * DEG),
         "Absolute angle of link 1 against the x axis at q1 = 0",
-        "[ASSUMED] the seed's plots sit near 90 deg",
+        "[ASSUMED] the angle plots of Hildebrandt et al. 2005 sit near 90 deg",
     ),
     real(
         "q2_neutral",
@@ -224,8 +224,8 @@ pub const DRIVE: [Spec; 25] = [
         max: 2.0,
         nominal: None,
         integer: true,
-        description: "Muscle force law: 1 = F = p A(z) - F(z) (Eq. 5 of the seed), 2 = F = p A(z), proportional to the \
-                      pressure (the simpler law the seed argues against); both only pull",
+        description: "Muscle force law: 1 = F = p A(z) - F(z) (Eq. 5 of Hildebrandt et al. 2005), 2 = F = p A(z), proportional to the \
+                      pressure (the simpler law that paper argues against); both only pull",
         source: "[H05 Eq. 5]",
     },
     real("p_s", D.p_s, "Pa", Some("bar"), (1e4, 1e6), "Supply pressure, gauge", "[ASSUMED] Festo muscles: 6 bar max"),
