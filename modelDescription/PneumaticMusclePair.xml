@@ -58,7 +58,7 @@
     </Unit>
     <Unit name="K">
       <BaseUnit K="1"/>
-      <DisplayUnit name="degC" factor="1"/>
+      <DisplayUnit name="degC" factor="1" offset="-273.15"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>

@@ -38,6 +38,12 @@ pub const fn display(name: &'static str, factor: f64) -> DisplayUnit {
     DisplayUnit { name, factor, offset: 0.0 }
 }
 
+/// A display unit with a factor and an offset (display = factor · SI +
+/// offset): degC = K − 273.15.
+pub const fn display_with_offset(name: &'static str, factor: f64, offset: f64) -> DisplayUnit {
+    DisplayUnit { name, factor, offset }
+}
+
 /// Finds `name` in a model's unit list.
 pub fn find<'a>(units: &'a [Unit], name: &str) -> Option<&'a Unit> {
     units.iter().find(|u| u.name == name)
@@ -53,7 +59,7 @@ pub fn is_known(units: &[Unit], unit: &str, display: Option<&str>) -> bool {
 
 /// SI units with common display units.
 pub mod si {
-    use super::{Unit, display};
+    use super::{Unit, display, display_with_offset};
     use std::f64::consts::PI;
 
     pub const DEG_PER_RAD: f64 = 180.0 / PI;
@@ -74,7 +80,7 @@ pub mod si {
     pub const KG_M2: Unit = Unit::new("kg.m2", [1, 2, 0, 0, 0, 0, 0, 0], &[]);
     pub const KG_PER_S: Unit = Unit::new("kg/s", [1, 0, -1, 0, 0, 0, 0, 0], &[display("g/s", 1e3)]);
     pub const KG_PER_M3: Unit = Unit::new("kg/m3", [1, -3, 0, 0, 0, 0, 0, 0], &[]);
-    pub const K: Unit = Unit::new("K", [0, 0, 0, 0, 1, 0, 0, 0], &[display("degC", 1.0)]);
+    pub const K: Unit = Unit::new("K", [0, 0, 0, 0, 1, 0, 0, 0], &[display_with_offset("degC", 1.0, -273.15)]);
     pub const J_PER_KG_K: Unit = Unit::new("J/(kg.K)", [0, 2, -2, 0, -1, 0, 0, 0], &[]);
     pub const N: Unit = Unit::new("N", [1, 1, -2, 0, 0, 0, 0, 0], &[]);
     pub const N_M: Unit = Unit::new("N.m", [1, 2, -2, 0, 0, 0, 0, 0], &[]);
@@ -196,5 +202,7 @@ mod tests {
         let e = parse_quantity("3 furlong", ALL).unwrap_err();
         assert!(e.contains("unknown unit `furlong`") && e.contains("deg"), "{e}");
         assert!(parse_quantity("abc", ALL).is_err());
+        assert_eq!(parse_quantity("20 degC", ALL).unwrap(), 293.15);
+        assert_eq!(parse_quantity("-273.15degC", ALL).unwrap(), 0.0);
     }
 }
