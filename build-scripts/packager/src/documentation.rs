@@ -2,9 +2,8 @@
 //! rendered with pulldown-cmark) and tables of its variables generated from
 //! the declaration, in one self-contained page.
 
-use crate::display_value;
-use fmi2_slave::ModelInfo;
-use fmi2_slave::variables::Causality;
+use fmi2_slave::variables::{Causality, Kind};
+use fmi2_slave::{ModelInfo, Variable, units};
 use pulldown_cmark::{Options, Parser, html};
 
 pub(crate) fn escape(s: &str) -> String {
@@ -18,34 +17,67 @@ pub fn markdown(text: &str) -> String {
     out
 }
 
+/// A number as the tables show it: at most six significant digits,
+/// trailing zeros dropped, in exponent form outside 1e-4 … 1e6 (the
+/// declaration keeps every digit; the modelDescription.xml has them).
+pub fn short(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let e = x.abs().log10().floor() as i32;
+    if !(-4..6).contains(&e) {
+        let s = format!("{x:.5e}");
+        let (m, exp) = s.split_once('e').unwrap_or((&s, "0"));
+        let m = if m.contains('.') { m.trim_end_matches('0').trim_end_matches('.') } else { m };
+        return format!("{m}e{exp}");
+    }
+    let decimals = (5 - e).max(0) as usize;
+    let s = format!("{x:.decimals$}");
+    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_owned() } else { s }
+}
+
+/// `x` (SI) in the variable's display unit if it has one, else in SI, with
+/// the unit: "54.7356 deg", "0.1 m".
+pub fn display_value(info: &ModelInfo, v: &Variable, x: f64) -> String {
+    let unit = v.unit.and_then(|u| units::find(info.units, u));
+    match (v.kind, v.display_unit, unit) {
+        (Kind::Real, Some(d), Some(u)) => match u.display.iter().find(|x| x.name == d) {
+            Some(du) => format!("{} {d}", short(du.factor * x + du.offset)),
+            None => format!("{} {}", short(x), u.name),
+        },
+        (Kind::Real, _, Some(u)) if u.name != "1" => format!("{} {}", short(x), u.name),
+        _ => short(x),
+    }
+}
+
 fn tables(info: &ModelInfo) -> (String, String) {
     let mut rows_io = String::new();
     let mut rows_par = String::new();
     for v in info.variables {
         let unit = v.unit.unwrap_or("");
         let display = v.display_unit.unwrap_or("");
-        let start = v.start.map(|s| format!("{s}")).or(v.start_text.map(|s| format!("\"{s}\""))).unwrap_or_default();
+        let start = v.start.map(|s| display_value(info, v, s)).or(v.start_text.map(|s| format!("\"{s}\""))).unwrap_or_default();
+        let range = match (v.min, v.max) {
+            (Some(a), Some(b)) => format!("{} … {}", display_value(info, v, a), display_value(info, v, b)),
+            (Some(a), None) => format!("&ge; {}", display_value(info, v, a)),
+            (None, Some(b)) => format!("&le; {}", display_value(info, v, b)),
+            (None, None) => String::new(),
+        };
         match v.causality {
             Causality::Parameter | Causality::CalculatedParameter => {
-                let shown = v.start.map(|s| display_value(info, v, s)).unwrap_or_default();
-                let range = match (v.min, v.max) {
-                    (Some(a), Some(b)) => format!("[{a}, {b}]"),
-                    (Some(a), None) => format!("&ge; {a}"),
-                    (None, Some(b)) => format!("&le; {b}"),
-                    (None, None) => String::new(),
-                };
+                let si = v.start.filter(|_| v.display_unit.is_some()).map(|s| format!("{} {unit}", short(s))).unwrap_or_default();
                 rows_par.push_str(&format!(
-                    "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{unit}</td><td>{range}</td><td>{}</td><td>{}</td></tr>\n",
+                    "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{range}</td><td>{}</td><td>{}</td></tr>\n",
                     v.name,
                     v.variability.name(),
                     escape(&start),
-                    escape(&shown),
+                    escape(&si),
                     escape(v.description),
                     escape(v.source)
                 ));
             }
             _ => rows_io.push_str(&format!(
-                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{unit}</td><td>{display}</td><td>{}</td><td>{}</td></tr>\n",
+                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{unit}</td><td>{display}</td><td>{}</td><td>{range}</td><td>{}</td></tr>\n",
                 v.name,
                 v.causality.name(),
                 v.variability.name(),
@@ -67,25 +99,29 @@ pub fn documentation_html(info: &ModelInfo, docs_page: &str) -> String {
 <meta charset="utf-8">
 <title>{id}</title>
 <style>
-body {{ font-family: sans-serif; max-width: 64em; margin: 2em auto; line-height: 1.4; }}
-table {{ border-collapse: collapse; margin: 1em 0; }}
-td, th {{ border: 1px solid #bbb; padding: 0.2em 0.5em; vertical-align: top; }}
+body {{ font-family: sans-serif; max-width: 60em; margin: 2em auto; padding: 0 1em; line-height: 1.4; }}
+table {{ border-collapse: collapse; margin: 1em 0; width: 100%; }}
+td, th {{ border: 1px solid #bbb; padding: 0.2em 0.5em; vertical-align: top; overflow-wrap: anywhere; }}
 th {{ background: #eee; }}
-pre {{ background: #f6f6f6; padding: 0.5em; overflow-x: auto; }}
+pre {{ background: #f6f6f6; padding: 0.5em; white-space: pre-wrap; overflow-wrap: anywhere; }}
+code {{ overflow-wrap: anywhere; }}
 </style>
 </head>
 <body>
 <h1>{id}</h1>
 <p>{description}</p>
 <p>FMI 2.0 co-simulation, GUID <code>{guid}</code>, default communication step {step} s.
-All values inside the FMU are SI; display units are declared in modelDescription.xml.</p>
+All values inside the FMU are SI; display units are declared in modelDescription.xml. The tables show six
+significant digits at most; modelDescription.xml holds every digit.</p>
+<p>Platforms: this archive ships <code>binaries/linux64</code> (x86-64 Linux) only. For another platform, build
+the FMU from the project's source on that platform (the README's "Other platforms").</p>
 <h2>Inputs and outputs</h2>
 <table>
-<tr><th>name</th><th>causality</th><th>variability</th><th>unit</th><th>display unit</th><th>start (SI)</th><th>description</th></tr>
+<tr><th>name</th><th>causality</th><th>variability</th><th>unit</th><th>display unit</th><th>start</th><th>range</th><th>description</th></tr>
 {rows_io}</table>
 <h2>Parameters</h2>
 <table>
-<tr><th>name</th><th>variability</th><th>default (SI)</th><th>default (display)</th><th>unit</th><th>range</th><th>description</th><th>source</th></tr>
+<tr><th>name</th><th>variability</th><th>default</th><th>default (SI)</th><th>range</th><th>description</th><th>source</th></tr>
 {rows_par}</table>
 <hr>
 {page}
@@ -98,4 +134,22 @@ All values inside the FMU are SI; display units are declared in modelDescription
         step = info.default_step_size,
         page = markdown(docs_page),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::short;
+
+    #[test]
+    fn numbers_show_six_significant_digits_at_most() {
+        assert_eq!(short(0.9553166181245094), "0.955317");
+        assert_eq!(short(54.735610317245346), "54.7356");
+        assert_eq!(short(760000.0), "760000");
+        assert_eq!(short(0.1), "0.1");
+        assert_eq!(short(-2.5e-7), "-2.5e-7");
+        assert_eq!(short(1.8973665961010275e7), "1.89737e7");
+        assert_eq!(short(999999.4), "999999");
+        assert_eq!(short(3.0e12), "3e12");
+        assert_eq!(short(0.0), "0");
+    }
 }

@@ -11,8 +11,6 @@
 //! line in Cargo.toml); adding a system means one file in systems/.
 #![forbid(unsafe_code)]
 
-use fmi2_slave::variables::{Kind, Variable};
-use fmi2_slave::{ModelInfo, units};
 use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -23,7 +21,7 @@ pub mod registry;
 pub mod ssp;
 mod ssv;
 
-pub use documentation::{documentation_html, markdown};
+pub use documentation::{display_value, documentation_html, markdown, short};
 pub use registry::{FMUS, FmuSpec};
 pub use ssv::parameter_file;
 
@@ -135,25 +133,4 @@ pub fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<(), Strin
     }
     zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(())
-}
-
-/// A variable's start value in its display unit, e.g. "-10 deg".
-pub fn display_value(info: &ModelInfo, v: &Variable, x: f64) -> String {
-    match (v.kind, v.display_unit, v.unit.and_then(|u| units::find(info.units, u))) {
-        (Kind::Real, Some(d), Some(u)) => {
-            let du = u.display.iter().find(|x| x.name == d).expect("checked by the declaration");
-            format!("{} {d}", round_sig(du.factor * x + du.offset))
-        }
-        (Kind::Real, None, Some(u)) => format!("{} {}", round_sig(x), u.name),
-        _ => format!("{x}"),
-    }
-}
-
-fn round_sig(x: f64) -> String {
-    if x == 0.0 {
-        return "0".into();
-    }
-    let s = format!("{:.6e}", x);
-    let v: f64 = s.parse().unwrap_or(x);
-    format!("{v}")
 }
