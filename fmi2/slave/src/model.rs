@@ -36,6 +36,34 @@ pub struct ModelInfo {
 }
 
 impl ModelInfo {
+    /// An interface with the project's defaults: a co-simulation from 0 to
+    /// 10 s at 1 ms, no input interpolation, no direct feedthrough; author,
+    /// copyright and license from the workspace's Cargo metadata (the
+    /// packager ships the licence texts in documentation/licenses/). A
+    /// model sets what differs with struct update syntax:
+    /// `ModelInfo { default_stop_time: 20.0, ..ModelInfo::new(..) }`.
+    pub const fn new(
+        model_identifier: &'static str,
+        description: &'static str,
+        variables: &'static [Variable],
+        units: &'static [Unit],
+    ) -> ModelInfo {
+        ModelInfo {
+            model_identifier,
+            description,
+            author: env!("CARGO_PKG_AUTHORS"),
+            copyright: concat!("Copyright (c) 2026 the ", env!("CARGO_PKG_AUTHORS"), " authors"),
+            license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
+            variables,
+            units,
+            default_start_time: 0.0,
+            default_stop_time: 10.0,
+            default_step_size: 1e-3,
+            can_interpolate_inputs: false,
+            outputs_depend_on_inputs: false,
+        }
+    }
+
     /// The variable named `name`.
     pub fn variable(&self, name: &str) -> Option<&'static Variable> {
         self.variables.iter().find(|v| v.name == name)

@@ -9,19 +9,13 @@ use std::collections::VecDeque;
 use std::path::Path;
 
 pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "FirstOrderDeadTime",
-    description: "First-order lag with dead time around an operating point, y = y0 + k exp(-T0 s)/(T s + 1) (u - u0), \
-                  exact for inputs held over communication steps",
-    author: "McKibben muscle FMUs",
-    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
-    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
-    variables: &VARIABLES,
-    units: UNITS,
-    default_start_time: 0.0,
-    default_stop_time: 10.0,
-    default_step_size: 1e-3,
-    can_interpolate_inputs: false,
-    outputs_depend_on_inputs: false,
+    ..ModelInfo::new(
+        "FirstOrderDeadTime",
+        "First-order lag with dead time around an operating point, y = y0 + k exp(-T0 s)/(T s + 1) (u - u0), \
+         exact for inputs held over communication steps",
+        &VARIABLES,
+        UNITS,
+    )
 };
 
 fn gains(v: &Values) -> Gains {

@@ -9,19 +9,14 @@ use signals::{Signal, Waveform};
 use std::path::{Path, PathBuf};
 
 pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "ReferenceSignals",
-    description: "Four reference signals (constant, step, smooth step, ramp, sine, chirp or table), each with its first and \
-                  second derivative, for masters without a signal generator",
-    author: "McKibben muscle FMUs",
-    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
-    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
-    variables: &VARIABLES,
-    units: UNITS,
-    default_start_time: 0.0,
     default_stop_time: 20.0,
-    default_step_size: 1e-3,
-    can_interpolate_inputs: false,
-    outputs_depend_on_inputs: false,
+    ..ModelInfo::new(
+        "ReferenceSignals",
+        "Four reference signals (constant, step, smooth step, ramp, sine, chirp or table), each with its first and \
+         second derivative, for masters without a signal generator",
+        &VARIABLES,
+        UNITS,
+    )
 };
 
 #[derive(Debug, Default)]

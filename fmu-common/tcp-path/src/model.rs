@@ -9,19 +9,13 @@ use std::path::Path as FsPath;
 use two_link::{Elbow, Kinematics, Reach};
 
 pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "TcpPath",
-    description: "Cartesian path of a two-link arm's tool centre point (hold, straight line, circle) mapped through the inverse \
-                  kinematics to joint references with exact first and second derivatives",
-    author: "McKibben muscle FMUs",
-    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
-    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
-    variables: &VARIABLES,
-    units: UNITS,
-    default_start_time: 0.0,
-    default_stop_time: 10.0,
-    default_step_size: 1e-3,
-    can_interpolate_inputs: false,
-    outputs_depend_on_inputs: false,
+    ..ModelInfo::new(
+        "TcpPath",
+        "Cartesian path of a two-link arm's tool centre point (hold, straight line, circle) mapped through the inverse \
+         kinematics to joint references with exact first and second derivatives",
+        &VARIABLES,
+        UNITS,
+    )
 };
 
 /// How close to stretched or folded the path may come: |cos θ2| ≤ 1 − 1e-6

@@ -142,19 +142,15 @@ impl Controller {
 }
 
 pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "MuscleArmController",
-    description: "Angle controllers of the hydraulic McKibben muscle arm (Meller et al. 2018): PI, PI + model-based \
-                  feedforward, cascaded PI-P + feedforward; sampled-data, zero-order hold",
-    author: "McKibben muscle FMUs",
-    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
-    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
-    variables: &VARIABLES,
-    units: UNITS,
-    default_start_time: 0.0,
     default_stop_time: 20.0,
-    default_step_size: 1e-3,
     can_interpolate_inputs: true,
-    outputs_depend_on_inputs: false,
+    ..ModelInfo::new(
+        "MuscleArmController",
+        "Angle controllers of the hydraulic McKibben muscle arm (Meller et al. 2018): PI, PI + model-based \
+         feedforward, cascaded PI-P + feedforward; sampled-data, zero-order hold",
+        &VARIABLES,
+        UNITS,
+    )
 };
 
 impl Model for Controller {

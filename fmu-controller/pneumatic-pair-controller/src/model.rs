@@ -17,20 +17,15 @@ use mckibben::tondu::TonduLopez;
 use std::path::Path;
 
 pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "PneumaticPairController",
-    description: "Angle controller of the antagonistic pneumatic muscle pair (Takosoglu 2020): P, PI, PID on the 5/3 \
-                  valve's voltage, or PID on the pressure difference of two regulators with a static feedforward; \
-                  sampled-data, zero-order hold",
-    author: "McKibben muscle FMUs",
-    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
-    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
-    variables: &VARIABLES,
-    units: UNITS,
-    default_start_time: 0.0,
     default_stop_time: 20.0,
-    default_step_size: 1e-3,
-    can_interpolate_inputs: false,
-    outputs_depend_on_inputs: false,
+    ..ModelInfo::new(
+        "PneumaticPairController",
+        "Angle controller of the antagonistic pneumatic muscle pair (Takosoglu 2020): P, PI, PID on the 5/3 \
+         valve's voltage, or PID on the pressure difference of two regulators with a static feedforward; \
+         sampled-data, zero-order hold",
+        &VARIABLES,
+        UNITS,
+    )
 };
 
 /// Samples one call takes one by one before it tries the closed form.

@@ -23,20 +23,14 @@ const MAX_SAMPLES_PER_STEP: f64 = 2e5;
 const RANGE_FACTOR: f64 = 2.0;
 
 pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "PneumaticRobotController",
-    description: "Cascaded control of the two-axis pneumatic-muscle robot (Hildebrandt et al. 2005): computed torque (or PD \
-                  with gravity compensation), pressure references of maximum joint stiffness, feedback-linearised pressure \
-                  loops through the inverted valve flow; sampled-data, zero-order hold",
-    author: "McKibben muscle FMUs",
-    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
-    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
-    variables: &VARIABLES,
-    units: UNITS,
-    default_start_time: 0.0,
-    default_stop_time: 10.0,
-    default_step_size: 1e-3,
-    can_interpolate_inputs: false,
-    outputs_depend_on_inputs: false,
+    ..ModelInfo::new(
+        "PneumaticRobotController",
+        "Cascaded control of the two-axis pneumatic-muscle robot (Hildebrandt et al. 2005): computed torque (or PD \
+         with gravity compensation), pressure references of maximum joint stiffness, feedback-linearised pressure \
+         loops through the inverted valve flow; sampled-data, zero-order hold",
+        &VARIABLES,
+        UNITS,
+    )
 };
 
 #[derive(Clone, Debug, Default, PartialEq)]

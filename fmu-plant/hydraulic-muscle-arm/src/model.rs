@@ -19,19 +19,13 @@ const MAX_FIXED_SUBSTEPS: f64 = 1e5;
 const H_START: f64 = 1e-4;
 
 pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "HydraulicMuscleArm",
-    description: "One-degree-of-freedom arm lifting 4.54 kg with six parallel oil-hydraulic McKibben muscles and one \
-                  servovalve (Meller et al. 2018); states theta, omega, p_m, x_v",
-    author: "McKibben muscle FMUs",
-    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
-    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
-    variables: &VARIABLES,
-    units: UNITS,
-    default_start_time: 0.0,
-    default_stop_time: 10.0,
-    default_step_size: 1e-3,
-    can_interpolate_inputs: false,
-    outputs_depend_on_inputs: false,
+    ..ModelInfo::new(
+        "HydraulicMuscleArm",
+        "One-degree-of-freedom arm lifting 4.54 kg with six parallel oil-hydraulic McKibben muscles and one \
+         servovalve (Meller et al. 2018); states theta, omega, p_m, x_v",
+        &VARIABLES,
+        UNITS,
+    )
 };
 
 fn parameters(v: &Values) -> PlantParameters {

@@ -40,19 +40,13 @@ const TAU_F_MIN: f64 = 1e-4;
 const V_LINE_MIN: f64 = 1e-7;
 
 pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "PneumaticMusclePair",
-    description: "Pivot arm driven by an antagonistic pair of pneumatic McKibben muscles (PAM-20-330) through one 5/3 \
-                  proportional flow valve or two pressure regulators (Takosoglu 2020); states phi, omega, p1, p2, s",
-    author: "McKibben muscle FMUs",
-    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
-    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
-    variables: &VARIABLES,
-    units: UNITS,
-    default_start_time: 0.0,
-    default_stop_time: 10.0,
-    default_step_size: 1e-3,
-    can_interpolate_inputs: false,
-    outputs_depend_on_inputs: false,
+    ..ModelInfo::new(
+        "PneumaticMusclePair",
+        "Pivot arm driven by an antagonistic pair of pneumatic McKibben muscles (PAM-20-330) through one 5/3 \
+         proportional flow valve or two pressure regulators (Takosoglu 2020); states phi, omega, p1, p2, s",
+        &VARIABLES,
+        UNITS,
+    )
 };
 
 pub fn parameters(v: &Values) -> PairParameters {

@@ -23,19 +23,13 @@ const MAX_STEPS: u32 = 20_000;
 const RANGE_FACTOR: f64 = 2.0;
 
 pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "PneumaticRobotArm",
-    description: "Two-axis planar robot driven by four pneumatic muscles in two antagonistic pairs, each muscle with its own \
-                  3/3 proportional valve (Hildebrandt et al. 2005); states q, dq, four pressures, four spools",
-    author: "McKibben muscle FMUs",
-    copyright: "Copyright (c) 2026 the McKibben muscle FMUs authors",
-    license: concat!(env!("CARGO_PKG_LICENSE"), " (the texts: documentation/licenses/ of this FMU)"),
-    variables: &VARIABLES,
-    units: UNITS,
-    default_start_time: 0.0,
-    default_stop_time: 10.0,
-    default_step_size: 1e-3,
-    can_interpolate_inputs: false,
-    outputs_depend_on_inputs: false,
+    ..ModelInfo::new(
+        "PneumaticRobotArm",
+        "Two-axis planar robot driven by four pneumatic muscles in two antagonistic pairs, each muscle with its own \
+         3/3 proportional valve (Hildebrandt et al. 2005); states q, dq, four pressures, four spools",
+        &VARIABLES,
+        UNITS,
+    )
 };
 
 fn parameters(v: &Values) -> Result<RobotParameters, ModelError> {
