@@ -1,6 +1,7 @@
 //! An FMU on disk: unpacked into a temporary folder, its model description
 //! read, its binary loaded. Instances are created from it (see `ffi`).
 
+use crate::Error;
 use crate::ffi::Api;
 use fmi2_schema::ModelDescription;
 use std::io::Read;
@@ -20,30 +21,30 @@ static UNPACKED: AtomicUsize = AtomicUsize::new(0);
 impl Fmu {
     /// Unzips `path`, reads modelDescription.xml and loads the co-simulation
     /// binary for this platform.
-    pub fn load(path: &Path) -> Result<Fmu, String> {
-        let shown = path.display();
-        let file = std::fs::File::open(path).map_err(|e| format!("{shown}: {e}"))?;
-        let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{shown}: not an FMU archive: {e}"))?;
+    pub fn load(path: &Path) -> crate::Result<Fmu> {
+        let at = || path.to_owned();
+        let file = std::fs::File::open(path).map_err(|source| Error::Open { path: at(), source })?;
+        let mut zip = zip::ZipArchive::new(file).map_err(|source| Error::NotAnArchive { path: at(), source })?;
         if zip.index_for_name("modelDescription.xml").is_none() {
             return Err(if zip.index_for_name("SystemStructure.ssd").is_some() {
-                format!("{shown} is an SSP system, not an FMU: run it with `cosim run {shown}`")
+                Error::IsSsp { path: at() }
             } else {
-                format!("{shown}: not an FMU archive (no modelDescription.xml at its root)")
+                Error::NoModelDescription { path: at() }
             });
         }
         let dir = std::env::temp_dir().join(format!("cosim-{}-{}", std::process::id(), UNPACKED.fetch_add(1, Ordering::Relaxed)));
         // Removes the folder again if anything below fails.
         let unpacked = Unpacked(dir);
-        zip.extract(&unpacked.0).map_err(|e| format!("{shown}: cannot unpack: {e}"))?;
+        zip.extract(&unpacked.0).map_err(|source| Error::Unpack { path: at(), source })?;
         let mut xml = String::new();
         std::fs::File::open(unpacked.0.join("modelDescription.xml"))
             .and_then(|mut f| f.read_to_string(&mut xml))
-            .map_err(|e| format!("{shown}: modelDescription.xml: {e}"))?;
-        let md = ModelDescription::parse(&xml).map_err(|e| format!("{shown}: {e}"))?;
+            .map_err(|source| Error::ReadModelDescription { path: at(), source })?;
+        let md = ModelDescription::parse(&xml).map_err(|reason| Error::ModelDescription { path: at(), reason })?;
         if md.fmi_version != "2.0" {
-            return Err(format!("{shown}: fmiVersion {} is not 2.0", md.fmi_version));
+            return Err(Error::FmiVersion { path: at(), version: md.fmi_version });
         }
-        let id = md.model_identifier().ok_or(format!("{shown}: not a co-simulation FMU (no CoSimulation element)"))?;
+        let id = md.model_identifier().ok_or_else(|| Error::NotCoSimulation { path: at() })?;
         let binary = unpacked.0.join(fmi2_schema::binaries::path_in_fmu(id));
         let api = Api::load(&binary)?;
         let dir = std::mem::take(&mut { unpacked }.0);

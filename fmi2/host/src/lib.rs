@@ -7,10 +7,12 @@
 //!   that collect what an FMU logs
 #![deny(unsafe_code)]
 
+mod error;
 #[allow(unsafe_code)]
 pub mod ffi;
 pub mod fmu;
 
+pub use error::{Error, Result};
 pub use ffi::logger;
 pub use ffi::{Api, FmiError, Instance, LogMessage};
 pub use fmu::Fmu;

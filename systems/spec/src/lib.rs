@@ -17,6 +17,9 @@ use serde::Deserialize;
 use signals::Shape;
 use std::collections::BTreeMap;
 
+mod error;
+pub use error::{Error, Result};
+
 /// The file as written.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -52,10 +55,10 @@ enum Quantity {
 }
 
 impl Quantity {
-    fn si(&self) -> Result<f64, String> {
+    fn si(&self) -> Result<f64> {
         match self {
             Quantity::Number(v) => Ok(*v),
-            Quantity::Text(t) => parse_quantity(t, si::ALL),
+            Quantity::Text(t) => parse_quantity(t, si::ALL).map_err(Error::Invalid),
         }
     }
 }
@@ -129,7 +132,7 @@ pub enum Value {
 }
 
 impl Value {
-    fn from_toml(v: &toml::Value, what: &str) -> Result<Value, String> {
+    fn from_toml(v: &toml::Value, what: &str) -> Result<Value> {
         Ok(match v {
             toml::Value::Integer(i) => Value::Number(*i as f64),
             toml::Value::Float(f) => Value::Number(*f),
@@ -140,9 +143,9 @@ impl Value {
                 Err(_) if !s.trim_start().starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '+' || c == '.') => {
                     Value::Text(s.clone())
                 }
-                Err(e) => return Err(format!("{what}: {e}")),
+                Err(e) => return Err(Error::Invalid(format!("{what}: {e}"))),
             },
-            other => return Err(format!("{what}: `{other}` is not a number, Boolean or string")),
+            other => return Err(Error::Invalid(format!("{what}: `{other}` is not a number, Boolean or string"))),
         })
     }
 
@@ -198,36 +201,38 @@ pub struct SystemSpec {
 pub const REFERENCE_COMPONENT: &str = "reference";
 
 /// Splits `instance.variable`.
-pub fn split(path: &str) -> Result<(&str, &str), String> {
-    path.split_once('.').filter(|(a, b)| !a.is_empty() && !b.is_empty()).ok_or(format!("`{path}` must be instance.variable"))
+pub fn split(path: &str) -> Result<(&str, &str)> {
+    path.split_once('.').filter(|(a, b)| !a.is_empty() && !b.is_empty()).ok_or_else(|| Error::NotAPath { path: path.to_owned() })
 }
 
-fn parameters(map: &BTreeMap<String, toml::Value>, what: &str) -> Result<Vec<(String, Value)>, String> {
+fn parameters(map: &BTreeMap<String, toml::Value>, what: &str) -> Result<Vec<(String, Value)>> {
     map.iter().map(|(k, v)| Ok((k.clone(), Value::from_toml(v, &format!("{what}: `{k}`"))?))).collect()
 }
 
-fn shape(table: &toml::Table, what: &str) -> Result<Shape, String> {
+fn shape(table: &toml::Table, what: &str) -> Result<Shape> {
     // Numbers with units become SI numbers; `kind` and `file` stay text.
     let mut converted = toml::Table::new();
     for (k, v) in table {
         let v = match (k.as_str(), v) {
             ("kind" | "file", _) => v.clone(),
-            (_, toml::Value::String(s)) => toml::Value::Float(parse_quantity(s, si::ALL).map_err(|e| format!("{what}: `{k}`: {e}"))?),
+            (_, toml::Value::String(s)) => {
+                toml::Value::Float(parse_quantity(s, si::ALL).map_err(|e| Error::Invalid(format!("{what}: `{k}`: {e}")))?)
+            }
             (_, toml::Value::Integer(i)) => toml::Value::Float(*i as f64),
             _ => v.clone(),
         };
         converted.insert(k.clone(), v);
     }
-    let shape: Shape = toml::Value::Table(converted).try_into().map_err(|e| format!("{what}: {e}"))?;
-    shape.check().map_err(|e| format!("{what}: {e}"))?;
+    let shape: Shape = toml::Value::Table(converted).try_into().map_err(|e| Error::Invalid(format!("{what}: {e}")))?;
+    shape.check().map_err(|e| Error::Invalid(format!("{what}: {e}")))?;
     Ok(shape)
 }
 
 impl SystemSpec {
     /// Parses and checks a declaration; `origin` names it in errors.
-    pub fn parse(text: &str, origin: &str) -> Result<SystemSpec, String> {
-        let f: File = toml::from_str(text).map_err(|e| format!("{origin}: {e}"))?;
-        let err = |e: String| format!("{origin}: {e}");
+    pub fn parse(text: &str, origin: &str) -> Result<SystemSpec> {
+        let f: File = toml::from_str(text).map_err(|e| Error::Toml { origin: origin.to_owned(), source: Box::new(e) })?;
+        let err = |e: Error| Error::Declaration { origin: origin.to_owned(), source: Box::new(e) };
         let mut experiments = Vec::new();
         for (name, e) in &f.experiments {
             let what = format!("experiment `{name}`");
@@ -235,12 +240,12 @@ impl SystemSpec {
                 .signals
                 .iter()
                 .map(|(s, t)| Ok((s.clone(), shape(t, &format!("{what}, signal `{s}`"))?)))
-                .collect::<Result<Vec<_>, String>>()
+                .collect::<Result<Vec<_>>>()
                 .map_err(err)?;
             experiments.push(ExperimentSpec {
                 name: name.clone(),
                 description: e.description.clone(),
-                stop_time: e.stop_time.si().map_err(|e| err(format!("{what}: stop_time: {e}")))?,
+                stop_time: e.stop_time.si().map_err(|e| err(Error::Invalid(format!("{what}: stop_time: {e}"))))?,
                 default: e.default,
                 signals,
                 parameters: parameters(&e.parameters, &what).map_err(err)?,
@@ -257,13 +262,13 @@ impl SystemSpec {
                     parameters: parameters(&v.parameters, &format!("variant `{}`", v.key))?,
                 })
             })
-            .collect::<Result<Vec<_>, String>>()
+            .collect::<Result<Vec<_>>>()
             .map_err(err)?;
         let spec = SystemSpec {
             name: f.name,
             description: f.description,
             paper: f.paper,
-            step_size: f.step_size.si().map_err(|e| err(format!("step_size: {e}")))?,
+            step_size: f.step_size.si().map_err(|e| err(Error::Invalid(format!("step_size: {e}"))))?,
             components: f.components,
             connections: f.connections,
             signals: f.signals,
@@ -277,24 +282,24 @@ impl SystemSpec {
 
     /// Consistency that needs no FMU: unique names, known instances, every
     /// experiment shapes every signal.
-    fn check(&self) -> Result<(), String> {
+    fn check(&self) -> Result<()> {
         if !(self.step_size > 0.0 && self.step_size.is_finite()) {
-            return Err(format!("step_size = {} must be a positive number", self.step_size));
+            return Err(Error::Invalid(format!("step_size = {} must be a positive number", self.step_size)));
         }
         for (i, c) in self.components.iter().enumerate() {
             if c.name == REFERENCE_COMPONENT || self.components[..i].iter().any(|d| d.name == c.name) {
-                return Err(format!("component name `{}` is used twice or reserved", c.name));
+                return Err(Error::Invalid(format!("component name `{}` is used twice or reserved", c.name)));
             }
         }
-        let known = |path: &str| -> Result<(), String> {
+        let known = |path: &str| -> Result<()> {
             let (inst, _) = split(path)?;
-            self.component(inst).map(|_| ()).ok_or(format!("`{path}`: no component `{inst}`"))
+            self.component(inst).map(|_| ()).ok_or_else(|| Error::Invalid(format!("`{path}`: no component `{inst}`")))
         };
         for c in &self.connections {
             known(&c.from)?;
             known(&c.to)?;
             if split(&c.from)?.0 == split(&c.to)?.0 {
-                return Err(format!("connection {} -> {}: an FMU's output to its own input", c.from, c.to));
+                return Err(Error::Invalid(format!("connection {} -> {}: an FMU's output to its own input", c.from, c.to)));
             }
         }
         for s in &self.signals {
@@ -303,20 +308,20 @@ impl SystemSpec {
             }
         }
         if self.experiments.iter().filter(|e| e.default).count() > 1 {
-            return Err("more than one experiment is the default".into());
+            return Err(Error::Invalid("more than one experiment is the default".into()));
         }
         for e in &self.experiments {
             if !(e.stop_time > 0.0 && e.stop_time.is_finite()) {
-                return Err(format!("experiment `{}`: stop_time = {} must be a positive number", e.name, e.stop_time));
+                return Err(Error::Invalid(format!("experiment `{}`: stop_time = {} must be a positive number", e.name, e.stop_time)));
             }
             for s in &self.signals {
                 if !e.signals.iter().any(|(n, _)| *n == s.name) {
-                    return Err(format!("experiment `{}` gives no shape for signal `{}`", e.name, s.name));
+                    return Err(Error::Invalid(format!("experiment `{}` gives no shape for signal `{}`", e.name, s.name)));
                 }
             }
             for (n, _) in &e.signals {
                 if !self.signals.iter().any(|s| s.name == *n) {
-                    return Err(format!("experiment `{}`: `{n}` is not a declared signal", e.name));
+                    return Err(Error::Invalid(format!("experiment `{}`: `{n}` is not a declared signal", e.name)));
                 }
             }
             for (p, _) in &e.parameters {
@@ -325,7 +330,7 @@ impl SystemSpec {
         }
         for (i, v) in self.variants.iter().enumerate() {
             if self.variants[..i].iter().any(|w| w.key == v.key) {
-                return Err(format!("variant key `{}` is used twice", v.key));
+                return Err(Error::Invalid(format!("variant key `{}` is used twice", v.key)));
             }
             for (p, _) in &v.parameters {
                 known(p)?;
@@ -338,10 +343,10 @@ impl SystemSpec {
         self.components.iter().find(|c| c.name == name)
     }
 
-    pub fn experiment(&self, name: &str) -> Result<&ExperimentSpec, String> {
+    pub fn experiment(&self, name: &str) -> Result<&ExperimentSpec> {
         self.experiments.iter().find(|e| e.name == name).ok_or_else(|| {
-            let names: Vec<&str> = self.experiments.iter().map(|e| e.name.as_str()).collect();
-            format!("{} has no experiment `{name}` (it has: {})", self.name, names.join(", "))
+            let has = self.experiments.iter().map(|e| e.name.clone()).collect();
+            Error::NoExperiment { system: self.name.clone(), name: name.to_owned(), has }
         })
     }
 
@@ -350,21 +355,21 @@ impl SystemSpec {
         self.experiments.iter().find(|e| e.default).or(self.experiments.first())
     }
 
-    pub fn variant(&self, key: &str) -> Result<&VariantSpec, String> {
+    pub fn variant(&self, key: &str) -> Result<&VariantSpec> {
         self.variants.iter().find(|v| v.key == key).ok_or_else(|| {
-            let keys: Vec<&str> = self.variants.iter().map(|v| v.key.as_str()).collect();
-            format!("unknown variant `{key}` of {} (choose from: {})", self.name, keys.join(", "))
+            let keys = self.variants.iter().map(|v| v.key.clone()).collect();
+            Error::NoVariant { system: self.name.clone(), key: key.to_owned(), keys }
         })
     }
 
     /// The component's default parameter set, and whether `set` is one it
     /// offers (`None`: the default).
-    pub fn parameter_set<'a>(&'a self, component: &str, set: Option<&'a str>) -> Result<Option<&'a str>, String> {
-        let c = self.component(component).ok_or(format!("no component `{component}`"))?;
+    pub fn parameter_set<'a>(&'a self, component: &str, set: Option<&'a str>) -> Result<Option<&'a str>> {
+        let c = self.component(component).ok_or_else(|| Error::NoComponent { component: component.to_owned() })?;
         match set {
             None => Ok(c.parameter_sets.first().map(String::as_str)),
             Some(s) if c.parameter_sets.iter().any(|x| x == s) => Ok(Some(s)),
-            Some(s) => Err(format!("`{s}` is not a parameter set of {} (choose from: {})", c.name, c.parameter_sets.join(", "))),
+            Some(s) => Err(Error::NoParameterSet { component: c.name.clone(), set: s.to_owned(), offered: c.parameter_sets.clone() }),
         }
     }
 }
@@ -413,8 +418,8 @@ mod tests {
         assert_eq!(s.variant("pi").unwrap().parameters, vec![("c.mode".into(), Value::Number(1.0))]);
         assert_eq!(s.parameter_set("p", None).unwrap(), Some("A"));
         let e = s.parameter_set("p", Some("X")).unwrap_err();
-        assert!(e.contains("choose from: A, B"), "{e}");
-        assert!(s.variant("nope").unwrap_err().contains("choose from: pi"));
+        assert!(e.to_string().contains("choose from: A, B"), "{e}");
+        assert!(s.variant("nope").unwrap_err().to_string().contains("choose from: pi"));
     }
 
     #[test]
@@ -430,7 +435,7 @@ mod tests {
         ];
         for (text, words) in cases {
             let e = SystemSpec::parse(&text, "example").unwrap_err();
-            assert!(e.contains(words), "{e} does not say {words}");
+            assert!(e.to_string().contains(words), "{e} does not say {words}");
         }
     }
 }

@@ -54,6 +54,8 @@ impl fmt::Display for FmiError {
     }
 }
 
+impl std::error::Error for FmiError {}
+
 /// One FMU instance. FMI lets an instance be used from any thread, one
 /// call at a time, which `&mut self` ensures.
 pub struct Instance {
@@ -70,26 +72,22 @@ pub struct Instance {
 unsafe impl Send for Instance {}
 
 impl Instance {
-    pub fn new(api: Arc<Api>, name: &str, guid: &str, resources: &str, logging: bool) -> Result<Instance, String> {
+    pub fn new(api: Arc<Api>, name: &str, guid: &str, resources: &str, logging: bool) -> crate::Result<Instance> {
         let log: Box<Log> = Box::default();
         let cb = Box::new(callbacks(&log));
-        let (cname, cguid, cres) = (
-            CString::new(name).map_err(|e| e.to_string())?,
-            CString::new(guid).map_err(|e| e.to_string())?,
-            CString::new(resources).map_err(|e| e.to_string())?,
-        );
+        let (cname, cguid, cres) = (CString::new(name)?, CString::new(guid)?, CString::new(resources)?);
         // SAFETY: valid C strings for the call; callbacks and log are boxed
         // and live as long as the instance.
         let c = unsafe { (api.instantiate)(cname.as_ptr(), fmi2CoSimulation, cguid.as_ptr(), cres.as_ptr(), &*cb, 0, logging as i32) };
         if c.is_null() {
-            let msgs: Vec<String> = log.lock().map(|l| l.iter().map(|m| m.message.clone()).collect()).unwrap_or_default();
-            return Err(format!("{name}: fmi2Instantiate failed: {}", msgs.join("; ")));
+            let messages = log.lock().map(|l| l.iter().map(|m| m.message.clone()).collect()).unwrap_or_default();
+            return Err(crate::Error::Instantiate { instance: name.to_owned(), messages });
         }
         Ok(Instance { api, c, name: name.to_owned(), log, _callbacks: cb })
     }
 
     /// A new instance of a loaded FMU.
-    pub fn create(fmu: &crate::fmu::Fmu, name: &str) -> Result<Instance, String> {
+    pub fn create(fmu: &crate::fmu::Fmu, name: &str) -> crate::Result<Instance> {
         Instance::new(Arc::clone(&fmu.api), name, &fmu.md.guid, &fmu.resource_uri(), false)
     }
 

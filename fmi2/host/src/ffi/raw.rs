@@ -105,18 +105,18 @@ fn ptr<T>(a: &Array<'_, T>) -> (*const T, usize) {
 
 impl RawApi {
     /// Loads a binary and every FMI 2.0 co-simulation symbol of it.
-    pub fn load(path: &Path) -> Result<RawApi, String> {
+    pub fn load(path: &Path) -> crate::Result<RawApi> {
         // SAFETY: loading an FMU binary runs its initialisers, which is what
         // loading an FMU means; each symbol is read with its FMI 2.0
         // signature (fmi2FunctionTypes.h) and used only while `_lib` lives.
         unsafe {
             let lib = libloading::Library::new(path).map_err(|e| match std::error::Error::source(&e) {
-                Some(cause) => format!("{}: {e}: {cause}", path.display()),
-                None => format!("{}: {e:?}", path.display()),
+                Some(cause) => crate::Error::Library { path: path.to_owned(), reason: format!("{e}: {cause}") },
+                None => crate::Error::Library { path: path.to_owned(), reason: format!("{e:?}") },
             })?;
             macro_rules! sym {
                 ($name:literal) => {
-                    *lib.get($name).map_err(|e| format!("{}: {e}", path.display()))?
+                    *lib.get($name).map_err(|source| crate::Error::Symbol { path: path.to_owned(), source })?
                 };
             }
             Ok(RawApi {
