@@ -7,6 +7,7 @@
 //! sum of the FMUs' calls, which the master's run is measured against
 //! (docs/master-overhead.md).
 
+use crate::Error;
 use crate::system::{Order, Source, System};
 use fmi2_host::FmiError;
 
@@ -69,9 +70,9 @@ impl Bare {
     /// Initializes the instances (as the master does), steps them bare to
     /// the end and terminates them; returns the last values of the outputs
     /// the system reads, node by node, so that the work cannot be elided.
-    pub fn run(mut self) -> Result<Vec<Vec<f64>>, String> {
+    pub fn run(mut self) -> Result<Vec<Vec<f64>>, Error> {
         let result = self.steps_bare();
-        result.map_err(|e| e.to_string())?;
+        result?;
         Ok(self.system.nodes.iter().map(|n| n.output_values.clone()).collect())
     }
 

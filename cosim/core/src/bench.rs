@@ -23,6 +23,7 @@
 //! "no session", or with `resume` adopted: the plant goes on from its own
 //! state.
 
+use crate::Error;
 use bench_protocol::{Reply, Request};
 use fmi2_host::{Fmu, Instance};
 use fmi2_schema::model_description::Type;
@@ -105,14 +106,14 @@ pub fn interface(fmu: &Fmu) -> (Vec<u32>, Vec<u32>) {
 }
 
 /// A plant instance in its start state: the parameters set, initialized at t = 0.
-fn start(fmu: &Fmu, vrs: &[u32], vals: &[f64]) -> Result<Instance, String> {
+fn start(fmu: &Fmu, vrs: &[u32], vals: &[f64]) -> Result<Instance, Error> {
     let mut plant = Instance::create(fmu, "bench")?;
     if !vrs.is_empty() {
-        plant.set_real(vrs, vals).map_err(|e| e.to_string())?;
+        plant.set_real(vrs, vals)?;
     }
-    plant.setup_experiment(0.0, None).map_err(|e| e.to_string())?;
-    plant.enter_initialization_mode().map_err(|e| e.to_string())?;
-    plant.exit_initialization_mode().map_err(|e| e.to_string())?;
+    plant.setup_experiment(0.0, None)?;
+    plant.enter_initialization_mode()?;
+    plant.exit_initialization_mode()?;
     Ok(plant)
 }
 
@@ -129,13 +130,13 @@ struct Session {
 const PAST: usize = 64;
 
 /// Serves requests on `socket` until idle for `idle_exit`; what it did.
-pub fn serve(fmu: &Fmu, parameters: &[(u32, f64)], socket: &UdpSocket, options: &BenchOptions) -> Result<Served, String> {
+pub fn serve(fmu: &Fmu, parameters: &[(u32, f64)], socket: &UdpSocket, options: &BenchOptions) -> Result<Served, Error> {
     let (vrs, vals): (Vec<u32>, Vec<f64>) = parameters.iter().cloned().unzip();
     let mut plant = start(fmu, &vrs, &vals)?;
     // Whether the plant is as it started (no step since).
     let mut fresh = true;
     let (inputs, outputs) = interface(fmu);
-    socket.set_read_timeout(Some(options.idle_exit)).map_err(|e| e.to_string())?;
+    socket.set_read_timeout(Some(options.idle_exit)).map_err(|e| Error::Invalid(e.to_string()))?;
     let mut s = Served::default();
     let mut t = 0.0; // the bench's clock
     let mut session: Option<Session> = None;
@@ -162,7 +163,7 @@ pub fn serve(fmu: &Fmu, parameters: &[(u32, f64)], socket: &UdpSocket, options: 
             Ok(x) => x,
             Err(e) if matches!(e.kind(), std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut) => return Ok(s),
             Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => continue, // an earlier reply's ICMP
-            Err(e) => return Err(format!("bench socket: {e}")),
+            Err(e) => return Err(Error::Invalid(format!("bench socket: {e}"))),
         };
         let Some(q) = Request::decode_into(&buf[..n], &mut values_in) else {
             if let Some(count) = Request::count(&buf[..n]).filter(|&c| c != inputs.len()) {
@@ -237,12 +238,12 @@ pub fn serve(fmu: &Fmu, parameters: &[(u32, f64)], socket: &UdpSocket, options: 
                 }
                 q.h
             };
-            plant.set_real(&inputs, &values_in).map_err(|e| e.to_string())?;
-            plant.do_step(t, step).map_err(|e| e.to_string())?;
+            plant.set_real(&inputs, &values_in)?;
+            plant.do_step(t, step)?;
             t += step;
             fresh = false;
         }
-        plant.get_real(&outputs, &mut values_out).map_err(|e| e.to_string())?;
+        plant.get_real(&outputs, &mut values_out)?;
         s.steps += 1;
         cur.last_seq = q.seq;
         Reply::encode_parts(q.session, q.seq, t + cur.offset, &values_out, &mut kept);

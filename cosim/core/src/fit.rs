@@ -11,6 +11,7 @@
 //! the damping by diag(JᵀJ), Nielsen's update of the damping factor),
 //! about a hundred lines on nalgebra.
 
+use crate::Error;
 use crate::recorded::Recorded;
 use crate::system::{System, Value};
 use nalgebra::{DMatrix, DVector};
@@ -89,19 +90,19 @@ pub fn t975(dof: usize) -> f64 {
     z + g1 / n + g2 / (n * n) + g3 / n.powi(3) + g4 / n.powi(4)
 }
 
-fn check_problem(x0: &[f64], lower: &[f64], upper: &[f64]) -> Result<(), String> {
+fn check_problem(x0: &[f64], lower: &[f64], upper: &[f64]) -> Result<(), Error> {
     if x0.is_empty() {
-        return Err("nothing to fit: no parameter".into());
+        return Err(Error::Invalid("nothing to fit: no parameter".into()));
     }
     if lower.len() != x0.len() || upper.len() != x0.len() {
-        return Err(format!("{} parameters but {} lower and {} upper bounds", x0.len(), lower.len(), upper.len()));
+        return Err(Error::Invalid(format!("{} parameters but {} lower and {} upper bounds", x0.len(), lower.len(), upper.len())));
     }
     for (j, ((&x, &lo), &hi)) in x0.iter().zip(lower).zip(upper).enumerate() {
         if lo.is_nan() || hi.is_nan() || lo >= hi {
-            return Err(format!("parameter {j}: the bounds {lo}..{hi} are not an interval"));
+            return Err(Error::Invalid(format!("parameter {j}: the bounds {lo}..{hi} are not an interval")));
         }
         if !(x.is_finite() && lo <= x && x <= hi) {
-            return Err(format!("parameter {j}: the start {x} is not within {lo}..{hi}"));
+            return Err(Error::Invalid(format!("parameter {j}: the start {x} is not within {lo}..{hi}")));
         }
     }
     Ok(())
@@ -113,9 +114,9 @@ fn sum_sq(r: &[f64]) -> f64 {
 
 /// Forward-difference Jacobian at x (residuals r there); a step that would
 /// leave the box goes the other way.
-fn jacobian<F>(residual: &mut F, x: &[f64], r: &[f64], lower: &[f64], upper: &[f64], rel: f64) -> Result<DMatrix<f64>, String>
+fn jacobian<F>(residual: &mut F, x: &[f64], r: &[f64], lower: &[f64], upper: &[f64], rel: f64) -> Result<DMatrix<f64>, Error>
 where
-    F: FnMut(&[f64]) -> Result<Vec<f64>, String>,
+    F: FnMut(&[f64]) -> Result<Vec<f64>, Error>,
 {
     let mut j = DMatrix::zeros(r.len(), x.len());
     let mut xp = x.to_vec();
@@ -128,7 +129,7 @@ where
         xp[k] = x[k] + h;
         let rp = residual(&xp)?;
         if rp.len() != r.len() {
-            return Err(format!("the residual changed length from {} to {}", r.len(), rp.len()));
+            return Err(Error::Invalid(format!("the residual changed length from {} to {}", r.len(), rp.len())));
         }
         for i in 0..r.len() {
             j[(i, k)] = (rp[i] - r[i]) / h;
@@ -144,25 +145,25 @@ where
 /// the 95 % intervals are computed with a fresh Jacobian at the solution.
 /// An error of `residual` ends the fit with that error; every residual
 /// must be finite.
-pub fn levenberg_marquardt<F>(mut residual: F, x0: &[f64], lower: &[f64], upper: &[f64], options: &Options) -> Result<Solution, String>
+pub fn levenberg_marquardt<F>(mut residual: F, x0: &[f64], lower: &[f64], upper: &[f64], options: &Options) -> Result<Solution, Error>
 where
-    F: FnMut(&[f64]) -> Result<Vec<f64>, String>,
+    F: FnMut(&[f64]) -> Result<Vec<f64>, Error>,
 {
     check_problem(x0, lower, upper)?;
     let n = x0.len();
     let mut evaluations = 0usize;
-    let mut eval = |x: &[f64]| -> Result<Vec<f64>, String> {
+    let mut eval = |x: &[f64]| -> Result<Vec<f64>, Error> {
         evaluations += 1;
         let r = residual(x)?;
         if let Some(i) = r.iter().position(|v| !v.is_finite()) {
-            return Err(format!("residual {i} is {} at x = {x:?}", r[i]));
+            return Err(Error::Invalid(format!("residual {i} is {} at x = {x:?}", r[i])));
         }
         Ok(r)
     };
     let mut x = x0.to_vec();
     let mut r = eval(&x)?;
     if r.len() < n {
-        return Err(format!("{} residuals cannot determine {n} parameters", r.len()));
+        return Err(Error::Invalid(format!("{} residuals cannot determine {n} parameters", r.len())));
     }
     let mut f = sum_sq(&r);
     let mut mu = -1.0;
@@ -324,24 +325,24 @@ fn interpolate(t: &[f64], y: &[f64], at: &[f64]) -> Vec<f64> {
 /// recorded time at `problem.step`; the simulated outputs are interpolated
 /// at the recorded times. Everything is checked before the first run.
 pub fn fit_system(
-    build: &dyn Fn() -> Result<System, String>,
+    build: &dyn Fn() -> Result<System, Error>,
     recorded: &Recorded,
     problem: &FitProblem,
     options: &Options,
-) -> Result<SystemFit, String> {
+) -> Result<SystemFit, Error> {
     if problem.outputs.is_empty() {
-        return Err("nothing to match: name at least one output".into());
+        return Err(Error::Invalid("nothing to match: name at least one output".into()));
     }
     if !(problem.step > 0.0 && problem.step.is_finite()) {
-        return Err(format!("the step {} s must be above 0", problem.step));
+        return Err(Error::Invalid(format!("the step {} s must be above 0", problem.step)));
     }
     let (t0, t1) = (recorded.time[0], recorded.time[recorded.time.len() - 1]);
     let measured: Vec<&[f64]> = problem.outputs.iter().map(|o| recorded.column(o)).collect::<Result<_, _>>()?;
     let drives: Vec<Arc<signals::Table>> = problem
         .drive
         .iter()
-        .map(|d| Ok(Arc::new(signals::Table::new(recorded.time.clone(), recorded.column(d)?.to_vec())?)))
-        .collect::<Result<_, String>>()?;
+        .map(|d| Ok(Arc::new(signals::Table::new(recorded.time.clone(), recorded.column(d)?.to_vec()).map_err(Error::Invalid)?)))
+        .collect::<Result<_, Error>>()?;
     let weights: Vec<f64> = measured
         .iter()
         .map(|y| {
@@ -350,13 +351,13 @@ pub fn fit_system(
             if sd > 0.0 { 1.0 / sd } else { 1.0 }
         })
         .collect();
-    let simulate = |x: &[f64]| -> Result<Vec<Vec<f64>>, String> {
+    let simulate = |x: &[f64]| -> Result<Vec<Vec<f64>>, Error> {
         let mut sys = build()?;
         for (p, v) in problem.parameters.iter().zip(x) {
-            sys.set(&p.path, &Value::si(*v)).map_err(|e| format!("parameter {}: {e}", p.path))?;
+            sys.set(&p.path, &Value::si(*v)).map_err(|e| e.within(format!("parameter {}", p.path)))?;
         }
         for (d, table) in problem.drive.iter().zip(&drives) {
-            sys.drive(d, Arc::clone(table) as Arc<dyn signals::Signal>, crate::Order::Value).map_err(|e| format!("input {d}: {e}"))?;
+            sys.drive(d, Arc::clone(table) as Arc<dyn signals::Signal>, crate::Order::Value).map_err(|e| e.within(format!("input {d}")))?;
         }
         for o in &problem.outputs {
             sys.log(o, o)?;
@@ -370,10 +371,11 @@ pub fn fit_system(
     let lower: Vec<f64> = problem.parameters.iter().map(|p| p.lower).collect();
     let upper: Vec<f64> = problem.parameters.iter().map(|p| p.upper).collect();
     for p in &problem.parameters {
-        check_problem(&[p.start], &[p.lower], &[p.upper]).map_err(|e| format!("{}: {}", p.path, e.trim_start_matches("parameter 0: ")))?;
+        check_problem(&[p.start], &[p.lower], &[p.upper])
+            .map_err(|e| Error::Invalid(format!("{}: {}", p.path, e.to_string().trim_start_matches("parameter 0: "))))?;
     }
     simulate(&start)?;
-    let residual = |x: &[f64]| -> Result<Vec<f64>, String> {
+    let residual = |x: &[f64]| -> Result<Vec<f64>, Error> {
         let sim = simulate(x)?;
         Ok(sim.iter().zip(&measured).zip(&weights).flat_map(|((s, m), w)| s.iter().zip(m.iter()).map(move |(a, b)| (a - b) * w)).collect())
     };
@@ -446,10 +448,10 @@ mod tests {
         assert_eq!(s.x, vec![2.0]);
         assert_eq!(s.at_bound, vec![true]);
         let r = |p: &[f64]| Ok(vec![p[0]]);
-        assert!(levenberg_marquardt(r, &[5.0], &[0.0], &[1.0], &Options::default()).unwrap_err().contains("not within"));
-        assert!(levenberg_marquardt(r, &[0.5], &[1.0], &[0.0], &Options::default()).unwrap_err().contains("not an interval"));
+        assert!(levenberg_marquardt(r, &[5.0], &[0.0], &[1.0], &Options::default()).unwrap_err().to_string().contains("not within"));
+        assert!(levenberg_marquardt(r, &[0.5], &[1.0], &[0.0], &Options::default()).unwrap_err().to_string().contains("not an interval"));
         let nan = |_: &[f64]| Ok(vec![f64::NAN, 1.0]);
-        assert!(levenberg_marquardt(nan, &[0.5], &[0.0], &[1.0], &Options::default()).unwrap_err().contains("NaN"));
+        assert!(levenberg_marquardt(nan, &[0.5], &[0.0], &[1.0], &Options::default()).unwrap_err().to_string().contains("NaN"));
     }
 
     #[test]

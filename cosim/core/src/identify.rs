@@ -17,6 +17,7 @@
 //! 1942 form (PI: Ti = T0/0.3 = 3.33 T0). Gains keep the sign of k: a plant
 //! whose output falls when its input rises gets negative gains.
 
+use crate::Error;
 use std::fmt;
 
 /// A first-order-plus-dead-time model: gain `k` (output per input),
@@ -224,7 +225,7 @@ pub fn least_squares(t: &[f64], u: &[f64], y: &[f64], step: Step, start: Fopdt) 
     // from a slow start does not overshoot to a vanishing T, where the
     // residuals no longer depend on T0 and the fit stalls.
     let model = |x: &[f64]| Fopdt { k: x[0], t: x[1].exp(), t0: x[2] };
-    let residual = |x: &[f64]| -> Result<Vec<f64>, String> {
+    let residual = |x: &[f64]| -> Result<Vec<f64>, Error> {
         let m = model(x);
         Ok(samples.iter().map(|&(dt, dy)| dy - m.step_response(du, dt)).collect())
     };

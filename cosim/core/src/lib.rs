@@ -35,6 +35,7 @@
 
 pub mod bare;
 pub mod bench;
+mod error;
 pub mod fit;
 pub mod format;
 pub mod identify;
@@ -52,6 +53,7 @@ pub mod sweep;
 pub mod system;
 pub mod table;
 
+pub use error::{Error, Result};
 pub use fmi2_host::{Fmu, Instance};
 pub use setup::{Run, Setup};
 pub use system::{Order, System, Trace, Value};

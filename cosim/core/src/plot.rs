@@ -4,6 +4,7 @@
 //! and optionally a logarithmic x axis with markers and ticks at the data
 //! points (Bode plots at measured frequencies).
 
+use crate::Error;
 use plotters::coord::Shift;
 use plotters::coord::combinators::{BindKeyPoints, IntoLogRange};
 use plotters::coord::ranged1d::ValueFormatter;
@@ -27,12 +28,13 @@ pub type Series = (String, RGBColor, Vec<(f64, f64)>);
 /// A drawing area of an SVG file.
 pub type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 
-pub fn err<E: std::fmt::Display>(e: E) -> String {
-    e.to_string()
+/// A plotters error as this crate's.
+pub fn err<E: std::fmt::Display>(e: E) -> Error {
+    Error::Plot(e.to_string())
 }
 
 /// A white SVG canvas of `size` pixels.
-pub fn canvas(path: &std::path::Path, size: (u32, u32)) -> Result<Area<'_>, String> {
+pub fn canvas(path: &std::path::Path, size: (u32, u32)) -> Result<Area<'_>, Error> {
     let root = SVGBackend::new(path, size).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     Ok(root)
@@ -51,7 +53,7 @@ pub struct Style {
 }
 
 /// One panel with several line series, linear axes.
-pub fn panel(area: &Area<'_>, title: &str, x_label: &str, y_label: &str, series: &[Series]) -> Result<(), String> {
+pub fn panel(area: &Area<'_>, title: &str, x_label: &str, y_label: &str, series: &[Series]) -> Result<(), Error> {
     panel_styled(area, title, x_label, y_label, series, Style::default())
 }
 
@@ -105,7 +107,7 @@ fn log_ticks(series: &[Series], x0: f64, x1: f64) -> Vec<f64> {
 }
 
 /// The legend, beside the plot so that it hides no data.
-fn legend(area: &Area<'_>, series: &[Series]) -> Result<(), String> {
+fn legend(area: &Area<'_>, series: &[Series]) -> Result<(), Error> {
     for (k, (label, c, _)) in series.iter().enumerate() {
         let y = 44 + 18 * k as i32;
         area.draw(&PathElement::new(vec![(4, y), (24, y)], c.stroke_width(2))).map_err(err)?;
@@ -124,7 +126,7 @@ fn legend_width(series: &[Series]) -> u32 {
 
 /// One panel with several line series in `style`; the legend stands on
 /// the right of the plot.
-pub fn panel_styled(area: &Area<'_>, title: &str, x_label: &str, y_label: &str, series: &[Series], style: Style) -> Result<(), String> {
+pub fn panel_styled(area: &Area<'_>, title: &str, x_label: &str, y_label: &str, series: &[Series], style: Style) -> Result<(), Error> {
     let ((x0, x1), (y0, y1)) = bounds(series, style.log_x);
     let width = area.dim_in_pixel().0;
     let (plot, side) = area.split_horizontally(width.saturating_sub(legend_width(series)));
@@ -147,7 +149,7 @@ fn draw<'a, 'b, X>(
     y_label: &str,
     series: &[Series],
     style: Style,
-) -> Result<(), String>
+) -> Result<(), Error>
 where
     X: Ranged<ValueType = f64> + ValueFormatter<f64>,
     'b: 'a,
@@ -183,7 +185,7 @@ pub type BoxSeries = (String, RGBColor, crate::stats::Summary);
 /// A box plot: per sample a box from the first to the third quartile, a
 /// line at the median, whiskers from the 5th to the 95th percentile and
 /// dots at the minimum and maximum; the labels under the boxes.
-pub fn box_panel(area: &Area<'_>, title: &str, y_label: &str, boxes: &[BoxSeries]) -> Result<(), String> {
+pub fn box_panel(area: &Area<'_>, title: &str, y_label: &str, boxes: &[BoxSeries]) -> Result<(), Error> {
     let finite = |x: f64| x.is_finite();
     let (mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY);
     for (_, _, s) in boxes {
@@ -252,7 +254,7 @@ pub fn histogram_panel(
     x_label: &str,
     samples: &[(String, RGBColor, Vec<f64>)],
     bins: usize,
-) -> Result<(), String> {
+) -> Result<(), Error> {
     let all = samples.iter().flat_map(|s| s.2.iter().copied()).filter(|x| x.is_finite());
     let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
     let (lo, hi) = if lo.is_finite() && hi > lo {

@@ -4,6 +4,7 @@
 //! column: a missing column, a cell that is not a finite number (NaN,
 //! empty, text), a row of the wrong length, time that does not increase.
 
+use crate::Error;
 use crate::format::parse_column;
 
 /// A checked table: a first column and the rest, all finite.
@@ -23,11 +24,11 @@ impl Recorded {
     /// Parses `text`; `key` is the name the first column must have (`time`
     /// for a recorded run) and `unit` its unit, or None to take any first
     /// column (still strictly increasing).
-    pub fn parse(text: &str, source: &str, key: Option<(&str, &str)>) -> Result<Recorded, String> {
+    pub fn parse(text: &str, source: &str, key: Option<(&str, &str)>) -> Result<Recorded, Error> {
         let mut reader = csv::ReaderBuilder::new().has_headers(true).trim(csv::Trim::All).from_reader(text.as_bytes());
-        let headers = reader.headers().map_err(|e| format!("{source}: the header cannot be read: {e}"))?.clone();
+        let headers = reader.headers().map_err(|e| Error::Invalid(format!("{source}: the header cannot be read: {e}")))?.clone();
         if headers.len() < 2 {
-            return Err(format!("{source}: needs at least two columns, the header has {}", headers.len()));
+            return Err(Error::Invalid(format!("{source}: needs at least two columns, the header has {}", headers.len())));
         }
         let names: Vec<(String, String)> = headers
             .iter()
@@ -38,44 +39,45 @@ impl Recorded {
             .collect();
         if let Some((k, u)) = key {
             if names[0].0 != k || names[0].1 != u {
-                return Err(format!("{source}: the first column must be `{k} [{u}]`, not `{}`", &headers[0]));
+                return Err(Error::Invalid(format!("{source}: the first column must be `{k} [{u}]`, not `{}`", &headers[0])));
             }
         }
         for (i, (n, _)) in names.iter().enumerate() {
             if n.is_empty() {
-                return Err(format!("{source}: column {} has no name", i + 1));
+                return Err(Error::Invalid(format!("{source}: column {} has no name", i + 1)));
             }
             if names[..i].iter().any(|(m, _)| m == n) {
-                return Err(format!("{source}: the column `{n}` appears twice"));
+                return Err(Error::Invalid(format!("{source}: the column `{n}` appears twice")));
             }
         }
         let mut values: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
         for (r, row) in reader.records().enumerate() {
             let line = r + 2;
-            let row = row.map_err(|e| format!("{source}: line {line}: {e}"))?;
+            let row = row.map_err(|e| Error::Invalid(format!("{source}: line {line}: {e}")))?;
             if row.len() != names.len() {
-                return Err(format!("{source}: line {line} has {} cells, the header {}", row.len(), names.len()));
+                return Err(Error::Invalid(format!("{source}: line {line} has {} cells, the header {}", row.len(), names.len())));
             }
             for (c, cell) in row.iter().enumerate() {
-                let v: f64 =
-                    cell.parse().map_err(|_| format!("{source}: line {line}, column `{}`: `{cell}` is not a number", names[c].0))?;
+                let v: f64 = cell
+                    .parse()
+                    .map_err(|_| Error::Invalid(format!("{source}: line {line}, column `{}`: `{cell}` is not a number", names[c].0)))?;
                 if !v.is_finite() {
-                    return Err(format!("{source}: line {line}, column `{}`: {cell} is not a finite number", names[c].0));
+                    return Err(Error::Invalid(format!("{source}: line {line}, column `{}`: {cell} is not a finite number", names[c].0)));
                 }
                 values[c].push(v);
             }
         }
         if values[0].len() < 2 {
-            return Err(format!("{source}: needs at least two rows of data, has {}", values[0].len()));
+            return Err(Error::Invalid(format!("{source}: needs at least two rows of data, has {}", values[0].len())));
         }
         if let Some(k) = values[0].windows(2).position(|w| w[1] <= w[0]) {
-            return Err(format!(
+            return Err(Error::Invalid(format!(
                 "{source}: line {}: `{}` must increase from row to row ({} after {})",
                 k + 3,
                 names[0].0,
                 values[0][k + 1],
                 values[0][k]
-            ));
+            )));
         }
         let mut columns = values.into_iter();
         let time = columns.next().unwrap_or_default();
@@ -85,16 +87,16 @@ impl Recorded {
     }
 
     /// Reads and parses a file.
-    pub fn read(path: &std::path::Path, key: Option<(&str, &str)>) -> Result<Recorded, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    pub fn read(path: &std::path::Path, key: Option<(&str, &str)>) -> Result<Recorded, Error> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         Recorded::parse(&text, &path.display().to_string(), key)
     }
 
     /// The values of column `name`, or an error that lists the columns.
-    pub fn column(&self, name: &str) -> Result<&[f64], String> {
+    pub fn column(&self, name: &str) -> Result<&[f64], Error> {
         self.columns.iter().find(|(n, _, _)| n == name).map(|(_, _, v)| v.as_slice()).ok_or_else(|| {
             let have: Vec<&str> = self.columns.iter().map(|(n, _, _)| n.as_str()).collect();
-            format!("{}: no column `{name}` (it has `{}`: {})", self.source, self.key.0, have.join(", "))
+            Error::Invalid(format!("{}: no column `{name}` (it has `{}`: {})", self.source, self.key.0, have.join(", ")))
         })
     }
 
@@ -121,7 +123,7 @@ mod tests {
 
     #[test]
     fn bad_tables_are_refused_with_what_is_wrong() {
-        let e = |t: &str| Recorded::parse(t, "run.csv", KEY).unwrap_err();
+        let e = |t: &str| Recorded::parse(t, "run.csv", KEY).unwrap_err().to_string();
         assert_eq!(e("time [s],y [1]\n0,1\n0,2\n"), "run.csv: line 3: `time` must increase from row to row (0 after 0)");
         assert_eq!(e("time [s],y [1]\n0,1\n1,NaN\n"), "run.csv: line 3, column `y`: NaN is not a finite number");
         assert_eq!(e("time [s],y [1]\n0,1\n1,abc\n"), "run.csv: line 3, column `y`: `abc` is not a number");
@@ -129,6 +131,6 @@ mod tests {
         assert!(e("time [s],y [1]\n0,1\n1\n").starts_with("run.csv: line 3"));
         assert_eq!(e("time [s],y [1]\n0,1\n"), "run.csv: needs at least two rows of data, has 1");
         let r = Recorded::parse("time [s],y [1]\n0,1\n1,2\n", "run.csv", KEY).unwrap();
-        assert_eq!(r.column("z").unwrap_err(), "run.csv: no column `z` (it has `time`: y)");
+        assert_eq!(r.column("z").unwrap_err().to_string(), "run.csv: no column `z` (it has `time`: y)");
     }
 }

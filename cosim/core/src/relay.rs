@@ -16,6 +16,7 @@
 //! client at a time (the last one heard from) and stops by itself after
 //! `idle_exit` without a datagram.
 
+use crate::Error;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::fmt;
@@ -37,20 +38,20 @@ pub struct RelayOptions {
 
 impl RelayOptions {
     /// Every option in its range, or why not.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), Error> {
         for (name, p) in [("loss", self.loss), ("duplicate", self.duplicate), ("reorder", self.reorder)] {
             if !(0.0..=1.0).contains(&p) {
-                return Err(format!("{name} = {p} is no probability in [0, 1]"));
+                return Err(Error::Invalid(format!("{name} = {p} is no probability in [0, 1]")));
             }
         }
         if self.jitter.0 > self.jitter.1 {
-            return Err(format!("jitter {:?}..{:?}: the minimum is above the maximum", self.jitter.0, self.jitter.1));
+            return Err(Error::Invalid(format!("jitter {:?}..{:?}: the minimum is above the maximum", self.jitter.0, self.jitter.1)));
         }
         if self.jitter.1 > Duration::from_secs(10) {
-            return Err(format!("jitter up to {:?}: at most 10 s", self.jitter.1));
+            return Err(Error::Invalid(format!("jitter up to {:?}: at most 10 s", self.jitter.1)));
         }
         if self.idle_exit.is_zero() {
-            return Err("idle_exit must be above 0".into());
+            return Err(Error::Invalid("idle_exit must be above 0".into()));
         }
         Ok(())
     }
@@ -165,7 +166,7 @@ const BURST: usize = 64;
 
 /// Takes what arrived on `socket` (up to [`BURST`] datagrams) into `pump`;
 /// whether anything did. `keep(from)` says whether a datagram counts.
-fn take(socket: &UdpSocket, buf: &mut [u8], pump: &mut Pump<'_>, mut keep: impl FnMut(SocketAddr) -> bool) -> Result<bool, String> {
+fn take(socket: &UdpSocket, buf: &mut [u8], pump: &mut Pump<'_>, mut keep: impl FnMut(SocketAddr) -> bool) -> Result<bool, Error> {
     let mut any = false;
     for _ in 0..BURST {
         match socket.recv_from(buf) {
@@ -178,7 +179,7 @@ fn take(socket: &UdpSocket, buf: &mut [u8], pump: &mut Pump<'_>, mut keep: impl 
             Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => break,
             // The error of an earlier datagram that nobody received.
             Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => continue,
-            Err(e) => return Err(format!("relay: receiving: {e}")),
+            Err(e) => return Err(Error::Invalid(format!("relay: receiving: {e}"))),
         }
     }
     Ok(any)
@@ -186,12 +187,12 @@ fn take(socket: &UdpSocket, buf: &mut [u8], pump: &mut Pump<'_>, mut keep: impl 
 
 /// Relays between the clients of `listen` and the server at `to` until
 /// idle for `idle_exit`; what it did in each direction.
-pub fn relay(listen: &UdpSocket, to: SocketAddr, options: &RelayOptions) -> Result<RelayCounts, String> {
+pub fn relay(listen: &UdpSocket, to: SocketAddr, options: &RelayOptions) -> Result<RelayCounts, Error> {
     options.check()?;
-    let any: SocketAddr = if to.is_ipv4() { "0.0.0.0:0" } else { "[::]:0" }.parse().map_err(|e| format!("{e}"))?;
-    let upstream = UdpSocket::bind(any).map_err(|e| format!("relay: a socket towards {to}: {e}"))?;
+    let any: SocketAddr = if to.is_ipv4() { "0.0.0.0:0" } else { "[::]:0" }.parse().map_err(|e| Error::Invalid(format!("{e}")))?;
+    let upstream = UdpSocket::bind(any).map_err(|e| Error::Invalid(format!("relay: a socket towards {to}: {e}")))?;
     for s in [listen, &upstream] {
-        s.set_nonblocking(true).map_err(|e| format!("relay: {e}"))?;
+        s.set_nonblocking(true).map_err(|e| Error::Invalid(format!("relay: {e}")))?;
     }
     let pump = |stream: u64| {
         let mut rng = ChaCha8Rng::seed_from_u64(options.seed);

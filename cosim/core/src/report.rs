@@ -4,6 +4,7 @@
 //! system. Every system's experiments crate writes its `report.html` with
 //! this, so the reports look alike.
 
+use crate::Error;
 use base64::Engine;
 use std::fmt::Write;
 
@@ -108,8 +109,8 @@ impl Page {
     }
 
     /// The SVG file at `path`, inline.
-    pub fn svg_file(&mut self, caption: &str, path: &std::path::Path) -> Result<(), String> {
-        let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    pub fn svg_file(&mut self, caption: &str, path: &std::path::Path) -> Result<(), Error> {
+        let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
         self.svg(caption, &bytes);
         Ok(())
     }
@@ -131,7 +132,7 @@ pub const PARAMETER_HEADER: [&str; 5] = ["parameter", "value", "unit", "from", "
 /// A component's parameters as the run used them, in display units: the
 /// value `overrides` set ("this run"), else its parameter set's (named by
 /// the set), else the FMU's default.
-pub fn parameter_rows(setup: &crate::Setup, component: &str, overrides: &[(String, f64)]) -> Result<Vec<Vec<Cell>>, String> {
+pub fn parameter_rows(setup: &crate::Setup, component: &str, overrides: &[(String, f64)]) -> Result<Vec<Vec<Cell>>, Error> {
     let md = &setup.fmu(component)?.md;
     let (set_name, set) = setup.set(component).map_or(("", &[][..]), |(n, v)| (n.as_str(), v.as_slice()));
     let mut rows = Vec::new();

@@ -3,6 +3,7 @@
 //! from the declaration (components in order, connections, signals driving
 //! inputs), with an experiment, a variant and overrides on top.
 
+use crate::Error;
 use crate::system::{Order, System, Trace, Value};
 use fmi2_host::Fmu;
 use fmi2_schema::ssv::{ParameterSet, ParameterValue};
@@ -44,20 +45,20 @@ pub fn value_of_ssv(v: &ParameterValue) -> Value {
 }
 
 /// Reads `dist/<fmu>.<set>.ssv`.
-pub fn read_parameter_set(dist: &Path, fmu: &str, set: &str) -> Result<Vec<(String, ParameterValue)>, String> {
+pub fn read_parameter_set(dist: &Path, fmu: &str, set: &str) -> Result<Vec<(String, ParameterValue)>, Error> {
     let path = dist.join(format!("{fmu}.{set}.ssv"));
-    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    ParameterSet::parse(&text, &path.display().to_string())?.values()
+    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
+    ParameterSet::parse(&text, &path.display().to_string()).and_then(|s| s.values()).map_err(Error::Invalid)
 }
 
 impl Setup {
     /// Loads every component's FMU from `dist` and, for each component
     /// that offers parameter sets, the set named in `sets` (component, set)
     /// or its default.
-    pub fn load(spec: SystemSpec, dist: &Path, sets: &[(&str, &str)]) -> Result<Setup, String> {
+    pub fn load(spec: SystemSpec, dist: &Path, sets: &[(&str, &str)]) -> Result<Setup, Error> {
         for (c, _) in sets {
             if spec.component(c).is_none() {
-                return Err(format!("{} has no component `{c}`", spec.name));
+                return Err(Error::Invalid(format!("{} has no component `{c}`", spec.name)));
             }
         }
         let mut fmus = Vec::new();
@@ -75,8 +76,13 @@ impl Setup {
     }
 
     /// The FMU of a component.
-    pub fn fmu(&self, component: &str) -> Result<&Fmu, String> {
-        let i = self.spec.components.iter().position(|c| c.name == component).ok_or(format!("no component `{component}`"))?;
+    pub fn fmu(&self, component: &str) -> Result<&Fmu, Error> {
+        let i = self
+            .spec
+            .components
+            .iter()
+            .position(|c| c.name == component)
+            .ok_or_else(|| system_spec::Error::NoComponent { component: component.to_owned() })?;
         Ok(&self.fmus[i])
     }
 
@@ -89,7 +95,7 @@ impl Setup {
     /// One component alone, with its chosen parameter set applied, for an
     /// open-loop experiment on one FMU (an identification step, a static
     /// characteristic): the caller drives its inputs and logs its outputs.
-    pub fn alone(&self, component: &str) -> Result<System, String> {
+    pub fn alone(&self, component: &str) -> Result<System, Error> {
         let fmu = self.fmu(component)?;
         let mut sys = System::new();
         sys.add(component, fmu)?;
@@ -100,7 +106,7 @@ impl Setup {
     }
 
     /// A run of `experiment` to be configured further (see [`Run`]).
-    pub fn run(&self, experiment: &str) -> Result<Run<'_>, String> {
+    pub fn run(&self, experiment: &str) -> Result<Run<'_>, Error> {
         let e = self.spec.experiment(experiment)?;
         Ok(Run {
             setup: self,
@@ -131,7 +137,7 @@ pub struct Run<'a> {
 
 impl<'a> Run<'a> {
     /// Applies a declared variant (for example a controller mode).
-    pub fn variant(mut self, key: &str) -> Result<Run<'a>, String> {
+    pub fn variant(mut self, key: &str) -> Result<Run<'a>, Error> {
         self.variant = Some(self.setup.spec.variant(key)?);
         Ok(self)
     }
@@ -190,7 +196,7 @@ impl<'a> Run<'a> {
     }
 
     /// The system, wired and parameterised, ready to run.
-    pub fn build(&self) -> Result<(System, f64), String> {
+    pub fn build(&self) -> Result<(System, f64), Error> {
         let s = self.setup;
         let mut sys = System::new();
         for (c, fmu) in s.spec.components.iter().zip(&s.fmus) {
@@ -211,7 +217,7 @@ impl<'a> Run<'a> {
             sys.set(path, v)?;
         }
         if let Some((n, _)) = self.custom.iter().find(|(n, _)| !s.spec.signals.iter().any(|g| g.name == *n)) {
-            return Err(format!("{} declares no signal `{n}`", s.spec.name));
+            return Err(Error::Invalid(format!("{} declares no signal `{n}`", s.spec.name)));
         }
         let mut built: Vec<(String, Arc<dyn Signal>)> = Vec::new();
         let dist = s.dist.clone();
@@ -219,7 +225,12 @@ impl<'a> Run<'a> {
         for sig in &s.spec.signals {
             let w: Arc<dyn Signal> = match self.custom.iter().rev().find(|(n, _)| *n == sig.name) {
                 Some((_, w)) => Arc::clone(w),
-                None => Arc::new(self.shape_of(&sig.name).ok_or(format!("no shape for signal `{}`", sig.name))?.build(&resolve)?),
+                None => Arc::new(
+                    self.shape_of(&sig.name)
+                        .ok_or_else(|| Error::Invalid(format!("no shape for signal `{}`", sig.name)))?
+                        .build(&resolve)
+                        .map_err(Error::Invalid)?,
+                ),
             };
             sys.drive(&sig.value, Arc::clone(&w), Order::Value)?;
             if let Some(d) = &sig.derivative {
@@ -248,7 +259,7 @@ impl<'a> Run<'a> {
     }
 
     /// Runs from 0 to the stop time at the system's step size.
-    pub fn execute(&self) -> Result<Trace, String> {
+    pub fn execute(&self) -> Result<Trace, Error> {
         let (sys, stop) = self.build()?;
         sys.run_logging_every(0.0, stop, self.setup.step_size, self.log_every)
     }

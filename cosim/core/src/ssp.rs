@@ -4,6 +4,7 @@
 //! the connections between components. Connections from system connectors
 //! are left to the caller, who drives those inputs.
 
+use crate::Error;
 use crate::system::{System, Value};
 use fmi2_host::Fmu;
 use fmi2_schema::ssd::SystemStructureDescription;
@@ -24,28 +25,28 @@ pub struct Ssp {
 }
 
 impl Ssp {
-    pub fn load(path: &Path) -> Result<Ssp, String> {
+    pub fn load(path: &Path) -> Result<Ssp, Error> {
         let shown = path.display();
-        let file = std::fs::File::open(path).map_err(|e| format!("{shown}: {e}"))?;
-        let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{shown}: not an SSP archive: {e}"))?;
+        let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+        let mut zip = zip::ZipArchive::new(file).map_err(|e| Error::Invalid(format!("{shown}: not an SSP archive: {e}")))?;
         let mut text = String::new();
         if zip.index_for_name("SystemStructure.ssd").is_none() {
             return Err(if zip.index_for_name("modelDescription.xml").is_some() {
-                format!("{shown} is an FMU, not an SSP system: give it as --fmu NAME={shown}")
+                Error::Invalid(format!("{shown} is an FMU, not an SSP system: give it as --fmu NAME={shown}"))
             } else {
-                format!("{shown}: no SystemStructure.ssd in the archive")
+                Error::Invalid(format!("{shown}: no SystemStructure.ssd in the archive"))
             });
         }
         zip.by_name("SystemStructure.ssd")
-            .map_err(|e| format!("{shown}: {e}"))?
+            .map_err(|e| Error::Invalid(format!("{shown}: {e}")))?
             .read_to_string(&mut text)
-            .map_err(|e| format!("{shown}: SystemStructure.ssd: {e}"))?;
-        let ssd = SystemStructureDescription::parse(&text).map_err(|e| format!("{shown}: {e}"))?;
+            .map_err(|e| Error::Invalid(format!("{shown}: SystemStructure.ssd: {e}")))?;
+        let ssd = SystemStructureDescription::parse(&text).map_err(|e| Error::Invalid(format!("{shown}: {e}")))?;
         let dir = std::env::temp_dir().join(format!("cosim-ssp-{}-{}", std::process::id(), UNPACKED.fetch_add(1, Ordering::Relaxed)));
-        zip.extract(&dir).map_err(|e| format!("{shown}: cannot unpack: {e}"))?;
+        zip.extract(&dir).map_err(|e| Error::Invalid(format!("{shown}: cannot unpack: {e}")))?;
         let mut ssp = Ssp { path: path.to_owned(), dir, ssd, components: Vec::new() };
         for c in &ssp.ssd.system.elements.components {
-            let fmu = Fmu::load(&ssp.dir.join(&c.source)).map_err(|e| format!("{shown}: component `{}`: {e}", c.name))?;
+            let fmu = Fmu::load(&ssp.dir.join(&c.source)).map_err(|e| Error::from(e).within(format!("{shown}: component `{}`", c.name)))?;
             ssp.components.push((c.name.clone(), fmu));
         }
         Ok(ssp)
@@ -53,7 +54,7 @@ impl Ssp {
 
     /// The system: every component, its bindings applied in order, and the
     /// connections between components.
-    pub fn system(&self) -> Result<System, String> {
+    pub fn system(&self) -> Result<System, Error> {
         let mut sys = System::new();
         for (name, fmu) in &self.components {
             sys.add(name, fmu)?;
@@ -61,10 +62,10 @@ impl Ssp {
         for c in &self.ssd.system.elements.components {
             for b in c.bindings.iter().flat_map(|b| &b.bindings) {
                 let file = self.dir.join(&b.source);
-                let text = std::fs::read_to_string(&file).map_err(|e| format!("{}: {e}", b.source))?;
-                let set = ParameterSet::parse(&text, &b.source)?;
+                let text = std::fs::read_to_string(&file).map_err(|e| Error::io(&b.source, e))?;
+                let set = ParameterSet::parse(&text, &b.source).map_err(Error::Invalid)?;
                 let prefix = b.prefix.as_deref().unwrap_or("");
-                for (name, v) in set.values()? {
+                for (name, v) in set.values().map_err(Error::Invalid)? {
                     let value = match v {
                         ParameterValue::Real(x) => Value::si(x),
                         ParameterValue::Integer(i) => Value::si(f64::from(i)),
@@ -72,7 +73,7 @@ impl Ssp {
                         ParameterValue::String(s) => Value::Text(s),
                     };
                     let name = name.strip_prefix(prefix).unwrap_or(&name);
-                    sys.set(&format!("{}.{name}", c.name), &value).map_err(|e| format!("{}: {e}", b.source))?;
+                    sys.set(&format!("{}.{name}", c.name), &value).map_err(|e| e.within(b.source.clone()))?;
                 }
             }
         }

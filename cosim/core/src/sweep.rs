@@ -17,6 +17,7 @@
 //!   table is written to `<out>` and the journal removed; the same sweep
 //!   started again finds its finished table and runs nothing.
 
+use crate::Error;
 use crate::format::{column, sig};
 use crate::progress::Progress;
 use rand::SeedableRng;
@@ -44,16 +45,16 @@ impl Distribution {
     /// Parses `uniform:LOW..HIGH`, `normal:MEAN,SD`, `lognormal:MEDIAN,SIGMA`,
     /// `LOW..HIGH:N` (N equally spaced levels, ends included) or `A,B,C`
     /// (levels). Numbers go through `number` (units), SI otherwise.
-    pub fn parse(text: &str, number: &dyn Fn(&str) -> Result<f64, String>) -> Result<Distribution, String> {
-        let numbers = |s: &str, n: usize, what: &str| -> Result<Vec<f64>, String> {
+    pub fn parse(text: &str, number: &dyn Fn(&str) -> Result<f64, Error>) -> Result<Distribution, Error> {
+        let numbers = |s: &str, n: usize, what: &str| -> Result<Vec<f64>, Error> {
             let v: Vec<f64> = s.split(',').map(|x| number(x.trim())).collect::<Result<_, _>>()?;
             if v.len() != n {
-                return Err(format!("`{text}`: expected {what}"));
+                return Err(Error::Invalid(format!("`{text}`: expected {what}")));
             }
             Ok(v)
         };
-        let range = |s: &str| -> Result<(f64, f64), String> {
-            let (a, b) = s.split_once("..").ok_or(format!("`{text}`: expected LOW..HIGH"))?;
+        let range = |s: &str| -> Result<(f64, f64), Error> {
+            let (a, b) = s.split_once("..").ok_or_else(|| Error::Invalid(format!("`{text}`: expected LOW..HIGH")))?;
             Ok((number(a.trim())?, number(b.trim())?))
         };
         let d = if let Some(r) = text.strip_prefix("uniform:") {
@@ -66,30 +67,30 @@ impl Distribution {
             let v = numbers(r, 2, "lognormal:MEDIAN,SIGMA")?;
             Distribution::LogNormal { median: v[0], sigma: v[1] }
         } else if let Some((r, n)) = text.split_once("..").and_then(|(a, b)| b.rsplit_once(':').map(|(b, n)| ((a, b), n))) {
-            let n: usize = n.trim().parse().map_err(|_| format!("`{text}`: the number of levels `{n}` is not a count"))?;
+            let n: usize = n.trim().parse().map_err(|_| Error::Invalid(format!("`{text}`: the number of levels `{n}` is not a count")))?;
             let (low, high) = (number(r.0.trim())?, number(r.1.trim())?);
             if n < 2 {
-                return Err(format!("`{text}`: at least 2 levels"));
+                return Err(Error::Invalid(format!("`{text}`: at least 2 levels")));
             }
             Distribution::Levels((0..n).map(|k| low + (high - low) * k as f64 / (n - 1) as f64).collect())
         } else {
             Distribution::Levels(text.split(',').map(|x| number(x.trim())).collect::<Result<_, _>>()?)
         };
-        d.check().map_err(|e| format!("`{text}`: {e}"))?;
+        d.check().map_err(|e| Error::Invalid(format!("`{text}`: {e}")))?;
         Ok(d)
     }
 
-    fn check(&self) -> Result<(), String> {
+    fn check(&self) -> Result<(), Error> {
         let finite = |xs: &[f64]| xs.iter().all(|x| x.is_finite());
         match self {
             Distribution::Uniform { low, high } if finite(&[*low, *high]) && low < high => Ok(()),
-            Distribution::Uniform { .. } => Err("a uniform distribution needs LOW < HIGH, both finite".into()),
+            Distribution::Uniform { .. } => Err(Error::Invalid("a uniform distribution needs LOW < HIGH, both finite".into())),
             Distribution::Normal { mean, sd } if finite(&[*mean, *sd]) && *sd > 0.0 => Ok(()),
-            Distribution::Normal { .. } => Err("a normal distribution needs a finite mean and SD > 0".into()),
+            Distribution::Normal { .. } => Err(Error::Invalid("a normal distribution needs a finite mean and SD > 0".into())),
             Distribution::LogNormal { median, sigma } if finite(&[*median, *sigma]) && *median > 0.0 && *sigma > 0.0 => Ok(()),
-            Distribution::LogNormal { .. } => Err("a log-normal distribution needs MEDIAN > 0 and SIGMA > 0".into()),
+            Distribution::LogNormal { .. } => Err(Error::Invalid("a log-normal distribution needs MEDIAN > 0 and SIGMA > 0".into())),
             Distribution::Levels(v) if !v.is_empty() && finite(v) => Ok(()),
-            Distribution::Levels(_) => Err("levels must be finite numbers, at least one".into()),
+            Distribution::Levels(_) => Err(Error::Invalid("levels must be finite numbers, at least one".into())),
         }
     }
 
@@ -143,22 +144,26 @@ pub struct Design {
 impl Design {
     /// Checks the design: at least one factor, names unique, a grid of
     /// levels only, at least one point.
-    pub fn new(factors: Vec<Factor>, kind: Kind) -> Result<Design, String> {
+    pub fn new(factors: Vec<Factor>, kind: Kind) -> Result<Design, Error> {
         if factors.is_empty() {
-            return Err("a sweep needs at least one parameter".into());
+            return Err(Error::Invalid("a sweep needs at least one parameter".into()));
         }
         for (i, f) in factors.iter().enumerate() {
             if factors[..i].iter().any(|g| g.path == f.path) {
-                return Err(format!("the parameter `{}` is swept twice", f.path));
+                return Err(Error::Invalid(format!("the parameter `{}` is swept twice", f.path)));
             }
-            f.distribution.check().map_err(|e| format!("{}: {e}", f.path))?;
+            f.distribution.check().map_err(|e| Error::Invalid(format!("{}: {e}", f.path)))?;
             if kind == Kind::Grid && !matches!(f.distribution, Distribution::Levels(_)) {
-                return Err(format!("{}: a grid needs levels (A,B,C or LOW..HIGH:N), not a {}", f.path, f.distribution.describe()));
+                return Err(Error::Invalid(format!(
+                    "{}: a grid needs levels (A,B,C or LOW..HIGH:N), not a {}",
+                    f.path,
+                    f.distribution.describe()
+                )));
             }
         }
         let d = Design { factors, kind };
         if d.is_empty() {
-            return Err("the sweep has no point: --runs must be at least 1".into());
+            return Err(Error::Invalid("the sweep has no point: --runs must be at least 1".into()));
         }
         Ok(d)
     }
@@ -223,21 +228,21 @@ pub trait Evaluator: Sync {
     fn outputs(&self) -> Vec<(String, String)>;
     /// The metrics at a point: the swept parameters as (path, SI value).
     /// An error fails this point only (its row says why).
-    fn evaluate(&self, parameters: &[(String, f64)]) -> Result<Vec<f64>, String>;
+    fn evaluate(&self, parameters: &[(String, f64)]) -> Result<Vec<f64>, Error>;
     /// What is evaluated, in one line (system, parameter set, experiments),
     /// for the resume check.
     fn describe(&self) -> String;
     /// The unit of a parameter that can be swept (SI), or an error naming
     /// it if the system has no such parameter.
-    fn parameter_unit(&self, path: &str) -> Result<String, String>;
+    fn parameter_unit(&self, path: &str) -> Result<String, Error>;
     /// `value` in `unit` (a display unit of the parameter, or SI when
     /// empty) in SI. By default only SI is taken.
-    fn to_si(&self, path: &str, value: f64, unit: &str) -> Result<f64, String> {
+    fn to_si(&self, path: &str, value: f64, unit: &str) -> Result<f64, Error> {
         let si = self.parameter_unit(path)?;
         if unit.is_empty() || unit == si {
             Ok(value)
         } else {
-            Err(format!("{path} is in {si}; `{unit}` is not a unit this system converts"))
+            Err(Error::Invalid(format!("{path} is in {si}; `{unit}` is not a unit this system converts")))
         }
     }
 }
@@ -266,7 +271,7 @@ pub struct Options {
 }
 
 /// The table's header.
-pub fn header(design: &Design, evaluator: &dyn Evaluator) -> Result<Vec<String>, String> {
+pub fn header(design: &Design, evaluator: &dyn Evaluator) -> Result<Vec<String>, Error> {
     let mut h = vec![column("point", "")];
     for f in &design.factors {
         h.push(column(&f.path, &evaluator.parameter_unit(&f.path)?));
@@ -278,16 +283,17 @@ pub fn header(design: &Design, evaluator: &dyn Evaluator) -> Result<Vec<String>,
     Ok(h)
 }
 
-fn csv_line(cells: &[String]) -> Result<String, String> {
+fn csv_line(cells: &[String]) -> Result<String, Error> {
     let mut w = csv::WriterBuilder::new().terminator(csv::Terminator::Any(b'\n')).from_writer(Vec::new());
-    w.write_record(cells).map_err(|e| e.to_string())?;
-    String::from_utf8(w.into_inner().map_err(|e| e.to_string())?).map_err(|e| e.to_string())
+    let invalid = |e: &dyn std::fmt::Display| Error::Invalid(e.to_string());
+    w.write_record(cells).map_err(|e| invalid(&e))?;
+    String::from_utf8(w.into_inner().map_err(|e| invalid(&e))?).map_err(|e| invalid(&e))
 }
 
 /// The values of a point written so that they read back to the same bits
 /// (Rust's shortest round-trip form); the metrics with 10 significant
 /// digits, as every time series of the project.
-fn row_line(point: usize, values: &[f64], result: &Result<Vec<f64>, String>, outputs: usize) -> Result<String, String> {
+fn row_line(point: usize, values: &[f64], result: &Result<Vec<f64>, Error>, outputs: usize) -> Result<String, Error> {
     let mut cells = vec![point.to_string()];
     cells.extend(values.iter().map(|v| format!("{v:?}")));
     match result {
@@ -298,7 +304,7 @@ fn row_line(point: usize, values: &[f64], result: &Result<Vec<f64>, String>, out
         Err(e) => {
             cells.extend(std::iter::repeat_n(String::new(), outputs));
             // One line per row: the message without line breaks.
-            cells.push(e.replace(['\n', '\r'], " "));
+            cells.push(e.to_string().replace(['\n', '\r'], " "));
         }
     }
     csv_line(&cells)
@@ -306,23 +312,28 @@ fn row_line(point: usize, values: &[f64], result: &Result<Vec<f64>, String>, out
 
 /// Reads a sweep table (or journal) back: rows with the header `header`.
 /// Lines after the last complete one (a write cut short) are ignored.
-pub fn read_rows(text: &str, header: &[String], factors: usize, source: &str) -> Result<Vec<Row>, String> {
+pub fn read_rows(text: &str, header: &[String], factors: usize, source: &str) -> Result<Vec<Row>, Error> {
     let complete = match text.rfind('\n') {
         Some(k) => &text[..=k],
         None => "",
     };
     let mut r = csv::ReaderBuilder::new().has_headers(true).from_reader(complete.as_bytes());
-    let h: Vec<String> = r.headers().map_err(|e| format!("{source}: {e}"))?.iter().map(str::to_owned).collect();
+    let h: Vec<String> = r.headers().map_err(|e| Error::Invalid(format!("{source}: {e}")))?.iter().map(str::to_owned).collect();
     if h != header {
-        return Err(format!("{source}: its columns ({}) are not this sweep's ({})", h.join(","), header.join(",")));
+        return Err(Error::Invalid(format!("{source}: its columns ({}) are not this sweep's ({})", h.join(","), header.join(","))));
     }
     let mut rows = Vec::new();
     for (k, rec) in r.records().enumerate() {
-        let rec = rec.map_err(|e| format!("{source}: line {}: {e}", k + 2))?;
-        let num = |s: &str| -> Result<f64, String> {
-            if s.is_empty() { Ok(f64::NAN) } else { s.parse().map_err(|_| format!("{source}: line {}: `{s}` is not a number", k + 2)) }
+        let rec = rec.map_err(|e| Error::Invalid(format!("{source}: line {}: {e}", k + 2)))?;
+        let num = |s: &str| -> Result<f64, Error> {
+            if s.is_empty() {
+                Ok(f64::NAN)
+            } else {
+                s.parse().map_err(|_| Error::Invalid(format!("{source}: line {}: `{s}` is not a number", k + 2)))
+            }
         };
-        let point: usize = rec[0].parse().map_err(|_| format!("{source}: line {}: `{}` is not a point index", k + 2, &rec[0]))?;
+        let point: usize =
+            rec[0].parse().map_err(|_| Error::Invalid(format!("{source}: line {}: `{}` is not a point index", k + 2, &rec[0])))?;
         let values = (1..=factors).map(|c| num(&rec[c])).collect::<Result<_, _>>()?;
         let outputs = (factors + 1..rec.len() - 1).map(|c| num(&rec[c])).collect::<Result<_, _>>()?;
         rows.push(Row { point, values, outputs, error: rec[rec.len() - 1].to_owned() });
@@ -331,12 +342,13 @@ pub fn read_rows(text: &str, header: &[String], factors: usize, source: &str) ->
 }
 
 /// Parses `I..J` (points I to J − 1).
-pub fn parse_points(text: &str, total: usize) -> Result<Range<usize>, String> {
-    let (a, b) = text.split_once("..").ok_or(format!("--points `{text}`: expected FIRST..END (END not included)"))?;
-    let a: usize = a.trim().parse().map_err(|_| format!("--points `{text}`: `{a}` is not a point index"))?;
-    let b: usize = b.trim().parse().map_err(|_| format!("--points `{text}`: `{b}` is not a point index"))?;
+pub fn parse_points(text: &str, total: usize) -> Result<Range<usize>, Error> {
+    let (a, b) =
+        text.split_once("..").ok_or_else(|| Error::Invalid(format!("--points `{text}`: expected FIRST..END (END not included)")))?;
+    let a: usize = a.trim().parse().map_err(|_| Error::Invalid(format!("--points `{text}`: `{a}` is not a point index")))?;
+    let b: usize = b.trim().parse().map_err(|_| Error::Invalid(format!("--points `{text}`: `{b}` is not a point index")))?;
     if a >= b || b > total {
-        return Err(format!("--points `{text}`: need FIRST < END <= {total}, the number of points"));
+        return Err(Error::Invalid(format!("--points `{text}`: need FIRST < END <= {total}, the number of points")));
     }
     Ok(a..b)
 }
@@ -350,7 +362,7 @@ fn journal_paths(out: &Path) -> (PathBuf, PathBuf) {
 }
 
 /// The whole table: header and rows sorted by point.
-pub fn table_text(header: &[String], lines: &mut [(usize, String)]) -> Result<String, String> {
+pub fn table_text(header: &[String], lines: &mut [(usize, String)]) -> Result<String, Error> {
     lines.sort_by_key(|(p, _)| *p);
     let mut text = csv_line(header)?;
     for (_, l) in lines.iter() {
@@ -362,12 +374,17 @@ pub fn table_text(header: &[String], lines: &mut [(usize, String)]) -> Result<St
 /// Runs the points of `design` that `options.points` selects with
 /// `evaluator` on `options.threads` threads, resuming from a journal of an
 /// interrupted run, and writes the sorted table. Returns the table's text.
-pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Result<String, String> {
+pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Result<String, Error> {
     let header = header(design, evaluator)?;
     let n_out = evaluator.outputs().len();
     let range = options.points.clone().unwrap_or(0..design.len());
     if range.end > design.len() || range.start >= range.end {
-        return Err(format!("points {}..{} are not within the {} points of the sweep", range.start, range.end, design.len()));
+        return Err(Error::Invalid(format!(
+            "points {}..{} are not within the {} points of the sweep",
+            range.start,
+            range.end,
+            design.len()
+        )));
     }
     let fingerprint =
         format!("{}\n{}\npoints {}..{}\n{}\n", evaluator.describe(), design.describe(), range.start, range.end, header.join(","));
@@ -379,18 +396,18 @@ pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Res
         // A finished table of the same sweep is read back like a journal.
         let finished = !partial.exists() && out.exists() && was == fingerprint;
         if finished {
-            std::fs::copy(out, &partial).map_err(|e| format!("{}: {e}", partial.display()))?;
+            std::fs::copy(out, &partial).map_err(|e| Error::io(&partial, e))?;
         }
         if partial.exists() {
             if was != fingerprint {
-                return Err(format!(
+                return Err(Error::Invalid(format!(
                     "{} holds an interrupted sweep with other arguments ({}); remove it and {} to start afresh, or run the same sweep again to resume",
                     partial.display(),
                     sidecar.display(),
                     out.display()
-                ));
+                )));
             }
-            let text = std::fs::read_to_string(&partial).map_err(|e| format!("{}: {e}", partial.display()))?;
+            let text = std::fs::read_to_string(&partial).map_err(|e| Error::io(&partial, e))?;
             let complete = text.rfind('\n').map_or(0, |k| k + 1);
             let mut seen = std::collections::BTreeSet::new();
             for line in text[..complete].lines().skip(1) {
@@ -402,8 +419,8 @@ pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Res
             }
             // Check what was read (and drop a line cut short).
             read_rows(&text[..complete], &header, design.factors.len(), &partial.display().to_string())?;
-            let f = std::fs::OpenOptions::new().write(true).open(&partial).map_err(|e| format!("{}: {e}", partial.display()))?;
-            f.set_len(complete as u64).map_err(|e| format!("{}: {e}", partial.display()))?;
+            let f = std::fs::OpenOptions::new().write(true).open(&partial).map_err(|e| Error::io(&partial, e))?;
+            f.set_len(complete as u64).map_err(|e| Error::io(&partial, e))?;
             if options.progress {
                 let what = if finished { "finished" } else { "interrupted" };
                 eprintln!(
@@ -415,12 +432,12 @@ pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Res
             }
         } else {
             if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
-                std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+                std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
             }
-            std::fs::write(&sidecar, &fingerprint).map_err(|e| format!("{}: {e}", sidecar.display()))?;
-            std::fs::write(&partial, csv_line(&header)?).map_err(|e| format!("{}: {e}", partial.display()))?;
+            std::fs::write(&sidecar, &fingerprint).map_err(|e| Error::io(&sidecar, e))?;
+            std::fs::write(&partial, csv_line(&header)?).map_err(|e| Error::io(&partial, e))?;
         }
-        let file = std::fs::OpenOptions::new().append(true).open(&partial).map_err(|e| format!("{}: {e}", partial.display()))?;
+        let file = std::fs::OpenOptions::new().append(true).open(&partial).map_err(|e| Error::io(&partial, e))?;
         journal = Some((file, partial, sidecar));
     }
     let done: std::collections::BTreeSet<usize> = lines.iter().map(|(p, _)| *p).collect();
@@ -430,15 +447,15 @@ pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Res
     // sweep loses only the points still running.
     let journal = std::sync::Mutex::new(journal);
     let written = std::sync::Mutex::new(Ok(()));
-    let evaluate = |&p: &usize| -> Result<String, String> {
+    let evaluate = |&p: &usize| -> Result<String, Error> {
         let values = design.point(p);
         let assigned: Vec<(String, f64)> = design.factors.iter().map(|f| f.path.clone()).zip(values.iter().copied()).collect();
         row_line(p, &values, &evaluator.evaluate(&assigned), n_out)
     };
-    let record = |count: usize, p: &usize, line: &Result<String, String>| {
+    let record = |count: usize, p: &usize, line: &Result<String, Error>| {
         if let (Ok(line), Some((f, path, _))) = (line, journal.lock().unwrap_or_else(|e| e.into_inner()).as_mut()) {
             if let Err(e) = f.write_all(line.as_bytes()).and_then(|_| f.flush()) {
-                *written.lock().unwrap_or_else(|e| e.into_inner()) = Err(format!("{}: {e}", path.display()));
+                *written.lock().unwrap_or_else(|e| e.into_inner()) = Err(Error::io(path, e));
             }
         }
         if let Some(b) = &bar {
@@ -456,7 +473,7 @@ pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Res
     let journal = journal.into_inner().unwrap_or_else(|e| e.into_inner());
     let text = table_text(&header, &mut lines)?;
     if let (Some(out), Some((_, partial, _))) = (&options.out, journal) {
-        std::fs::write(out, &text).map_err(|e| format!("{}: {e}", out.display()))?;
+        std::fs::write(out, &text).map_err(|e| Error::io(out, e))?;
         // The sidecar stays: the same sweep run again reads the table back.
         let _ = std::fs::remove_file(partial);
     }
@@ -473,22 +490,22 @@ mod tests {
         fn outputs(&self) -> Vec<(String, String)> {
             vec![("y".into(), "m".into())]
         }
-        fn evaluate(&self, p: &[(String, f64)]) -> Result<Vec<f64>, String> {
+        fn evaluate(&self, p: &[(String, f64)]) -> Result<Vec<f64>, Error> {
             if p[0].1 < 0.0 {
-                return Err("a, b: negative".into());
+                return Err(Error::Invalid("a, b: negative".into()));
             }
             Ok(vec![p[0].1 + 10.0 * p[1].1])
         }
         fn describe(&self) -> String {
             "formula".into()
         }
-        fn parameter_unit(&self, path: &str) -> Result<String, String> {
-            if path.starts_with("x.") { Ok("m".into()) } else { Err(format!("no parameter {path}")) }
+        fn parameter_unit(&self, path: &str) -> Result<String, Error> {
+            if path.starts_with("x.") { Ok("m".into()) } else { Err(Error::Invalid(format!("no parameter {path}"))) }
         }
     }
 
-    fn si(s: &str) -> Result<f64, String> {
-        s.parse().map_err(|_| format!("`{s}` is not a number"))
+    fn si(s: &str) -> Result<f64, Error> {
+        s.parse().map_err(|_| Error::Invalid(format!("`{s}` is not a number")))
     }
 
     fn mc(runs: usize, seed: u64) -> Design {
@@ -534,14 +551,14 @@ mod tests {
 
     #[test]
     fn bad_designs_are_refused() {
-        assert!(Distribution::parse("uniform:2..1", &si).unwrap_err().contains("LOW < HIGH"));
-        assert!(Distribution::parse("normal:1", &si).unwrap_err().contains("normal:MEAN,SD"));
-        assert!(Distribution::parse("lognormal:-1,0.1", &si).unwrap_err().contains("MEDIAN > 0"));
-        assert!(Distribution::parse("1,x", &si).unwrap_err().contains("`x` is not a number"));
+        assert!(Distribution::parse("uniform:2..1", &si).unwrap_err().to_string().contains("LOW < HIGH"));
+        assert!(Distribution::parse("normal:1", &si).unwrap_err().to_string().contains("normal:MEAN,SD"));
+        assert!(Distribution::parse("lognormal:-1,0.1", &si).unwrap_err().to_string().contains("MEDIAN > 0"));
+        assert!(Distribution::parse("1,x", &si).unwrap_err().to_string().contains("`x` is not a number"));
         let f = Factor { path: "x.a".into(), distribution: Distribution::Uniform { low: 0.0, high: 1.0 } };
-        assert!(Design::new(vec![f.clone()], Kind::Grid).unwrap_err().contains("a grid needs levels"));
-        assert!(Design::new(vec![f.clone(), f], Kind::MonteCarlo { runs: 3, seed: 1 }).unwrap_err().contains("swept twice"));
-        assert_eq!(parse_points("5..3", 10).unwrap_err(), "--points `5..3`: need FIRST < END <= 10, the number of points");
+        assert!(Design::new(vec![f.clone()], Kind::Grid).unwrap_err().to_string().contains("a grid needs levels"));
+        assert!(Design::new(vec![f.clone(), f], Kind::MonteCarlo { runs: 3, seed: 1 }).unwrap_err().to_string().contains("swept twice"));
+        assert_eq!(parse_points("5..3", 10).unwrap_err().to_string(), "--points `5..3`: need FIRST < END <= 10, the number of points");
         assert_eq!(parse_points("2..4", 10).unwrap(), 2..4);
     }
 
@@ -594,7 +611,7 @@ mod tests {
         // A journal of another sweep is not mixed in.
         std::fs::write(&sidecar, "other").unwrap();
         std::fs::write(&partial, "x\n").unwrap();
-        assert!(run(&d, &Formula, &o(2, Some(out.clone()))).unwrap_err().contains("interrupted sweep with other arguments"));
+        assert!(run(&d, &Formula, &o(2, Some(out.clone()))).unwrap_err().to_string().contains("interrupted sweep with other arguments"));
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

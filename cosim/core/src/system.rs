@@ -9,6 +9,7 @@
 //! then applies u_k computed from its own measurement at t_k over
 //! [t_k, t_k + h): the usual sampled-data loop without extra delay.
 
+use crate::Error;
 use fmi2_host::{FmiError, Fmu, Instance, LogMessage};
 use fmi2_schema::model_description::{ModelDescription, ScalarVariable, Type};
 use signals::Signal;
@@ -147,16 +148,16 @@ impl Value {
 
 /// A number with an optional unit, as a command line gives it:
 /// "−10deg" → (−10, "deg"); "7.6e5" → (7.6e5, "").
-pub fn number_with_unit(s: &str) -> Result<(f64, String), String> {
-    let (v, unit) = fmi2_schema::units::split_quantity(s)?;
+pub fn number_with_unit(s: &str) -> Result<(f64, String), Error> {
+    let (v, unit) = fmi2_schema::units::split_quantity(s).map_err(Error::Invalid)?;
     if !v.is_finite() {
-        return Err(format!("`{}` is not a finite number", s.trim()));
+        return Err(Error::Invalid(format!("`{}` is not a finite number", s.trim())));
     }
     Ok((v, unit.to_owned()))
 }
 
-fn split(path: &str) -> Result<(&str, &str), String> {
-    path.split_once('.').ok_or(format!("`{path}` must be instance.variable"))
+fn split(path: &str) -> Result<(&str, &str), Error> {
+    path.split_once('.').ok_or_else(|| Error::Invalid(format!("`{path}` must be instance.variable")))
 }
 
 impl System {
@@ -165,9 +166,9 @@ impl System {
     }
 
     /// Instantiates `fmu` as `name`; instances step in the order added.
-    pub fn add(&mut self, name: &str, fmu: &Fmu) -> Result<(), String> {
+    pub fn add(&mut self, name: &str, fmu: &Fmu) -> Result<(), Error> {
         if self.nodes.iter().any(|n| n.name == name) {
-            return Err(format!("instance name `{name}` is used twice"));
+            return Err(Error::Invalid(format!("instance name `{name}` is used twice")));
         }
         let instance = Instance::new(Arc::clone(fmu.api()), name, &fmu.md.guid, &fmu.resource_uri(), false)?;
         self.nodes.push(Node {
@@ -187,41 +188,41 @@ impl System {
         Ok(())
     }
 
-    fn node(&self, name: &str) -> Result<usize, String> {
-        self.nodes.iter().position(|n| n.name == name).ok_or(format!("no instance named `{name}`"))
+    fn node(&self, name: &str) -> Result<usize, Error> {
+        self.nodes.iter().position(|n| n.name == name).ok_or_else(|| Error::NoInstance { instance: name.to_owned() })
     }
 
-    fn variable(&self, path: &str) -> Result<(usize, &ScalarVariable), String> {
+    fn variable(&self, path: &str) -> Result<(usize, &ScalarVariable), Error> {
         let (inst, var) = split(path)?;
         let n = self.node(inst)?;
-        let v = self.fmus_md[n].variable(var).ok_or(format!("`{inst}` has no variable `{var}`"))?;
+        let v = self.fmus_md[n].variable(var).ok_or_else(|| Error::NoVariable { instance: inst.to_owned(), name: var.to_owned() })?;
         Ok((n, v))
     }
 
     /// The model description of instance `name`.
-    pub fn model_description(&self, name: &str) -> Result<&ModelDescription, String> {
+    pub fn model_description(&self, name: &str) -> Result<&ModelDescription, Error> {
         Ok(&self.fmus_md[self.node(name)?])
     }
 
     /// Sets a parameter (or an input's start) before initialization: `value`
     /// in `unit` (SI if empty, or one of the variable's display units such
     /// as deg or bar).
-    pub fn parameter(&mut self, path: &str, value: f64, unit: &str) -> Result<(), String> {
+    pub fn parameter(&mut self, path: &str, value: f64, unit: &str) -> Result<(), Error> {
         self.set(path, &Value::Number { value, unit: unit.to_owned() })
     }
 
     /// Sets a value of any type before initialization; a later set of the
     /// same variable wins.
-    pub fn set(&mut self, path: &str, value: &Value) -> Result<(), String> {
+    pub fn set(&mut self, path: &str, value: &Value) -> Result<(), Error> {
         let (n, v) = self.variable(path)?;
         if !matches!(v.causality.as_str(), "parameter" | "input") {
-            return Err(format!("`{path}` is {} {}, not a parameter or input that can be set", v.variability, v.causality));
+            return Err(Error::Invalid(format!("`{path}` is {} {}, not a parameter or input that can be set", v.variability, v.causality)));
         }
         let (vr, kind) = (v.value_reference, v.kind());
         let node = n;
         match (kind, value) {
             (Type::Real, Value::Number { value, unit }) => {
-                let si = self.fmus_md[n].to_si(v, *value, unit)?;
+                let si = self.fmus_md[n].to_si(v, *value, unit).map_err(Error::Invalid)?;
                 self.nodes[node].reals.push((vr, si));
             }
             (Type::Integer | Type::Enumeration, Value::Number { value, unit })
@@ -234,7 +235,7 @@ impl System {
                 self.nodes[node].booleans.push((vr, *value == 1.0))
             }
             (Type::String, Value::Text(t)) => self.nodes[node].strings.push((vr, t.clone())),
-            _ => return Err(format!("`{path}` is of type {kind:?}; cannot set it to {value:?}")),
+            _ => return Err(Error::Invalid(format!("`{path}` is of type {kind:?}; cannot set it to {value:?}"))),
         }
         Ok(())
     }
@@ -251,10 +252,10 @@ impl System {
         }
     }
 
-    fn real_input(&self, path: &str) -> Result<(usize, u32), String> {
+    fn real_input(&self, path: &str) -> Result<(usize, u32), Error> {
         let (n, v) = self.variable(path)?;
         if v.causality != "input" || v.kind() != Type::Real {
-            return Err(format!("`{path}` is not a Real input"));
+            return Err(Error::Invalid(format!("`{path}` is not a Real input")));
         }
         Ok((n, v.value_reference))
     }
@@ -266,23 +267,25 @@ impl System {
         n.input_values.push(0.0);
     }
 
-    fn check_unconnected(&self, node: usize, vr: u32, to: &str) -> Result<(), String> {
+    fn check_unconnected(&self, node: usize, vr: u32, to: &str) -> Result<(), Error> {
         if self.nodes[node].input_vrs.contains(&vr) {
-            return Err(format!("`{to}` is connected or driven twice"));
+            return Err(Error::Invalid(format!("`{to}` is connected or driven twice")));
         }
         Ok(())
     }
 
     /// Connects an output to an input, both as instance.variable.
-    pub fn connect(&mut self, from: &str, to: &str) -> Result<(), String> {
+    pub fn connect(&mut self, from: &str, to: &str) -> Result<(), Error> {
         let (src, v) = self.variable(from)?;
         if v.causality != "output" || v.kind() != Type::Real {
-            return Err(format!("`{from}` is not a Real output"));
+            return Err(Error::Invalid(format!("`{from}` is not a Real output")));
         }
         let vr = v.value_reference;
         let (dst, dvr) = self.real_input(to)?;
         if src == dst {
-            return Err(format!("`{from}` -> `{to}`: an FMU's output to its own input is an algebraic loop this master does not solve"));
+            return Err(Error::Invalid(format!(
+                "`{from}` -> `{to}`: an FMU's output to its own input is an algebraic loop this master does not solve"
+            )));
         }
         self.check_unconnected(dst, dvr, to)?;
         let slot = self.output_slot(src, vr);
@@ -291,7 +294,7 @@ impl System {
     }
 
     /// Drives an input with a signal's value or one of its derivatives.
-    pub fn drive(&mut self, to: &str, signal: Arc<dyn Signal>, order: Order) -> Result<(), String> {
+    pub fn drive(&mut self, to: &str, signal: Arc<dyn Signal>, order: Order) -> Result<(), Error> {
         let (dst, vr) = self.real_input(to)?;
         self.check_unconnected(dst, vr, to)?;
         self.add_input(dst, vr, Source::Signal { signal, order });
@@ -299,10 +302,10 @@ impl System {
     }
 
     /// Logs an output (instance.variable) under `label`.
-    pub fn log(&mut self, path: &str, label: &str) -> Result<(), String> {
+    pub fn log(&mut self, path: &str, label: &str) -> Result<(), Error> {
         let (n, v) = self.variable(path)?;
         if v.kind() != Type::Real {
-            return Err(format!("`{path}` is not a Real variable"));
+            return Err(Error::Invalid(format!("`{path}` is not a Real variable")));
         }
         let vr = v.value_reference;
         let unit = v.unit().unwrap_or("").to_owned();
@@ -317,7 +320,7 @@ impl System {
     }
 
     /// The unit of a variable (instance.variable), "" if it has none.
-    pub fn unit_of(&self, path: &str) -> Result<String, String> {
+    pub fn unit_of(&self, path: &str) -> Result<String, Error> {
         Ok(self.variable(path)?.1.unit().unwrap_or("").to_owned())
     }
 
@@ -404,13 +407,13 @@ impl System {
     }
 
     /// Runs from t0 to t_end with communication step h; logs at every step.
-    pub fn run(self, t0: f64, t_end: f64, h: f64) -> Result<Trace, String> {
+    pub fn run(self, t0: f64, t_end: f64, h: f64) -> Result<Trace, Error> {
         self.run_logging_every(t0, t_end, h, 1)
     }
 
     /// As `run`, logging only every `every`-th communication point (and the
     /// first), for long runs.
-    pub fn run_logging_every(mut self, t0: f64, t_end: f64, h: f64, every: usize) -> Result<Trace, String> {
+    pub fn run_logging_every(mut self, t0: f64, t_end: f64, h: f64, every: usize) -> Result<Trace, Error> {
         let steps = ((t_end - t0) / h).round() as usize;
         let every = every.max(1);
         let mut trace = Trace {
@@ -444,11 +447,11 @@ impl System {
         self.finish(trace, result)
     }
 
-    fn finish(&self, mut trace: Trace, result: Result<(), FmiError>) -> Result<Trace, String> {
+    fn finish(&self, mut trace: Trace, result: Result<(), FmiError>) -> Result<Trace, Error> {
         for n in &self.nodes {
             trace.messages.extend(n.instance.take_messages().into_iter().map(|m| (n.name.clone(), m)));
         }
-        result.map_err(|e| e.to_string())?;
+        result?;
         Ok(trace)
     }
 
@@ -472,7 +475,7 @@ impl System {
     /// Records the lateness of each step's start, the cost of each
     /// instance's doStep, and overruns (steps that start later than one
     /// period after their deadline).
-    pub fn run_realtime(mut self, t0: f64, t_end: f64, h: f64) -> Result<(Trace, RealtimeStats), String> {
+    pub fn run_realtime(mut self, t0: f64, t_end: f64, h: f64) -> Result<(Trace, RealtimeStats), Error> {
         let steps = ((t_end - t0) / h).round() as usize;
         let mut trace = Trace {
             labels: self.probes.iter().map(|p| p.label.clone()).collect(),
