@@ -3,6 +3,7 @@
 //! drawing of what the component is, drawn here with tiny-skia so the
 //! icons are built like everything else.
 
+use crate::Error;
 use tiny_skia::{Color, FillRule, LineCap, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
 /// What an icon shows.
@@ -40,8 +41,8 @@ struct Canvas {
 }
 
 impl Canvas {
-    fn new() -> Result<Canvas, String> {
-        let mut px = Pixmap::new(SIZE, SIZE).ok_or("cannot allocate the icon")?;
+    fn new() -> Result<Canvas, Error> {
+        let mut px = Pixmap::new(SIZE, SIZE).ok_or_else(|| Error::Invalid("cannot allocate the icon".into()))?;
         px.fill(Color::WHITE);
         Ok(Canvas { px })
     }
@@ -99,13 +100,13 @@ impl Canvas {
         self.line(&right, INK, 2.5);
     }
 
-    fn png(self) -> Result<Vec<u8>, String> {
-        self.px.encode_png().map_err(|e| format!("model.png: {e}"))
+    fn png(self) -> Result<Vec<u8>, Error> {
+        self.px.encode_png().map_err(|e| Error::Invalid(format!("model.png: {e}")))
     }
 }
 
 /// The icon as PNG bytes.
-pub fn png(icon: Icon) -> Result<Vec<u8>, String> {
+pub fn png(icon: Icon) -> Result<Vec<u8>, Error> {
     let mut c = Canvas::new()?;
     match icon {
         Icon::Muscle | Icon::Proxy => {

@@ -18,17 +18,19 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 mod documentation;
+mod error;
 pub mod icons;
 pub mod registry;
 pub mod ssp;
 mod ssv;
 
 pub use documentation::{documentation_html, markdown};
+pub use error::{Error, Result};
 pub use registry::{FMUS, FmuSpec};
 pub use ssv::parameter_file;
 
 /// Every FMU to pack: the registry's, and a proxy for each plant.
-pub fn all_fmus() -> Result<Vec<FmuSpec>, String> {
+pub fn all_fmus() -> Result<Vec<FmuSpec>> {
     let mut all = Vec::new();
     for f in FMUS {
         all.push(FmuSpec {
@@ -41,7 +43,7 @@ pub fn all_fmus() -> Result<Vec<FmuSpec>, String> {
         });
         if f.plant {
             all.push(FmuSpec {
-                info: bench_proxy::proxy_info(f.info)?,
+                info: bench_proxy::proxy_info(f.info).map_err(Error::Invalid)?,
                 library: registry::PROXY_LIBRARY,
                 docs: registry::PROXY_DOCS,
                 parameter_sets: &[],
@@ -55,16 +57,17 @@ pub fn all_fmus() -> Result<Vec<FmuSpec>, String> {
 
 /// The modelDescription.xml generated from the declaration: what
 /// `modelDescription/` holds, without a generation time.
-pub fn model_description(spec: &FmuSpec) -> Result<String, String> {
-    fmi2_slave::description::model_description(spec.info)
+pub fn model_description(spec: &FmuSpec) -> Result<String> {
+    fmi2_slave::description::model_description(spec.info).map_err(Error::Invalid)
 }
 
 /// The generation time of this build, ISO 8601 in UTC: the time given by
 /// SOURCE_DATE_EPOCH (for reproducible builds) or now.
-pub fn generation_time() -> Result<String, String> {
+pub fn generation_time() -> Result<String> {
     let now = match std::env::var("SOURCE_DATE_EPOCH") {
         Ok(s) => {
-            let secs: u64 = s.trim().parse().map_err(|_| format!("SOURCE_DATE_EPOCH = `{s}` is not a number of seconds"))?;
+            let secs: u64 =
+                s.trim().parse().map_err(|_| Error::Invalid(format!("SOURCE_DATE_EPOCH = `{s}` is not a number of seconds")))?;
             std::time::UNIX_EPOCH + std::time::Duration::from_secs(secs)
         }
         Err(_) => std::time::SystemTime::now(),
@@ -74,23 +77,24 @@ pub fn generation_time() -> Result<String, String> {
 
 /// The modelDescription.xml that goes into the .fmu: the declaration's,
 /// with `generationDateAndTime`.
-pub fn packaged_model_description(spec: &FmuSpec, generated: &str) -> Result<String, String> {
-    let mut md = fmi2_slave::description::describe(spec.info)?;
+pub fn packaged_model_description(spec: &FmuSpec, generated: &str) -> Result<String> {
+    let mut md = fmi2_slave::description::describe(spec.info).map_err(Error::Invalid)?;
     md.generation_date_and_time = Some(generated.to_owned());
-    fmi2_schema::to_xml(&md)
+    fmi2_schema::to_xml(&md).map_err(Error::Invalid)
 }
 
 /// Writes `<out_dir>/<modelIdentifier>.fmu` from the library in `lib_dir`
 /// and the page in `docs_dir`.
-pub fn package(spec: &FmuSpec, lib_dir: &Path, docs_dir: &Path, out_dir: &Path) -> Result<PathBuf, String> {
+pub fn package(spec: &FmuSpec, lib_dir: &Path, docs_dir: &Path, out_dir: &Path) -> Result<PathBuf> {
     let id = spec.info.model_identifier;
     let lib = lib_dir.join(fmi2_host_library_file(spec.library));
-    let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e} (build it with cargo build --release)", lib.display()))?;
+    let binary =
+        std::fs::read(&lib).map_err(|e| Error::Invalid(format!("{}: {e} (build it with cargo build --release)", lib.display())))?;
     let xml = packaged_model_description(spec, &generation_time()?)?;
     let page_path = docs_dir.join(spec.docs);
-    let page = std::fs::read_to_string(&page_path).map_err(|e| format!("{}: {e}", page_path.display()))?;
+    let page = std::fs::read_to_string(&page_path).map_err(|e| Error::io(&page_path, e))?;
     let html = documentation_html(spec.info, &page);
-    std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    std::fs::create_dir_all(out_dir).map_err(|e| Error::io(out_dir, e))?;
     let mut entries: Vec<(String, Vec<u8>)> = vec![
         ("modelDescription.xml".into(), xml.into_bytes()),
         (fmi2_schema::binaries::path_in_fmu(id), binary),
@@ -102,13 +106,13 @@ pub fn package(spec: &FmuSpec, lib_dir: &Path, docs_dir: &Path, out_dir: &Path) 
     let root = docs_dir.parent().unwrap_or(docs_dir);
     for name in LICENCE_FILES {
         let file = root.join(name);
-        let text = std::fs::read(&file).map_err(|e| format!("{}: {e}", file.display()))?;
+        let text = std::fs::read(&file).map_err(|e| Error::io(&file, e))?;
         entries.push((format!("documentation/licenses/{name}"), text));
     }
     for set in spec.parameter_sets {
         let text = parameter_file(spec.info, set.name, set.description, &ssv::set_values(set), "")?;
         let loose = out_dir.join(format!("{id}.{}.ssv", set.name));
-        std::fs::write(&loose, &text).map_err(|e| format!("{}: {e}", loose.display()))?;
+        std::fs::write(&loose, &text).map_err(|e| Error::io(&loose, e))?;
         entries.push((format!("resources/{}.ssv", set.name), text.into_bytes()));
     }
     let path = out_dir.join(format!("{id}.fmu"));
@@ -125,15 +129,15 @@ fn fmi2_host_library_file(lib_name: &str) -> String {
 }
 
 /// A zip archive of (name, bytes), deflated.
-pub fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<(), String> {
-    let file = File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+pub fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<()> {
+    let file = File::create(path).map_err(|e| Error::io(path, e))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
     for (name, data) in entries {
-        zip.start_file(name.as_str(), options).map_err(|e| format!("{name}: {e}"))?;
-        zip.write_all(data).map_err(|e| format!("{name}: {e}"))?;
+        zip.start_file(name.as_str(), options).map_err(|source| Error::Zip { entry: name.clone(), source })?;
+        zip.write_all(data).map_err(|e| Error::io(name, e))?;
     }
-    zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
+    zip.finish().map_err(|source| Error::Zip { entry: path.display().to_string(), source })?;
     Ok(())
 }
 

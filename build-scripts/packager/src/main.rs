@@ -11,14 +11,14 @@
 //! committed copies the drift test compares against.
 #![forbid(unsafe_code)]
 
-use fmu_packager::{all_fmus, model_description, package, ssp};
+use fmu_packager::{Error, all_fmus, model_description, package, ssp};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use system_spec::SystemSpec;
 
-fn systems(dir: &Path) -> Result<Vec<SystemSpec>, String> {
+fn systems(dir: &Path) -> Result<Vec<SystemSpec>, Error> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .map_err(|e| Error::io(dir, e))?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "toml"))
         .collect();
@@ -26,8 +26,8 @@ fn systems(dir: &Path) -> Result<Vec<SystemSpec>, String> {
     files
         .iter()
         .map(|f| {
-            let text = std::fs::read_to_string(f).map_err(|e| format!("{}: {e}", f.display()))?;
-            SystemSpec::parse(&text, &f.display().to_string())
+            let text = std::fs::read_to_string(f).map_err(|e| Error::io(f, e))?;
+            Ok(SystemSpec::parse(&text, &f.display().to_string())?)
         })
         .collect()
 }
@@ -38,7 +38,7 @@ fn main() -> ExitCode {
     let mut descriptions: Option<PathBuf> = None;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
-        let mut value = |flag: &str| args.next().map(PathBuf::from).ok_or(format!("{flag} needs a value"));
+        let mut value = |flag: &str| args.next().map(PathBuf::from).ok_or_else(|| Error::Invalid(format!("{flag} needs a value")));
         let r = match a.as_str() {
             "--lib-dir" => value("--lib-dir").map(|v| lib_dir = v),
             "--out" => value("--out").map(|v| out = v),
@@ -49,27 +49,27 @@ fn main() -> ExitCode {
                 println!("usage: fmu-packager [--lib-dir DIR] [--out DIR] [--docs DIR] [--systems DIR] [--model-descriptions DIR]");
                 return ExitCode::SUCCESS;
             }
-            _ => Err(format!("unknown argument {a}")),
+            _ => Err(Error::Invalid(format!("unknown argument {a}"))),
         };
         if let Err(e) = r {
             eprintln!("fmu-packager: {e}");
             return ExitCode::from(2);
         }
     }
-    let result = (|| -> Result<(), String> {
+    let result = (|| -> Result<(), Error> {
         let fmus = all_fmus()?;
         for spec in &fmus {
             let id = spec.info.model_identifier;
             if let Some(dir) = &descriptions {
-                let xml = model_description(spec).map_err(|e| format!("{id}: {e}"))?;
+                let xml = model_description(spec).map_err(|e| e.within(id))?;
                 std::fs::create_dir_all(dir)
                     .and_then(|_| std::fs::write(dir.join(format!("{id}.xml")), xml))
-                    .map_err(|e| format!("{id}: {e}"))?;
+                    .map_err(|e| Error::Invalid(format!("{id}: {e}")))?;
             }
-            println!("wrote {}", package(spec, &lib_dir, &docs, &out).map_err(|e| format!("{id}: {e}"))?.display());
+            println!("wrote {}", package(spec, &lib_dir, &docs, &out).map_err(|e| e.within(id))?.display());
         }
         for system in systems(&system_dir)? {
-            for p in ssp::package(&system, &fmus, &out).map_err(|e| format!("{}: {e}", system.name))? {
+            for p in ssp::package(&system, &fmus, &out).map_err(|e| e.within(system.name.clone()))? {
                 println!("wrote {}", p.display());
             }
         }

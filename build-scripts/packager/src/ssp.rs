@@ -18,6 +18,7 @@
 //! - the same as `<System>.<component>....ssv` with names prefixed by
 //!   `<component>.`, and `<System>.variant.<key>.ssv` for each variant.
 
+use crate::Error;
 use crate::ssv::Collected;
 use crate::{FmuSpec, parameter_file};
 use fmi2_schema::ssd::{self, Component, Connection, Connector, ParameterBinding, ParameterBindings};
@@ -27,30 +28,30 @@ use signals::shape::ParameterValue as ChannelValue;
 use std::path::{Path, PathBuf};
 use system_spec::{REFERENCE_COMPONENT, SystemSpec, Value, split};
 
-fn info_of<'a>(fmus: &'a [FmuSpec], id: &str) -> Result<&'a FmuSpec, String> {
-    fmus.iter().find(|f| f.info.model_identifier == id).ok_or(format!("no FMU {id} in the registry"))
+fn info_of<'a>(fmus: &'a [FmuSpec], id: &str) -> Result<&'a FmuSpec, Error> {
+    fmus.iter().find(|f| f.info.model_identifier == id).ok_or_else(|| Error::Invalid(format!("no FMU {id} in the registry")))
 }
 
 /// Checks `instance.variable` against the FMU of the instance.
-fn check_path(spec: &SystemSpec, fmus: &[FmuSpec], path: &str, causality: Causality) -> Result<(), String> {
+fn check_path(spec: &SystemSpec, fmus: &[FmuSpec], path: &str, causality: Causality) -> Result<(), Error> {
     let (inst, var) = split(path)?;
-    let c = spec.component(inst).ok_or(format!("`{path}`: no component `{inst}`"))?;
+    let c = spec.component(inst).ok_or_else(|| Error::Invalid(format!("`{path}`: no component `{inst}`")))?;
     let f = info_of(fmus, &c.fmu)?;
-    let v = f.info.variable(var).ok_or(format!("`{path}`: {} has no variable `{var}`", c.fmu))?;
+    let v = f.info.variable(var).ok_or_else(|| Error::Invalid(format!("`{path}`: {} has no variable `{var}`", c.fmu)))?;
     if v.causality != causality {
-        return Err(format!("`{path}` is {} {}, not {}", v.variability.name(), v.causality.name(), causality.name()));
+        return Err(Error::Invalid(format!("`{path}` is {} {}, not {}", v.variability.name(), v.causality.name(), causality.name())));
     }
     Ok(())
 }
 
 /// Checks the declaration against the FMUs' declarations.
-pub fn check(spec: &SystemSpec, fmus: &[FmuSpec]) -> Result<(), String> {
-    let e = |x: String| format!("{}: {x}", spec.name);
+pub fn check(spec: &SystemSpec, fmus: &[FmuSpec]) -> Result<(), Error> {
+    let e = |x: Error| x.within(spec.name.clone());
     for c in &spec.components {
         let f = info_of(fmus, &c.fmu).map_err(e)?;
         for s in &c.parameter_sets {
             if !f.parameter_sets.iter().any(|p| p.name == s) {
-                return Err(e(format!("component `{}`: {} has no parameter set `{s}`", c.name, c.fmu)));
+                return Err(e(Error::Invalid(format!("component `{}`: {} has no parameter set `{s}`", c.name, c.fmu))));
             }
         }
     }
@@ -65,7 +66,12 @@ pub fn check(spec: &SystemSpec, fmus: &[FmuSpec]) -> Result<(), String> {
     }
     let reference = info_of(fmus, &spec.reference_fmu).map_err(e)?;
     if spec.signals.len() > channels(reference.info) {
-        return Err(e(format!("{} signals, but {} has {} channels", spec.signals.len(), spec.reference_fmu, channels(reference.info))));
+        return Err(e(Error::Invalid(format!(
+            "{} signals, but {} has {} channels",
+            spec.signals.len(),
+            spec.reference_fmu,
+            channels(reference.info)
+        ))));
     }
     Ok(())
 }
@@ -134,12 +140,12 @@ fn reference_values(spec: &SystemSpec, experiment: &system_spec::ExperimentSpec)
 }
 
 /// Every component-level file of the system.
-fn files(spec: &SystemSpec, fmus: &[FmuSpec]) -> Result<Vec<(String, File)>, String> {
+fn files(spec: &SystemSpec, fmus: &[FmuSpec]) -> Result<Vec<(String, File)>, Error> {
     let mut out = Vec::new();
     for c in &spec.components {
         let f = info_of(fmus, &c.fmu)?;
         for set_name in &c.parameter_sets {
-            let set = f.parameter_sets.iter().find(|s| s.name == set_name).ok_or(format!("no set {set_name}"))?;
+            let set = f.parameter_sets.iter().find(|s| s.name == set_name).ok_or_else(|| Error::Invalid(format!("no set {set_name}")))?;
             let base: Vec<(String, Value)> = set.values.iter().map(|&(n, v)| (n.to_owned(), Value::Number(v))).collect();
             out.push((c.name.clone(), (format!("{}.{set_name}", c.name), set_name.clone(), set.description.into(), base.clone())));
             for e in &spec.experiments {
@@ -177,15 +183,15 @@ fn files(spec: &SystemSpec, fmus: &[FmuSpec]) -> Result<Vec<(String, File)>, Str
 }
 
 /// The FMU behind a component name (the reference included).
-fn component_fmu<'a>(spec: &SystemSpec, fmus: &'a [FmuSpec], component: &str) -> Result<&'a FmuSpec, String> {
+fn component_fmu<'a>(spec: &SystemSpec, fmus: &'a [FmuSpec], component: &str) -> Result<&'a FmuSpec, Error> {
     if component == REFERENCE_COMPONENT {
         return info_of(fmus, &spec.reference_fmu);
     }
-    info_of(fmus, &spec.component(component).ok_or(format!("no component {component}"))?.fmu)
+    info_of(fmus, &spec.component(component).ok_or_else(|| Error::Invalid(format!("no component {component}")))?.fmu)
 }
 
 /// Writes `<dist>/<System>.ssp` and `<System>.input.ssp` from the FMUs in `dist`.
-pub fn package(spec: &SystemSpec, fmus: &[FmuSpec], dist: &Path) -> Result<Vec<PathBuf>, String> {
+pub fn package(spec: &SystemSpec, fmus: &[FmuSpec], dist: &Path) -> Result<Vec<PathBuf>, Error> {
     check(spec, fmus)?;
     let name = spec.name.as_str();
     let component_files = files(spec, fmus)?;
@@ -199,7 +205,7 @@ pub fn package(spec: &SystemSpec, fmus: &[FmuSpec], dist: &Path) -> Result<Vec<P
         }
         ids.dedup();
         for id in &ids {
-            let bytes = std::fs::read(dist.join(format!("{id}.fmu"))).map_err(|e| format!("{id}.fmu: {e}"))?;
+            let bytes = std::fs::read(dist.join(format!("{id}.fmu"))).map_err(|e| Error::Invalid(format!("{id}.fmu: {e}")))?;
             if !entries.iter().any(|(n, _)| *n == format!("resources/{id}.fmu")) {
                 entries.push((format!("resources/{id}.fmu"), bytes));
             }
@@ -255,7 +261,7 @@ pub fn package(spec: &SystemSpec, fmus: &[FmuSpec], dist: &Path) -> Result<Vec<P
                 let (b, bc) = split(&k.to)?;
                 Ok(link(Some(a), ac, Some(b), bc))
             })
-            .collect::<Result<_, String>>()?;
+            .collect::<Result<_, Error>>()?;
         let mut system_connectors = Vec::new();
         for (k, s) in spec.signals.iter().enumerate() {
             let outputs = [
@@ -306,7 +312,7 @@ pub fn package(spec: &SystemSpec, fmus: &[FmuSpec], dist: &Path) -> Result<Vec<P
                 stop_time: spec.default_experiment().map(|e| e.stop_time),
             }),
         };
-        entries.insert(0, ("SystemStructure.ssd".into(), fmi2_schema::to_xml(&ssd)?.into_bytes()));
+        entries.insert(0, ("SystemStructure.ssd".into(), fmi2_schema::to_xml(&ssd).map_err(Error::Invalid)?.into_bytes()));
         let file = if with_input { format!("{name}.input.ssp") } else { format!("{name}.ssp") };
         let path = dist.join(file);
         crate::write_zip(&path, &entries)?;

@@ -1,6 +1,7 @@
 //! SSP parameter files (.ssv) of a model's parameter values, typed and
 //! range-checked against its declaration.
 
+use crate::Error;
 use fmi2_schema::ssv::{self, Parameter, ParameterValue};
 use fmi2_slave::variables::{Causality, Kind};
 use fmi2_slave::{ModelInfo, units};
@@ -9,18 +10,18 @@ use system_spec::Value;
 /// A value of a declared variable as the .ssv needs it; fails if the name
 /// is not a parameter of the model, the type does not fit, or the value is
 /// outside the declared range.
-fn typed(info: &ModelInfo, name: &str, value: &Value, set: &str) -> Result<(ParameterValue, Option<&'static str>), String> {
+fn typed(info: &ModelInfo, name: &str, value: &Value, set: &str) -> Result<(ParameterValue, Option<&'static str>), Error> {
     let id = info.model_identifier;
-    let v = info.variable(name).ok_or(format!("{set}: `{name}` is not a variable of {id}"))?;
+    let v = info.variable(name).ok_or_else(|| Error::Invalid(format!("{set}: `{name}` is not a variable of {id}")))?;
     if v.causality != Causality::Parameter {
-        return Err(format!("{set}: `{name}` is not a parameter of {id}"));
+        return Err(Error::Invalid(format!("{set}: `{name}` is not a parameter of {id}")));
     }
     if let Some(x) = value.as_f64() {
         if v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
-            return Err(format!("{set}: `{name}` = {x} is outside its declared range"));
+            return Err(Error::Invalid(format!("{set}: `{name}` = {x} is outside its declared range")));
         }
     }
-    let bad = || format!("{set}: `{name}` = {value:?} does not fit type {}", v.kind.name());
+    let bad = || Error::Invalid(format!("{set}: `{name}` = {value:?} does not fit type {}", v.kind.name()));
     Ok(match (v.kind, value) {
         (Kind::Real, Value::Number(x)) => (ParameterValue::Real(*x), v.unit),
         (Kind::Integer, Value::Number(x)) if x.fract() == 0.0 && x.abs() <= i32::MAX as f64 => (ParameterValue::Integer(*x as i32), None),
@@ -41,7 +42,7 @@ impl Collected {
     /// Adds `values` of `info`'s variables, with every name as `prefix` +
     /// name (for system-level sets of an SSP, e.g. "plant.beta_e"); `set`
     /// names the file in errors.
-    pub fn add(&mut self, info: &ModelInfo, values: &[(String, Value)], prefix: &str, set: &str) -> Result<(), String> {
+    pub fn add(&mut self, info: &ModelInfo, values: &[(String, Value)], prefix: &str, set: &str) -> Result<(), Error> {
         for (n, value) in values {
             let (v, unit) = typed(info, n, value, set)?;
             if let Some(u) = unit {
@@ -55,13 +56,13 @@ impl Collected {
         Ok(())
     }
 
-    pub fn into_file(self, name: &str, description: &str) -> Result<String, String> {
-        fmi2_schema::to_xml(&ssv::ParameterSet::new(name, Some(description.into()), self.parameters, self.units))
+    pub fn into_file(self, name: &str, description: &str) -> Result<String, Error> {
+        fmi2_schema::to_xml(&ssv::ParameterSet::new(name, Some(description.into()), self.parameters, self.units)).map_err(Error::Invalid)
     }
 }
 
 /// The .ssv text of `values` for `info`, every name as `prefix` + name.
-pub fn parameter_file(info: &ModelInfo, name: &str, description: &str, values: &[(String, Value)], prefix: &str) -> Result<String, String> {
+pub fn parameter_file(info: &ModelInfo, name: &str, description: &str, values: &[(String, Value)], prefix: &str) -> Result<String, Error> {
     let mut c = Collected::default();
     c.add(info, values, prefix, name)?;
     c.into_file(name, description)
