@@ -1,5 +1,6 @@
 //! The whole study of the report, its runs in parallel on both loops.
 
+use crate::Error;
 use crate::stiffness::{self, Mean, Measure, Stiffness};
 use crate::torque::{self, Condition, Sweep};
 use crate::tracking::{self, TrackRun};
@@ -43,7 +44,7 @@ fn name(j: &Job) -> String {
 }
 
 /// Runs the study on `threads` threads; `progress(n, total, name)` after each job.
-pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Result<Study, String> {
+pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Result<Study, Error> {
     let tcp = crate::setup(dist)?;
     let joints = crate::joints_setup(dist)?;
     let mut jobs = Vec::new();
@@ -70,7 +71,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
     let done = cosim::parallel::map(
         &jobs,
         threads,
-        &|j: &Job| -> Result<Done, String> {
+        &|j: &Job| -> Result<Done, Error> {
             Ok(match j {
                 Job::Torque { joint, condition, f } => Done::Point(torque::point(&joints, *joint, *condition, *f)?),
                 Job::Tcp { experiment, variant } => Done::Track(tracking::tcp(&tcp, experiment, variant)?),
@@ -84,7 +85,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
     let mut tracks = Vec::new();
     let mut stiff: Vec<(usize, Mean, stiffness::Runs)> = Vec::new();
     for (j, d) in jobs.iter().zip(done) {
-        match (j, d.map_err(|e| format!("{}: {e}", name(j)))?) {
+        match (j, d.map_err(|e| Error::Invalid(format!("{}: {e}", name(j))))?) {
             (Job::Torque { joint, condition, .. }, Done::Point(p)) => {
                 match sweeps.iter_mut().find(|s| s.joint == *joint && s.condition == *condition) {
                     Some(s) => s.points.push(p),
@@ -98,7 +99,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
                     None => stiff.push((*joint, *mean, vec![(*measure, t)])),
                 }
             }
-            _ => return Err("a job returned the wrong kind of result".into()),
+            _ => return Err(Error::Invalid("a job returned the wrong kind of result".into())),
         }
     }
     let stiffness = stiff.into_iter().map(|(j, m, t)| stiffness::measure(j, m, t)).collect::<Result<Vec<_>, _>>()?;

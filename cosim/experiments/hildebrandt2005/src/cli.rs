@@ -1,6 +1,7 @@
 //! `cosim hildebrandt`: the study, its tables on the terminal, and in the
 //! output folder the CSV files, the SVG plots and report.html.
 
+use crate::Error;
 use crate::{campaign, html, plots, report};
 use clap::Args;
 use cosim::table::Table;
@@ -20,7 +21,7 @@ pub struct Command {
     threads: u16,
 }
 
-pub fn run(a: Command) -> Result<(), String> {
+pub fn run(a: Command) -> Result<(), Error> {
     let started = Instant::now();
     let bar: std::sync::OnceLock<cosim::progress::Progress> = std::sync::OnceLock::new();
     let study = campaign::run(&a.dist, usize::from(a.threads), &|n, total, name| {
@@ -44,11 +45,11 @@ pub fn run(a: Command) -> Result<(), String> {
     write_all(&study, &a.out, &tables, simulated, started)
 }
 
-fn write_all(study: &campaign::Study, out: &Path, tables: &[Table], simulated: f64, started: Instant) -> Result<(), String> {
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+fn write_all(study: &campaign::Study, out: &Path, tables: &[Table], simulated: f64, started: Instant) -> Result<(), Error> {
+    std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
     let write = |name: &str, text: String| {
         let path = out.join(name);
-        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
+        std::fs::write(&path, text).map_err(|e| Error::io(&path, e))
     };
     for t in tables {
         write(&format!("{}.csv", t.id.replace('-', "_")), t.csv())?;

@@ -2,6 +2,7 @@
 //! the modelling point, the stiffness, every plot, the parameters, the
 //! FMUs and the command.
 
+use crate::Error;
 use crate::campaign::Study;
 use crate::{paper, plots, report};
 use cosim::format::fixed;
@@ -13,7 +14,7 @@ fn find<'a>(tables: &'a [Table], id: &str) -> Option<&'a Table> {
     tables.iter().find(|t| t.id == id)
 }
 
-pub fn write(study: &Study, out: &Path, tables: &[Table], simulated: f64, wall: f64) -> Result<std::path::PathBuf, String> {
+pub fn write(study: &Study, out: &Path, tables: &[Table], simulated: f64, wall: f64) -> Result<std::path::PathBuf, Error> {
     let mut page = Page::new("Hildebrandt 2005: a two-axis robot on four pneumatic muscles, cascaded torque control");
     page.paragraph(&format!(
         "{}. Paper: {}.",
@@ -81,6 +82,6 @@ pub fn write(study: &Study, out: &Path, tables: &[Table], simulated: f64, wall: 
     page.heading("FMUs");
     page.table("fmus", "The packaged FMUs", &FMU_HEADER, &fmu_rows(&study.tcp));
     let path = out.join("report.html");
-    std::fs::write(&path, page.finish()).map_err(|e| format!("{}: {e}", path.display()))?;
+    std::fs::write(&path, page.finish()).map_err(|e| Error::io(&path, e))?;
     Ok(path)
 }

@@ -20,6 +20,7 @@
 
 pub mod campaign;
 pub mod cli;
+mod error;
 pub mod html;
 pub mod paper;
 pub mod plots;
@@ -27,6 +28,8 @@ pub mod report;
 pub mod stiffness;
 pub mod torque;
 pub mod tracking;
+
+pub use error::Error;
 
 use pneumatic_robot::RobotParameters;
 use system_spec::SystemSpec;
@@ -48,13 +51,13 @@ pub fn joints_system() -> SystemSpec {
 }
 
 /// The TCP loop's FMUs and sets from `dist`.
-pub fn setup(dist: &std::path::Path) -> Result<cosim::Setup, String> {
-    cosim::Setup::load(system(), dist, &[])
+pub fn setup(dist: &std::path::Path) -> Result<cosim::Setup, Error> {
+    Ok(cosim::Setup::load(system(), dist, &[])?)
 }
 
 /// The joint-space loop's FMUs and sets from `dist`.
-pub fn joints_setup(dist: &std::path::Path) -> Result<cosim::Setup, String> {
-    cosim::Setup::load(joints_system(), dist, &[])
+pub fn joints_setup(dist: &std::path::Path) -> Result<cosim::Setup, Error> {
+    Ok(cosim::Setup::load(joints_system(), dist, &[])?)
 }
 
 #[cfg(test)]

@@ -3,6 +3,7 @@
 //! pressures on a circle, the torque loop's Bode plot, the stiffness
 //! against the mean pressure, and the modelling point's error traces.
 
+use crate::Error;
 use crate::campaign::Study;
 use crate::stiffness::{Mean, Stiffness};
 use crate::tracking::TrackRun;
@@ -34,7 +35,7 @@ fn timed(r: &TrackRun, y: &[f64], scale: f64) -> Vec<(f64, f64)> {
     r.trace.time.iter().zip(y).map(|(t, v)| (*t, v * scale)).collect()
 }
 
-fn xy(study: &Study, path: &Path) -> Result<(), String> {
+fn xy(study: &Study, path: &Path) -> Result<(), Error> {
     let root = canvas(path, (900, 700))?;
     let mut s: Vec<Series> = Vec::new();
     for (k, e) in ["circle_025", "circle_05", "line"].iter().enumerate() {
@@ -46,10 +47,10 @@ fn xy(study: &Study, path: &Path) -> Result<(), String> {
         }
     }
     panel(&root, "TCP paths (5 cm circles at 0.25 and 0.5 Hz, a line), mode 1", "x [mm]", "y [mm]", &s)?;
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
-fn joint2(study: &Study, path: &Path) -> Result<(), String> {
+fn joint2(study: &Study, path: &Path) -> Result<(), Error> {
     let Some(r) = study.track("joint2", "max_stiffness") else {
         return Ok(());
     };
@@ -70,10 +71,10 @@ fn joint2(study: &Study, path: &Path) -> Result<(), String> {
         }
     }
     panel(&bottom, "Tracking errors", "t [s]", "error [deg]", &e)?;
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
-fn pressures(study: &Study, path: &Path) -> Result<(), String> {
+fn pressures(study: &Study, path: &Path) -> Result<(), Error> {
     let root = canvas(path, (900, 1000))?;
     let areas = root.split_evenly((3, 1));
     for (area, v) in areas.iter().zip(["max_stiffness", "fixed_mean"]) {
@@ -99,10 +100,10 @@ fn pressures(study: &Study, path: &Path) -> Result<(), String> {
         }
     }
     panel(&areas[2], "Mean pressure references of the pairs", "t [s]", "p_m [bar]", &m)?;
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
-fn bode(study: &Study, path: &Path) -> Result<(), String> {
+fn bode(study: &Study, path: &Path) -> Result<(), Error> {
     let root = canvas(path, (900, 800))?;
     let (top, bottom) = root.split_vertically(400);
     let style = Style { log_x: true, markers: true, points_only: 0 };
@@ -117,10 +118,10 @@ fn bode(study: &Study, path: &Path) -> Result<(), String> {
     mag.push(("-3 dB".into(), GREY, vec![(1.0, -3.0), (100.0, -3.0)]));
     panel_styled(&top, "Torque loop tau/tau_d (mode 1): magnitude", "f [Hz]", "|tau/tau_d| [dB]", &mag, style)?;
     panel_styled(&bottom, "Torque loop tau/tau_d: phase", "f [Hz]", "phase [deg]", &phase, style)?;
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
-fn stiffness(study: &Study, path: &Path) -> Result<(), String> {
+fn stiffness(study: &Study, path: &Path) -> Result<(), Error> {
     let root = canvas(path, (900, 800))?;
     let areas = root.split_evenly((2, 1));
     for (area, joint) in areas.iter().zip([1, 2]) {
@@ -150,10 +151,10 @@ fn stiffness(study: &Study, path: &Path) -> Result<(), String> {
             style,
         )?;
     }
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
-fn modelling(study: &Study, path: &Path) -> Result<(), String> {
+fn modelling(study: &Study, path: &Path) -> Result<(), Error> {
     let root = canvas(path, (900, 450))?;
     let mut s: Vec<Series> = Vec::new();
     for (k, v) in ["max_stiffness", "plant_proportional", "controller_proportional", "both_proportional"].iter().enumerate() {
@@ -162,11 +163,11 @@ fn modelling(study: &Study, path: &Path) -> Result<(), String> {
         }
     }
     panel(&root, "TCP error on the 0.5 Hz circle: the paper's force law or F = p A", "t [s]", "|TCP - reference| [mm]", &s)?;
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
 /// Every plot into `out`.
-pub fn all(study: &Study, out: &Path) -> Result<(), String> {
+pub fn all(study: &Study, out: &Path) -> Result<(), Error> {
     xy(study, &out.join(FILES[0].0))?;
     joint2(study, &out.join(FILES[1].0))?;
     pressures(study, &out.join(FILES[2].0))?;

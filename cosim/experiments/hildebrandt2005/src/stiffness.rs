@@ -11,6 +11,7 @@
 //! - settled: the deflection with the loop closed, which K_P sets (reported,
 //!   the same in every mode).
 
+use crate::Error;
 use cosim::{Setup, Trace};
 use signals::{Pulse, Shape};
 use std::sync::Arc;
@@ -62,7 +63,7 @@ impl Measure {
 pub type Runs = Vec<(Measure, Trace)>;
 
 /// One run's trace (time, q1, q2, p_mean1, p_mean2).
-pub fn run(setup: &Setup, joint: usize, mean: Mean, measure: Measure) -> Result<Trace, String> {
+pub fn run(setup: &Setup, joint: usize, mean: Mean, measure: Measure) -> Result<Trace, Error> {
     let mut r = match mean {
         Mean::MaxStiffness => setup.run("stiffness")?.variant("max_stiffness")?,
         Mean::Fixed(p) => setup.run("stiffness")?.variant("fixed_mean")?.set("controller.p_mean", p),
@@ -74,7 +75,7 @@ pub fn run(setup: &Setup, joint: usize, mean: Mean, measure: Measure) -> Result<
         Measure::Static => r.set("controller.freeze_at", T_STEP).set("plant.b_j", B_FROZEN).stop_time(T_STEP + 2.5),
         Measure::Settled => r.stop_time(T_STEP + 1.5),
     };
-    r.log("plant.q1", "q1").log("plant.q2", "q2").log("controller.p_mean1", "p_mean1").log("controller.p_mean2", "p_mean2").execute()
+    Ok(r.log("plant.q1", "q1").log("plant.q2", "q2").log("controller.p_mean1", "p_mean1").log("controller.p_mean2", "p_mean2").execute()?)
 }
 
 /// One joint, one mean-pressure choice, every measure.
@@ -118,8 +119,8 @@ fn deflection(trace: &Trace, joint: usize) -> Vec<f64> {
 }
 
 /// Evaluates the three runs of one joint and choice.
-pub fn measure(joint: usize, mean: Mean, traces: Runs) -> Result<Stiffness, String> {
-    let get = |m: Measure| traces.iter().find(|(x, _)| *x == m).map(|(_, t)| t).ok_or(format!("no {m:?} run"));
+pub fn measure(joint: usize, mean: Mean, traces: Runs) -> Result<Stiffness, Error> {
+    let get = |m: Measure| traces.iter().find(|(x, _)| *x == m).map(|(_, t)| t).ok_or_else(|| Error::Invalid(format!("no {m:?} run")));
     let pulse_peak = deflection(get(Measure::Pulse)?, joint).iter().fold(0.0f64, |m, v| m.max(*v));
     let frozen_trace = get(Measure::Static)?;
     let d = deflection(frozen_trace, joint);
@@ -127,7 +128,7 @@ pub fn measure(joint: usize, mean: Mean, traces: Runs) -> Result<Stiffness, Stri
     let frozen = d[tail..].iter().sum::<f64>() / (d.len() - tail).max(1) as f64;
     let s = get(Measure::Settled)?;
     let d = deflection(s, joint);
-    let settled = *d.last().ok_or("an empty run")?;
+    let settled = *d.last().ok_or_else(|| Error::Invalid("an empty run".into()))?;
     let early = d[s.time.partition_point(|&t| t < T_STEP + EARLY - 1e-9)];
     let last = |n: &str| s.column(n).last().copied().unwrap_or(f64::NAN);
     let settled_q = [last("q1"), last("q2")];

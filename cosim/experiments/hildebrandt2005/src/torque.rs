@@ -7,6 +7,7 @@
 //! loop closed. tau/tau_d from sine fits over whole periods after a settling
 //! time; the -3 dB bandwidth against the paper's 20 Hz and the valve's 100 Hz.
 
+use crate::Error;
 use cosim::metrics::{self, FrequencyPoint};
 use cosim::{Setup, Trace};
 use signals::Shape;
@@ -61,9 +62,11 @@ pub fn window(f: f64) -> f64 {
 }
 
 /// The gains of the computed-torque law, K_P and K_D, from the controller FMU's defaults.
-pub fn gains(setup: &Setup) -> Result<(f64, f64), String> {
+pub fn gains(setup: &Setup) -> Result<(f64, f64), Error> {
     let md = &setup.fmu("controller")?.md;
-    let start = |n: &str| md.variable(n).and_then(|v| v.numeric_start()).ok_or(format!("the controller has no start value of `{n}`"));
+    let start = |n: &str| {
+        md.variable(n).and_then(|v| v.numeric_start()).ok_or_else(|| Error::Invalid(format!("the controller has no start value of `{n}`")))
+    };
     let (w, zeta) = (start("omega_n")?, start("zeta")?);
     Ok((w * w, 2.0 * zeta * w))
 }
@@ -77,7 +80,7 @@ pub fn amplitude(joint: usize, f: f64, k_p: f64, k_d: f64) -> f64 {
 }
 
 /// One sine run's point of tau_j against tau_d,j.
-pub fn point(setup: &Setup, joint: usize, condition: Condition, f: f64) -> Result<FrequencyPoint, String> {
+pub fn point(setup: &Setup, joint: usize, condition: Condition, f: f64) -> Result<FrequencyPoint, Error> {
     let (k_p, k_d) = gains(setup)?;
     let settle = if condition == Condition::Free { SETTLE_FREE } else { SETTLE_CLAMPED };
     let stop = settle + window(f);

@@ -4,6 +4,7 @@
 //! proportional to the pressure into the loop. Errors: the TCP's distance
 //! from its reference (m), the joints' reference minus angle (rad).
 
+use crate::Error;
 use cosim::metrics;
 use cosim::{Setup, Trace};
 use two_link::{Elbow, Kinematics};
@@ -34,7 +35,7 @@ fn logged<'a>(run: cosim::Run<'a>) -> cosim::Run<'a> {
 }
 
 /// A TCP experiment under a variant.
-pub fn tcp(setup: &Setup, experiment: &str, variant: &str) -> Result<TrackRun, String> {
+pub fn tcp(setup: &Setup, experiment: &str, variant: &str) -> Result<TrackRun, Error> {
     let run = setup
         .run(experiment)?
         .variant(variant)?
@@ -48,7 +49,7 @@ pub fn tcp(setup: &Setup, experiment: &str, variant: &str) -> Result<TrackRun, S
 
 /// The joint experiment under a variant; its TCP reference is the forward
 /// kinematics of the joint references.
-pub fn joints(setup: &Setup, variant: &str) -> Result<TrackRun, String> {
+pub fn joints(setup: &Setup, variant: &str) -> Result<TrackRun, Error> {
     let run = setup.run(JOINT_EXPERIMENT)?.variant(variant)?.log("q1_ref", "q1_ref").log("q2_ref", "q2_ref");
     let mut trace = logged(run).execute()?;
     let k = Kinematics::new(&crate::H.links, Elbow::Positive);

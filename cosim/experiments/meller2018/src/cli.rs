@@ -1,5 +1,6 @@
 //! `cosim meller`: the suite (the default) and `cosim meller tune`.
 
+use crate::Error;
 use crate::suite::{self, Test};
 use crate::{plots, report, tuning};
 use clap::{Args, Subcommand};
@@ -63,10 +64,10 @@ struct IdentifyArgs {
     out: PathBuf,
 }
 
-fn positive_frequency(s: &str) -> Result<f64, String> {
+fn positive_frequency(s: &str) -> Result<f64, Error> {
     match s.trim().parse::<f64>() {
         Ok(f) if f > 0.0 && f.is_finite() => Ok(f),
-        _ => Err(format!("`{s}` is not a frequency in Hz above 0")),
+        _ => Err(Error::Invalid(format!("`{s}` is not a frequency in Hz above 0"))),
     }
 }
 
@@ -113,7 +114,7 @@ struct TuneArgs {
     method: String,
 }
 
-pub fn run(cmd: Command) -> Result<(), String> {
+pub fn run(cmd: Command) -> Result<(), Error> {
     match cmd.action {
         Some(Action::Tune(t)) => tune(&t.dist, &t.set, &t.method),
         Some(Action::Identify(a)) => identify(a),
@@ -123,7 +124,7 @@ pub fn run(cmd: Command) -> Result<(), String> {
 }
 
 /// The gains Tyreus-Luyben gives for the linearised set (SI), by name.
-fn tuned_gains(setup: &cosim::Setup) -> Result<Vec<(String, f64)>, String> {
+fn tuned_gains(setup: &cosim::Setup) -> Result<Vec<(String, f64)>, Error> {
     let empty = Vec::new();
     let set = setup.set("plant").map_or(&empty, |(_, v)| v);
     let p = tuning::plant_parameters(&setup.fmu("plant")?.md, set)?;
@@ -132,7 +133,7 @@ fn tuned_gains(setup: &cosim::Setup) -> Result<Vec<(String, f64)>, String> {
     Ok(vec![("Kp".into(), pi.kp), ("Ki".into(), pi.ki), ("Kp_outer".into(), outer.kp), ("Ki_outer".into(), outer.ki)])
 }
 
-fn meller(a: SuiteArgs) -> Result<(), String> {
+fn meller(a: SuiteArgs) -> Result<(), Error> {
     let started = Instant::now();
     let setup = crate::setup(&a.dist, &a.set)?;
     for c in &a.controllers {
@@ -141,7 +142,7 @@ fn meller(a: SuiteArgs) -> Result<(), String> {
     let mut tests: Vec<Test> = if a.no_step { vec![] } else { vec![Test::Step] };
     tests.extend(a.frequencies.unwrap_or_else(suite::paper_frequencies).into_iter().map(Test::Sine));
     if tests.is_empty() {
-        return Err("nothing to run: --no-step and no frequencies".into());
+        return Err(Error::Invalid("nothing to run: --no-step and no frequencies".into()));
     }
     let gains = a.gains.unwrap_or(if a.set == "M-CAL" { "spec".into() } else { "tuned".into() });
     let gains = if gains == "tuned" {
@@ -178,10 +179,10 @@ fn meller(a: SuiteArgs) -> Result<(), String> {
         }
     }
     let out = &a.out;
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
     let write = |name: &str, text: String| {
         let path = out.join(name);
-        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
+        std::fs::write(&path, text).map_err(|e| Error::io(&path, e))
     };
     for r in &results {
         write(&format!("{}_{}.csv", r.controller, r.test.key()), r.trace.every(a.csv_every as usize).to_csv())?;
@@ -206,7 +207,7 @@ fn meller(a: SuiteArgs) -> Result<(), String> {
     Ok(())
 }
 
-fn tune(dist: &Path, set: &str, method: &str) -> Result<(), String> {
+fn tune(dist: &Path, set: &str, method: &str) -> Result<(), Error> {
     use cosim::format::{engineering, fixed};
     let setup = crate::setup(dist, set)?;
     let empty = Vec::new();
@@ -255,16 +256,18 @@ fn tune(dist: &Path, set: &str, method: &str) -> Result<(), String> {
     Ok(())
 }
 
-fn identify(a: IdentifyArgs) -> Result<(), String> {
+fn identify(a: IdentifyArgs) -> Result<(), Error> {
     use crate::identify as id;
     use crate::idreport::{self, Results};
     use cosim::format::fixed;
     if a.csv.is_some() && a.what == "both" {
-        return Err("--csv holds one experiment's data: give `identify alpha0 --csv FILE` or `identify cv --csv FILE`".into());
+        return Err(Error::Invalid(
+            "--csv holds one experiment's data: give `identify alpha0 --csv FILE` or `identify cv --csv FILE`".into(),
+        ));
     }
     if let Some(c) = &a.csv {
         if !c.is_file() {
-            return Err(format!("--csv {}: no such file", c.display()));
+            return Err(Error::Invalid(format!("--csv {}: no such file", c.display())));
         }
     }
     let setup = crate::setup(&a.dist, &a.set)?;
@@ -273,7 +276,7 @@ fn identify(a: IdentifyArgs) -> Result<(), String> {
     // Read the user's data first: a bad file is refused before any work.
     let alpha0_csv = if a.what == "alpha0" { a.csv.as_deref().map(id::alpha0_from_csv).transpose()? } else { None };
     let cv_csv = if a.what == "cv" { a.csv.as_deref().map(id::no_load_from_csv).transpose()? } else { None };
-    std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    std::fs::create_dir_all(&a.out).map_err(|e| Error::io(&a.out, e))?;
     let deg = 180.0 / std::f64::consts::PI;
     if a.what != "cv" {
         let (data, from) = match alpha0_csv {
@@ -321,7 +324,7 @@ fn identify(a: IdentifyArgs) -> Result<(), String> {
         idreport::cv_files(&a.out, &fit, &tests, &a.set)?;
         r.cv = Some((fit, tests, from));
     }
-    std::fs::write(a.out.join("identification.csv"), idreport::summary_csv(&r)).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    std::fs::write(a.out.join("identification.csv"), idreport::summary_csv(&r)).map_err(|e| Error::io(&a.out, e))?;
     let page = idreport::page(&r, &a.out)?;
     println!("Wrote CSV files, SVG plots and {} to {}", page.file_name().map_or("".into(), |f| f.to_string_lossy()), a.out.display());
     Ok(())
@@ -332,7 +335,7 @@ pub fn all_cores() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
-fn robustness(a: RobustnessArgs) -> Result<(), String> {
+fn robustness(a: RobustnessArgs) -> Result<(), Error> {
     use crate::robustness as rb;
     let setup = crate::setup(&a.dist, &a.set)?;
     let threads = a.threads.map_or_else(all_cores, usize::from);

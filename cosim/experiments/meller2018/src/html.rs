@@ -4,6 +4,7 @@
 //! plot, the parameter set and gains used, the FMUs with versions and
 //! GUIDs, and the command that made it.
 
+use crate::Error;
 use crate::paper;
 use crate::report::{self, TABLE2_ROWS, controller, frequency_cells, pressure_range, step_cells};
 use crate::suite::{RunResult, Test};
@@ -29,7 +30,7 @@ fn percent(ours: &str, paper: f64) -> String {
 
 /// Every parameter of a component with its value in display units: the
 /// set's value, else the run's override, else the FMU's start value.
-pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<std::path::PathBuf, String> {
+pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<std::path::PathBuf, Error> {
     let set = setup.set("plant").map_or("defaults".to_owned(), |(n, _)| n.clone());
     let mut page = Page::new(&format!("Meller et al. 2018: the hydraulic McKibben arm in closed loop ({set})"));
     page.paragraph(&format!("{}. Paper: {}.", setup.spec.description, setup.spec.paper));
@@ -147,6 +148,6 @@ pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<s
         page.list(&messages);
     }
     let path = cx.out.join("report.html");
-    std::fs::write(&path, page.finish()).map_err(|e| format!("{}: {e}", path.display()))?;
+    std::fs::write(&path, page.finish()).map_err(|e| Error::io(&path, e))?;
     Ok(path)
 }

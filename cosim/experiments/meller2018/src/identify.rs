@@ -22,6 +22,7 @@
 //!   the slope between them. Then K_q0 = c_v √(p_s/2) [M18 Eq. 5] by least
 //!   squares.
 
+use crate::Error;
 use cosim::fit::{self, Options, Solution};
 use cosim::recorded::Recorded;
 use cosim::system::{System, Value};
@@ -52,7 +53,7 @@ pub const NO_LOAD_FROM: f64 = 4.0;
 pub const LEVEL: f64 = 0.4;
 
 /// The plant alone, with its parameter set, as the experiments use it.
-fn plant_system(setup: &Setup) -> Result<System, String> {
+fn plant_system(setup: &Setup) -> Result<System, Error> {
     let mut sys = System::new();
     sys.add("plant", setup.fmu("plant")?)?;
     for (name, v) in setup.set("plant").map(|(_, v)| v.as_slice()).unwrap_or(&[]) {
@@ -68,7 +69,7 @@ fn plant_system(setup: &Setup) -> Result<System, String> {
 }
 
 /// The plant's parameters (set over the FMU's defaults).
-pub fn plant_parameters(setup: &Setup) -> Result<hydraulics::PlantParameters, String> {
+pub fn plant_parameters(setup: &Setup) -> Result<hydraulics::PlantParameters, Error> {
     let empty = Vec::new();
     let set = setup.set("plant").map_or(&empty, |(_, v)| v);
     let p = crate::tuning::plant_parameters(&setup.fmu("plant")?.md, set)?;
@@ -87,7 +88,7 @@ pub struct VolumeData {
 }
 
 /// The virtual experiment of §4.1 on the plant FMU.
-pub fn alpha0_virtual(setup: &Setup) -> Result<VolumeData, String> {
+pub fn alpha0_virtual(setup: &Setup) -> Result<VolumeData, Error> {
     let p = plant_parameters(setup)?;
     let mut sys = plant_system(setup)?;
     sys.set("plant.theta_start", &Value::si(p.geometry.theta0 + 0.5 * DEG))?;
@@ -97,11 +98,13 @@ pub fn alpha0_virtual(setup: &Setup) -> Result<VolumeData, String> {
     sys.log("plant.V_in", "V_in")?;
     let trace = sys.run_logging_every(0.0, 80.0, 1e-3, 100)?;
     let (th, vm, vin) = (trace.column("theta"), trace.column("V_m"), trace.column("V_in"));
-    let end = th.iter().position(|&x| x > ALPHA0_TOP).ok_or(format!(
-        "the arm did not reach {} deg in 80 s at {ALPHA0_COMMAND} V (it reached {:.2} deg)",
-        ALPHA0_TOP / DEG,
-        th.iter().cloned().fold(f64::NEG_INFINITY, f64::max) / DEG
-    ))?;
+    let end = th.iter().position(|&x| x > ALPHA0_TOP).ok_or_else(|| {
+        Error::Invalid(format!(
+            "the arm did not reach {} deg in 80 s at {ALPHA0_COMMAND} V (it reached {:.2} deg)",
+            ALPHA0_TOP / DEG,
+            th.iter().cloned().fold(f64::NEG_INFINITY, f64::max) / DEG
+        ))
+    })?;
     Ok(VolumeData {
         theta: th[..end].to_vec(),
         volume: vm[..end].iter().map(|v| v - vm[0]).collect(),
@@ -110,7 +113,7 @@ pub fn alpha0_virtual(setup: &Setup) -> Result<VolumeData, String> {
 }
 
 /// A unit's factor to SI, for the units a user's table may carry.
-pub fn to_si(unit: &str, column: &str, source: &str) -> Result<f64, String> {
+pub fn to_si(unit: &str, column: &str, source: &str) -> Result<f64, Error> {
     Ok(match unit {
         "rad" | "m3" | "Pa" | "V" | "m3/s" | "s" => 1.0,
         "deg" => DEG,
@@ -119,15 +122,15 @@ pub fn to_si(unit: &str, column: &str, source: &str) -> Result<f64, String> {
         "bar" => 1e5,
         "psi" => 6_894.757_293_168_361,
         "L/min" | "l/min" | "Lpm" => 1e-3 / 60.0,
-        _ => return Err(format!("{source}: column `{column}` is in `{unit}`, which this table does not take")),
+        _ => return Err(Error::Invalid(format!("{source}: column `{column}` is in `{unit}`, which this table does not take"))),
     })
 }
 
-fn column_si(r: &Recorded, name: &str, allowed: &[&str]) -> Result<Vec<f64>, String> {
+fn column_si(r: &Recorded, name: &str, allowed: &[&str]) -> Result<Vec<f64>, Error> {
     let v = r.column(name)?;
     let unit = r.unit(name).unwrap_or("");
     if !allowed.contains(&unit) {
-        return Err(format!("{}: column `{name}` must be in one of {} (it is `[{unit}]`)", r.source, allowed.join(", ")));
+        return Err(Error::Invalid(format!("{}: column `{name}` must be in one of {} (it is `[{unit}]`)", r.source, allowed.join(", "))));
     }
     let k = to_si(unit, name, &r.source)?;
     Ok(v.iter().map(|x| x * k).collect())
@@ -135,15 +138,18 @@ fn column_si(r: &Recorded, name: &str, allowed: &[&str]) -> Result<Vec<f64>, Str
 
 /// A user's flowmeter table: `theta [deg|rad]` (increasing) and `volume
 /// [ml|L|m3]`, the volume delivered since the first row.
-pub fn alpha0_from_csv(path: &std::path::Path) -> Result<VolumeData, String> {
+pub fn alpha0_from_csv(path: &std::path::Path) -> Result<VolumeData, Error> {
     let r = Recorded::read(path, None)?;
     if r.key.0 != "theta" {
-        return Err(format!("{}: the first column must be the arm angle `theta [deg]` (or [rad]), not `{}`", r.source, r.key.0));
+        return Err(Error::Invalid(format!(
+            "{}: the first column must be the arm angle `theta [deg]` (or [rad]), not `{}`",
+            r.source, r.key.0
+        )));
     }
     let k = match r.key.1.as_str() {
         "deg" => DEG,
         "rad" => 1.0,
-        u => return Err(format!("{}: column `theta` must be in deg or rad (it is `[{u}]`)", r.source)),
+        u => return Err(Error::Invalid(format!("{}: column `theta` must be in deg or rad (it is `[{u}]`)", r.source))),
     };
     let volume = column_si(&r, "volume", &["ml", "mL", "cm3", "L", "m3"])?;
     Ok(VolumeData { theta: r.time.iter().map(|t| t * k).collect(), volume, delivered_through_valve: None })
@@ -167,13 +173,13 @@ pub struct Alpha0Fit {
 }
 
 /// Least squares for α0 in (0.5°, 54.7°) from 40°.
-pub fn fit_alpha0(geometry: &MuscleArmGeometry, data: &VolumeData) -> Result<Alpha0Fit, String> {
+pub fn fit_alpha0(geometry: &MuscleArmGeometry, data: &VolumeData) -> Result<Alpha0Fit, Error> {
     if data.theta.len() < 3 {
-        return Err(format!("{} angle-volume pairs cannot determine alpha0 (at least 3)", data.theta.len()));
+        return Err(Error::Invalid(format!("{} angle-volume pairs cannot determine alpha0 (at least 3)", data.theta.len())));
     }
     let first = data.theta[0];
     // Residuals in ml, so that the sums are of order one.
-    let residual = |x: &[f64]| -> Result<Vec<f64>, String> {
+    let residual = |x: &[f64]| -> Result<Vec<f64>, cosim::Error> {
         Ok(data.theta.iter().zip(&data.volume).map(|(&t, &v)| (delivered_volume(geometry, x[0], t, first) - v) * 1e6).collect())
     };
     let s = fit::levenberg_marquardt(residual, &[40.0 * DEG], &[0.5 * DEG], &[mckibben::ALPHA_NEUTRAL - 1e-6], &Options::default())?;
@@ -191,7 +197,7 @@ pub struct NoLoadTest {
 }
 
 /// The no-load tests of §4.2 on the plant FMU (`load` = 1).
-pub fn no_load_virtual(setup: &Setup, pressures: &[f64]) -> Result<Vec<NoLoadTest>, String> {
+pub fn no_load_virtual(setup: &Setup, pressures: &[f64]) -> Result<Vec<NoLoadTest>, Error> {
     pressures
         .iter()
         .map(|&p_s| {
@@ -211,7 +217,7 @@ pub fn no_load_virtual(setup: &Setup, pressures: &[f64]) -> Result<Vec<NoLoadTes
 /// A user's no-load tests: `time [s]`, `u_v [V]`, `q_v [L/min|m3/s]`,
 /// `p_s [bar|psi|Pa]`; consecutive rows whose supply pressure agrees to 2 %
 /// with the first row of their group form one test.
-pub fn no_load_from_csv(path: &std::path::Path) -> Result<Vec<NoLoadTest>, String> {
+pub fn no_load_from_csv(path: &std::path::Path) -> Result<Vec<NoLoadTest>, Error> {
     let r = Recorded::read(path, Some(("time", "s")))?;
     let u = column_si(&r, "u_v", &["V"])?;
     let q = column_si(&r, "q_v", &["L/min", "l/min", "Lpm", "m3/s"])?;
@@ -226,14 +232,14 @@ pub fn no_load_from_csv(path: &std::path::Path) -> Result<Vec<NoLoadTest>, Strin
             }
             _ => {
                 if p[k] <= 0.0 {
-                    return Err(format!("{}: line {}: the supply pressure {} Pa must be above 0", r.source, k + 2, p[k]));
+                    return Err(Error::Invalid(format!("{}: line {}: the supply pressure {} Pa must be above 0", r.source, k + 2, p[k])));
                 }
                 tests.push(NoLoadTest { p_s: p[k], time: vec![r.time[k]], command: vec![u[k]], flow: vec![q[k]] })
             }
         }
     }
     if tests.len() < 2 {
-        return Err(format!("{}: tests at {} supply pressure(s); c_v needs at least 2", r.source, tests.len()));
+        return Err(Error::Invalid(format!("{}: tests at {} supply pressure(s); c_v needs at least 2", r.source, tests.len())));
     }
     Ok(tests)
 }
@@ -267,25 +273,27 @@ fn crossings(command: &[f64], flow: &[f64], level: f64) -> Vec<f64> {
 }
 
 /// The gain of one test, from the samples at t ≥ `from`.
-pub fn flow_gain(test: &NoLoadTest, from: f64) -> Result<GainPoint, String> {
+pub fn flow_gain(test: &NoLoadTest, from: f64) -> Result<GainPoint, Error> {
     let s = test.time.partition_point(|&t| t < from);
     let (u, q) = (&test.command[s..], &test.flow[s..]);
     let q_sat = q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let bar = test.p_s / 1e5;
     if q_sat.is_nan() || q_sat <= 0.0 {
-        return Err(format!("the test at {bar:.2} bar has no flow"));
+        return Err(Error::Invalid(format!("the test at {bar:.2} bar has no flow")));
     }
     let up = crossings(u, q, LEVEL * q_sat);
     let down = crossings(u, q, -LEVEL * q_sat);
     if up.is_empty() || down.is_empty() {
-        return Err(format!("the flow of the test at {bar:.2} bar never crosses +-40 % of its saturation flow after {from} s"));
+        return Err(Error::Invalid(format!(
+            "the flow of the test at {bar:.2} bar never crosses +-40 % of its saturation flow after {from} s"
+        )));
     }
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
     let (u_plus, u_minus) = (mean(&up), mean(&down));
     if u_plus.is_nan() || u_minus.is_nan() || u_plus <= u_minus {
-        return Err(format!(
+        return Err(Error::Invalid(format!(
             "the test at {bar:.2} bar: the flow does not rise with the command (+40 % at {u_plus} V, -40 % at {u_minus} V)"
-        ));
+        )));
     }
     Ok(GainPoint {
         p_s: test.p_s,
@@ -307,13 +315,14 @@ pub struct CvFit {
 }
 
 /// K_q0 = c_v √(p_s/2) by least squares (residuals in L/min/V).
-pub fn fit_cv(points: Vec<GainPoint>) -> Result<CvFit, String> {
+pub fn fit_cv(points: Vec<GainPoint>) -> Result<CvFit, Error> {
     if points.len() < 2 {
-        return Err(format!("{} flow gains cannot give c_v with an interval (at least 2)", points.len()));
+        return Err(Error::Invalid(format!("{} flow gains cannot give c_v with an interval (at least 2)", points.len())));
     }
     let scale = 6e4;
-    let residual =
-        |x: &[f64]| -> Result<Vec<f64>, String> { Ok(points.iter().map(|g| (x[0] * (g.p_s / 2.0).sqrt() - g.gain) * scale).collect()) };
+    let residual = |x: &[f64]| -> Result<Vec<f64>, cosim::Error> {
+        Ok(points.iter().map(|g| (x[0] * (g.p_s / 2.0).sqrt() - g.gain) * scale).collect())
+    };
     // Start from the datasheet's 1.07 L/min/(V sqrt(bar)).
     let c0 = 1.07 / hydraulics::servovalve::C_V_DISPLAY.1;
     let s = fit::levenberg_marquardt(residual, &[c0], &[1e-12], &[1e-3], &Options::default())?;

@@ -2,6 +2,7 @@
 //! the data and the model as CSV with units, the plots like Figs. 6 and 7,
 //! a summary table and report.html.
 
+use crate::Error;
 use crate::identify::{self, Alpha0Fit, CvFit, LEVEL, NoLoadTest, VolumeData};
 use cosim::format::{column, fixed, sig};
 use cosim::plot::{PALETTE, Series, Style, canvas, err, panel_styled};
@@ -14,9 +15,9 @@ const DEG: f64 = 180.0 / std::f64::consts::PI;
 /// m³/s per V → L/min/V.
 const LPM: f64 = 6e4;
 
-fn write(out: &Path, name: &str, text: &str) -> Result<(), String> {
+fn write(out: &Path, name: &str, text: &str) -> Result<(), Error> {
     let path = out.join(name);
-    std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
+    std::fs::write(&path, text).map_err(|e| Error::io(&path, e))
 }
 
 /// What was identified, for the summary and the page.
@@ -33,7 +34,7 @@ pub struct Results {
     pub set: String,
 }
 
-pub fn alpha0_files(out: &Path, geometry: &MuscleArmGeometry, fit: &Alpha0Fit, data: &VolumeData, set: &str) -> Result<(), String> {
+pub fn alpha0_files(out: &Path, geometry: &MuscleArmGeometry, fit: &Alpha0Fit, data: &VolumeData, set: &str) -> Result<(), Error> {
     let first = data.theta[0];
     let model = |t: f64| identify::delivered_volume(geometry, fit.alpha0, t, first);
     let mut csv = format!("{},{},{}\n", column("theta", "deg"), column("volume", "ml"), column("model", "ml"));
@@ -57,10 +58,10 @@ pub fn alpha0_files(out: &Path, geometry: &MuscleArmGeometry, fit: &Alpha0Fit, d
         &series,
         Style { points_only: 1, ..Style::default() },
     )?;
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
-pub fn cv_files(out: &Path, fit: &CvFit, tests: &[NoLoadTest], set: &str) -> Result<(), String> {
+pub fn cv_files(out: &Path, fit: &CvFit, tests: &[NoLoadTest], set: &str) -> Result<(), Error> {
     let mut csv = [
         column("p_s", "bar"),
         column("q_sat", "L/min"),
@@ -129,7 +130,7 @@ pub fn cv_files(out: &Path, fit: &CvFit, tests: &[NoLoadTest], set: &str) -> Res
         &b,
         Style { points_only: 1, ..Style::default() },
     )?;
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
 /// The summary rows: quantity, identified, ±95 %, unit, the FMU's value, the paper's.
@@ -170,7 +171,7 @@ pub fn summary_csv(r: &Results) -> String {
     s
 }
 
-pub fn page(r: &Results, out: &Path) -> Result<std::path::PathBuf, String> {
+pub fn page(r: &Results, out: &Path) -> Result<std::path::PathBuf, Error> {
     let mut p = Page::new(&format!("Meller et al. 2018: identification of alpha0 and c_v ({})", r.set));
     p.paragraph("The two identifications of the paper's section 4, as virtual experiments on the plant FMU or on a user's measurements, fitted by Levenberg-Marquardt least squares (cosim::fit); the intervals are 95 % confidence intervals from the Jacobian, sigma^2 (J^T J)^-1 with Student's t.");
     p.note(&format!("Made by the command {}.", command_line()));
@@ -241,6 +242,6 @@ pub fn page(r: &Results, out: &Path) -> Result<std::path::PathBuf, String> {
         )?;
     }
     let path = out.join("report.html");
-    std::fs::write(&path, p.finish()).map_err(|e| format!("{}: {e}", path.display()))?;
+    std::fs::write(&path, p.finish()).map_err(|e| Error::io(&path, e))?;
     Ok(path)
 }

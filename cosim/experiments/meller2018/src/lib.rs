@@ -18,6 +18,7 @@
 #![forbid(unsafe_code)]
 
 pub mod cli;
+mod error;
 pub mod html;
 pub mod identify;
 pub mod idreport;
@@ -28,6 +29,8 @@ pub mod robustness;
 pub mod suite;
 pub mod sweep;
 pub mod tuning;
+
+pub use error::Error;
 
 use system_spec::SystemSpec;
 
@@ -40,8 +43,8 @@ pub fn system() -> SystemSpec {
 
 /// Loads the system's FMUs from `dist` with the plant's parameter set `set`
 /// (M-CAL or M-STIFF).
-pub fn setup(dist: &std::path::Path, set: &str) -> Result<cosim::Setup, String> {
-    cosim::Setup::load(system(), dist, &[("plant", set)])
+pub fn setup(dist: &std::path::Path, set: &str) -> Result<cosim::Setup, Error> {
+    Ok(cosim::Setup::load(system(), dist, &[("plant", set)])?)
 }
 
 #[cfg(test)]

@@ -4,6 +4,7 @@
 //! and the 1/4 Hz and 1 Hz tracking with its error (like Figs. 8-10).
 //! Every title names the parameter set.
 
+use crate::Error;
 use crate::suite::{RunResult, Test};
 use cosim::Setup;
 use cosim::plot::{BLACK, PALETTE, RGBColor, Series, Style, canvas, err, panel, panel_styled};
@@ -39,7 +40,7 @@ pub fn step_window(steps: &[&RunResult]) -> (f64, f64) {
     (t0 - 0.5, (t0 + settled * 1.15 + 0.5).min(end))
 }
 
-pub fn step(setup: &Setup, results: &[RunResult], path: &Path) -> Result<(), String> {
+pub fn step(setup: &Setup, results: &[RunResult], path: &Path) -> Result<(), Error> {
     let steps: Vec<&RunResult> = results.iter().filter(|r| r.test == Test::Step).collect();
     if steps.is_empty() {
         return Ok(());
@@ -53,10 +54,10 @@ pub fn step(setup: &Setup, results: &[RunResult], path: &Path) -> Result<(), Str
     let u: Vec<Series> =
         steps.iter().map(|r| (label(setup, &r.controller), color(setup, &r.controller), window(r, "u_v", from, to, 1.0))).collect();
     panel(&bottom, &format!("Valve command, {}", set_name(setup)), "t [s]", "u_v [V]", &u)?;
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
-pub fn bode(setup: &Setup, results: &[RunResult], path: &Path) -> Result<(), String> {
+pub fn bode(setup: &Setup, results: &[RunResult], path: &Path) -> Result<(), Error> {
     let mut mag = Vec::new();
     let mut phase = Vec::new();
     let mut rms = Vec::new();
@@ -80,10 +81,10 @@ pub fn bode(setup: &Setup, results: &[RunResult], path: &Path) -> Result<(), Str
     panel_styled(&areas[0], &format!("Magnitude, {set}"), "f [Hz]", "|theta/theta_ref| [dB]", &mag, style)?;
     panel_styled(&areas[1], &format!("Phase, {set}"), "f [Hz]", "phase [deg]", &phase, style)?;
     panel_styled(&areas[2], &format!("RMS tracking error, {set}"), "f [Hz]", "RMS error [deg]", &rms, style)?;
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
-pub fn tracking(setup: &Setup, results: &[RunResult], frequency: f64, path: &Path) -> Result<(), String> {
+pub fn tracking(setup: &Setup, results: &[RunResult], frequency: f64, path: &Path) -> Result<(), Error> {
     let runs: Vec<&RunResult> = results.iter().filter(|r| r.test == Test::Sine(frequency)).collect();
     if runs.is_empty() {
         return Ok(());
@@ -104,5 +105,5 @@ pub fn tracking(setup: &Setup, results: &[RunResult], frequency: f64, path: &Pat
         })
         .collect();
     panel(&bottom, &format!("Tracking error, {set}"), "t [s]", "theta_ref - theta [deg]", &e)?;
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }

@@ -12,6 +12,7 @@
 //! plant's uncertainty moves it). A run that does not settle within the
 //! 15 s after the step counts with 15 s (censored; the count is reported).
 
+use crate::Error;
 use crate::sweep::{METRICS, MellerSweep};
 use cosim::Setup;
 use cosim::format::{column, fixed, sig};
@@ -32,10 +33,10 @@ pub const BADNESS: [(&str, &str, &str, f64); 4] = [
 pub const SETTLING_CENSOR: f64 = 15.0;
 
 /// The campaign's design around the plant's set.
-pub fn design(setup: &Setup, runs: usize, seed: u64) -> Result<Design, String> {
+pub fn design(setup: &Setup, runs: usize, seed: u64) -> Result<Design, Error> {
     let p = crate::identify::plant_parameters(setup)?;
     let u = |low: f64, high: f64| Distribution::Uniform { low, high };
-    Design::new(
+    Ok(Design::new(
         vec![
             Factor { path: "plant.m_load".into(), distribution: u(0.0, 9.07) },
             Factor { path: "plant.beta_e".into(), distribution: u(0.5 * p.beta_e, 1.5 * p.beta_e) },
@@ -43,7 +44,7 @@ pub fn design(setup: &Setup, runs: usize, seed: u64) -> Result<Design, String> {
             Factor { path: "plant.c_v".into(), distribution: u(0.8 * p.valve.c_v, 1.2 * p.valve.c_v) },
         ],
         Kind::MonteCarlo { runs, seed },
-    )
+    )?)
 }
 
 /// A metric's badness values for one controller over the rows (NaN for
@@ -151,11 +152,11 @@ impl Analysis {
 
 /// Runs the campaign into `out` (resuming an interrupted one) and writes
 /// the report. Returns the analysis and the wall time of the sweep.
-pub fn campaign(setup: &Setup, runs: usize, seed: u64, threads: usize, out: &Path, progress: bool) -> Result<(Analysis, f64), String> {
+pub fn campaign(setup: &Setup, runs: usize, seed: u64, threads: usize, out: &Path, progress: bool) -> Result<(Analysis, f64), Error> {
     let controllers: Vec<String> = setup.spec.variants.iter().map(|v| v.key.clone()).collect();
     let evaluator = MellerSweep::new(setup, controllers.clone(), Vec::new())?;
     let design = design(setup, runs, seed)?;
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
     let table = out.join("sweep.csv");
     let started = std::time::Instant::now();
     let text = sweep::run(&design, &evaluator, &sweep::Options { threads, points: None, out: Some(table.clone()), progress })?;
@@ -164,7 +165,7 @@ pub fn campaign(setup: &Setup, runs: usize, seed: u64, threads: usize, out: &Pat
     let rows = sweep::read_rows(&text, &header, design.factors.len(), &table.display().to_string())?;
     let outputs = cosim::sweep::Evaluator::outputs(&evaluator);
     let analysis = analyse(&rows, &outputs, &controllers);
-    std::fs::write(out.join("summary.csv"), analysis.csv()).map_err(|e| format!("{}: {e}", out.display()))?;
+    std::fs::write(out.join("summary.csv"), analysis.csv()).map_err(|e| Error::io(out, e))?;
     plots(setup, &analysis, &rows, &outputs, out)?;
     page(setup, &design, &analysis, wall, threads, out)?;
     Ok((analysis, wall))
@@ -174,7 +175,7 @@ fn label(setup: &Setup, key: &str) -> String {
     setup.spec.variant(key).map_or(key.to_owned(), |v| v.label.clone())
 }
 
-fn plots(setup: &Setup, a: &Analysis, rows: &[Row], outputs: &[(String, String)], out: &Path) -> Result<(), String> {
+fn plots(setup: &Setup, a: &Analysis, rows: &[Row], outputs: &[(String, String)], out: &Path) -> Result<(), Error> {
     let set = setup.set("plant").map_or("defaults".to_owned(), |(n, _)| n.clone());
     let path = out.join("boxes.svg");
     {
@@ -199,10 +200,10 @@ fn plots(setup: &Setup, a: &Analysis, rows: &[Row], outputs: &[(String, String)]
             .collect();
         cosim::plot::histogram_panel(area, &format!("{title}, {set}"), &format!("{title} [{unit}]"), &samples, 30)?;
     }
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
-fn page(setup: &Setup, design: &Design, a: &Analysis, wall: f64, threads: usize, out: &Path) -> Result<(), String> {
+fn page(setup: &Setup, design: &Design, a: &Analysis, wall: f64, threads: usize, out: &Path) -> Result<(), Error> {
     let set = setup.set("plant").map_or("defaults".to_owned(), |(n, _)| n.clone());
     let mut p = Page::new(&format!("Meller et al. 2018: robustness of the three controllers ({} plants around {set})", a.runs));
     p.paragraph(&format!(
@@ -271,7 +272,7 @@ fn page(setup: &Setup, design: &Design, a: &Analysis, wall: f64, threads: usize,
     p.note(
         "Files: sweep.csv (every point: sampled parameters and the metrics of every controller, SI), summary.csv (the statistics above).",
     );
-    std::fs::write(out.join("report.html"), p.finish()).map_err(|e| format!("{}: {e}", out.display()))
+    std::fs::write(out.join("report.html"), p.finish()).map_err(|e| Error::io(out, e))
 }
 
 /// Which controller is most robust, in words.

@@ -3,6 +3,7 @@
 //! are wired from the system declaration; this module only says which
 //! runs, what to log, and how to measure them (metrics of `cosim`).
 
+use crate::Error;
 use cosim::metrics::{self, FrequencyPoint, StepMetrics};
 use cosim::{Setup, Trace};
 use signals::Shape;
@@ -83,7 +84,7 @@ impl RunResult {
 }
 
 /// The closed loop for the whole duration of the test, logged every step.
-pub fn run(setup: &Setup, controller: &str, test: Test, gains: &[(String, f64)]) -> Result<RunResult, String> {
+pub fn run(setup: &Setup, controller: &str, test: Test, gains: &[(String, f64)]) -> Result<RunResult, Error> {
     run_for(setup, controller, test, gains, None, 1)
 }
 
@@ -96,7 +97,7 @@ pub fn run_for(
     gains: &[(String, f64)],
     duration: Option<f64>,
     every: usize,
-) -> Result<RunResult, String> {
+) -> Result<RunResult, Error> {
     let settings: Vec<(String, f64)> = gains.iter().map(|(n, v)| (format!("controller.{n}"), *v)).collect();
     run_with(setup, controller, test, &settings, duration, every)
 }
@@ -110,7 +111,7 @@ pub fn run_with(
     settings: &[(String, f64)],
     duration: Option<f64>,
     every: usize,
-) -> Result<RunResult, String> {
+) -> Result<RunResult, Error> {
     let (run, shape, duration) = prepare(setup, controller, test, settings, duration, every)?;
     let trace = run.execute()?;
     Ok(RunResult { controller: controller.to_owned(), test, shape, duration, trace })
@@ -125,18 +126,18 @@ pub fn prepare<'a>(
     settings: &[(String, f64)],
     duration: Option<f64>,
     every: usize,
-) -> Result<(cosim::Run<'a>, Shape, f64), String> {
+) -> Result<(cosim::Run<'a>, Shape, f64), Error> {
     let mut run = setup.run(test.experiment())?.variant(controller)?;
     if let Test::Sine(f) = test {
         let Some(&Shape::Sine { offset, amplitude, phase, .. }) = run.shape_of("theta_ref") else {
-            return Err("the sine experiment must shape theta_ref as a sine".into());
+            return Err(Error::Invalid("the sine experiment must shape theta_ref as a sine".into()));
         };
         run = run.shape("theta_ref", Shape::Sine { offset, amplitude, frequency: f, phase });
     }
     for (path, value) in settings {
         run = run.set(path, *value);
     }
-    let shape = run.shape_of("theta_ref").cloned().ok_or("no theta_ref signal")?;
+    let shape = run.shape_of("theta_ref").cloned().ok_or_else(|| Error::Invalid("no theta_ref signal".into()))?;
     let duration = duration.unwrap_or(setup.spec.experiment(test.experiment())?.stop_time);
     let run = run
         .stop_time(duration)
@@ -159,7 +160,7 @@ pub fn suite(
     gains: &[(String, f64)],
     threads: usize,
     progress: &(dyn Fn(usize, &str) + Sync),
-) -> Result<Vec<RunResult>, String> {
+) -> Result<Vec<RunResult>, Error> {
     let jobs: Vec<(&str, Test)> = controllers.iter().flat_map(|c| tests.iter().map(move |&t| (c.as_str(), t))).collect();
     let results = cosim::parallel::map(&jobs, threads, &|&(c, t)| run(setup, c, t, gains), &|done, &(c, t), _| {
         progress(done, &format!("{c} {}", t.key()))

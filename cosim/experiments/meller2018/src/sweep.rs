@@ -4,6 +4,7 @@
 //! measured by the suite's own metrics (`suite::RunResult`, on
 //! `cosim::metrics`).
 
+use crate::Error;
 use crate::suite::{self, Test};
 use cosim::Setup;
 use cosim::sweep::Evaluator;
@@ -26,24 +27,24 @@ pub struct MellerSweep<'a> {
 }
 
 impl<'a> MellerSweep<'a> {
-    pub fn new(setup: &'a Setup, controllers: Vec<String>, gains: Vec<(String, f64)>) -> Result<MellerSweep<'a>, String> {
+    pub fn new(setup: &'a Setup, controllers: Vec<String>, gains: Vec<(String, f64)>) -> Result<MellerSweep<'a>, Error> {
         if controllers.is_empty() {
-            return Err("--controllers: name at least one (pi, piff, pipff)".into());
+            return Err(Error::Invalid("--controllers: name at least one (pi, piff, pipff)".into()));
         }
         for c in &controllers {
-            setup.spec.variant(c).map_err(|e| format!("--controllers {c}: {e}"))?;
+            setup.spec.variant(c).map_err(|e| Error::Invalid(format!("--controllers {c}: {e}")))?;
         }
         Ok(MellerSweep { setup, controllers, gains, step: true, sine: true })
     }
 
     /// Only some experiments: `step`, `sine1` (comma-separated).
-    pub fn experiments(mut self, list: &[String]) -> Result<Self, String> {
+    pub fn experiments(mut self, list: &[String]) -> Result<Self, Error> {
         if list.is_empty() {
-            return Err("--experiments: name at least one of step, sine1".into());
+            return Err(Error::Invalid("--experiments: name at least one of step, sine1".into()));
         }
         for e in list {
             if !matches!(e.as_str(), "step" | "sine1") {
-                return Err(format!("--experiments {e}: no such experiment (step: the Eq. 9 step, sine1: the 1 Hz sine)"));
+                return Err(Error::Invalid(format!("--experiments {e}: no such experiment (step: the Eq. 9 step, sine1: the 1 Hz sine)")));
             }
         }
         self.step = list.iter().any(|e| e == "step");
@@ -73,13 +74,17 @@ impl<'a> MellerSweep<'a> {
     fn variable(
         &self,
         path: &str,
-    ) -> Result<(&fmi2_schema::model_description::ModelDescription, &fmi2_schema::model_description::ScalarVariable), String> {
-        let (inst, var) = path.split_once('.').ok_or(format!("`{path}` must be instance.variable (plant.beta_e)"))?;
-        let md =
-            &self.setup.fmu(inst).map_err(|_| format!("`{path}`: the system has no component `{inst}` (plant, controller, reference)"))?.md;
-        let v = md.variable(var).ok_or(format!("`{path}`: {inst} has no variable `{var}`"))?;
+    ) -> Result<(&fmi2_schema::model_description::ModelDescription, &fmi2_schema::model_description::ScalarVariable), Error> {
+        let (inst, var) =
+            path.split_once('.').ok_or_else(|| Error::Invalid(format!("`{path}` must be instance.variable (plant.beta_e)")))?;
+        let md = &self
+            .setup
+            .fmu(inst)
+            .map_err(|_| Error::Invalid(format!("`{path}`: the system has no component `{inst}` (plant, controller, reference)")))?
+            .md;
+        let v = md.variable(var).ok_or_else(|| Error::Invalid(format!("`{path}`: {inst} has no variable `{var}`")))?;
         if v.causality != "parameter" {
-            return Err(format!("`{path}` is a {} {}, not a parameter", v.variability, v.causality));
+            return Err(Error::Invalid(format!("`{path}` is a {} {}, not a parameter", v.variability, v.causality)));
         }
         Ok((md, v))
     }
@@ -90,19 +95,20 @@ impl Evaluator for MellerSweep<'_> {
         self.controllers.iter().flat_map(|c| self.metrics().map(move |(m, u)| (format!("{c}.{m}"), (*u).to_owned()))).collect()
     }
 
-    fn evaluate(&self, parameters: &[(String, f64)]) -> Result<Vec<f64>, String> {
+    fn evaluate(&self, parameters: &[(String, f64)]) -> Result<Vec<f64>, cosim::Error> {
         let settings = self.settings(parameters);
         let mut out = Vec::new();
         let nan = f64::NAN;
         for c in &self.controllers {
             for test in self.tests() {
                 let what = if test == Test::Step { "step" } else { "sine 1 Hz" };
-                let run = suite::run_with(self.setup, c, test, &settings, None, 1).map_err(|e| format!("{c} {what}: {e}"))?;
+                let run = suite::run_with(self.setup, c, test, &settings, None, 1)
+                    .map_err(|e| cosim::Error::from(e).within(format!("{c} {what}")))?;
                 if test == Test::Step {
                     let m = run.step_metrics();
                     out.extend([m.rise.unwrap_or(nan), m.settling.unwrap_or(nan), m.overshoot]);
                 } else {
-                    let f = run.frequency_point().ok_or("a sine without a frequency point")?;
+                    let f = run.frequency_point().ok_or_else(|| cosim::Error::Invalid("a sine without a frequency point".into()))?;
                     out.extend([f.magnitude_db, f.phase_deg, f.rms_error]);
                 }
             }
@@ -126,13 +132,13 @@ impl Evaluator for MellerSweep<'_> {
         )
     }
 
-    fn parameter_unit(&self, path: &str) -> Result<String, String> {
+    fn parameter_unit(&self, path: &str) -> Result<String, cosim::Error> {
         let (_, v) = self.variable(path)?;
         Ok(v.unit().unwrap_or("").to_owned())
     }
 
-    fn to_si(&self, path: &str, value: f64, unit: &str) -> Result<f64, String> {
+    fn to_si(&self, path: &str, value: f64, unit: &str) -> Result<f64, cosim::Error> {
         let (md, v) = self.variable(path)?;
-        md.to_si(v, value, unit)
+        md.to_si(v, value, unit).map_err(cosim::Error::Invalid)
     }
 }

@@ -9,6 +9,7 @@
 //! FMUs: P-only control, a set-point step of 1°, τ_c = 0, and the gain at
 //! which the oscillation neither grows nor decays.
 
+use crate::Error;
 use cosim::Setup;
 use fmi2_schema::ModelDescription;
 use fmi2_schema::ssv::ParameterValue;
@@ -38,7 +39,8 @@ impl Tuning {
 /// The plant's parameters as its FMU declares them (start values of its
 /// model description), with the values of a parameter set on top, and
 /// without Coulomb friction (left out of the linearisation, docs/meller2018.md).
-pub fn plant_parameters(md: &ModelDescription, set: &[(String, ParameterValue)]) -> Result<PlantParameters, String> {
+pub fn plant_parameters(md: &ModelDescription, set: &[(String, ParameterValue)]) -> Result<PlantParameters, Error> {
+    // The physics crate's lookup reports its reasons as text.
     let get = |name: &str| -> Result<f64, String> {
         if let Some((_, v)) = set.iter().find(|(n, _)| n == name) {
             return v.as_f64().ok_or(format!("`{name}` in the parameter set is not a number"));
@@ -46,7 +48,7 @@ pub fn plant_parameters(md: &ModelDescription, set: &[(String, ParameterValue)])
         let v = md.variable(name).ok_or(format!("the plant has no parameter `{name}`"))?;
         v.numeric_start().ok_or(format!("`{name}` has no start value"))
     };
-    Ok(PlantParameters { tau_c: 0.0, ..PlantParameters::from_lookup(get)? })
+    Ok(PlantParameters { tau_c: 0.0, ..PlantParameters::from_lookup(get).map_err(Error::Invalid)? })
 }
 
 type C64 = Complex<f64>;
@@ -60,7 +62,7 @@ fn transfer(a: &Matrix4<f64>, b: &Vector4<f64>, c: &Vector4<f64>, w: f64) -> C64
 
 /// Frequency (rad/s) where the unwrapped phase of `g` first reaches −180°,
 /// and |g| there.
-fn phase_crossover(g: impl Fn(f64) -> C64) -> Result<(f64, f64), String> {
+fn phase_crossover(g: impl Fn(f64) -> C64) -> Result<(f64, f64), Error> {
     let phase = |w: f64| g(w).arg();
     let mut unwrapped = phase(0.1);
     let mut w_prev = 0.1;
@@ -91,7 +93,7 @@ fn phase_crossover(g: impl Fn(f64) -> C64) -> Result<(f64, f64), String> {
         unwrapped = p;
         w_prev = w;
     }
-    Err("the loop phase never reaches -180 deg".into())
+    Err(Error::Invalid("the loop phase never reaches -180 deg".into()))
 }
 
 fn delay(w: f64, ts: f64) -> C64 {
@@ -99,7 +101,7 @@ fn delay(w: f64, ts: f64) -> C64 {
 }
 
 /// (a) for the angle PI: G(s) = θ/u_v with the half-sample delay.
-pub fn linear_pi(p: &PlantParameters, theta: f64, ts: f64) -> Result<Tuning, String> {
+pub fn linear_pi(p: &PlantParameters, theta: f64, ts: f64) -> Result<Tuning, Error> {
     let a = HydraulicArm::new(p).linearise(theta);
     let b = Vector4::new(0.0, 0.0, 0.0, 1.0 / p.valve.tau_v);
     let (w, mag) = phase_crossover(|w| transfer(&a, &b, &Vector4::x(), w) * delay(w, ts))?;
@@ -108,7 +110,7 @@ pub fn linear_pi(p: &PlantParameters, theta: f64, ts: f64) -> Result<Tuning, Str
 
 /// (a) for the cascade's outer loop: θ/p_ref with the inner P loop closed
 /// (u_v = Kp_inner (p_ref − p_m)), the half-sample delay in the outer loop.
-pub fn linear_outer(p: &PlantParameters, theta: f64, ts: f64, kp_inner: f64) -> Result<Tuning, String> {
+pub fn linear_outer(p: &PlantParameters, theta: f64, ts: f64, kp_inner: f64) -> Result<Tuning, Error> {
     let mut a = HydraulicArm::new(p).linearise(theta);
     let bu = 1.0 / p.valve.tau_v;
     a[(3, 2)] -= bu * kp_inner;
@@ -120,7 +122,7 @@ pub fn linear_outer(p: &PlantParameters, theta: f64, ts: f64, kp_inner: f64) -> 
 /// Growth of the oscillation after a 1° set-point step under P-only control
 /// with gain `k` (per rad): the ratio of late to early peak-to-peak
 /// amplitude per period (1 = sustained), and the mean period.
-pub fn p_only_response(setup: &Setup, controller: &str, k: f64) -> Result<(f64, f64), String> {
+pub fn p_only_response(setup: &Setup, controller: &str, k: f64) -> Result<(f64, f64), Error> {
     let (t_step, t_end) = (1.0, 6.0);
     let from = -10.0 * (PI / 180.0);
     let to = -9.0 * (PI / 180.0);
@@ -158,7 +160,7 @@ pub fn p_only_response(setup: &Setup, controller: &str, k: f64) -> Result<(f64, 
 
 /// (b) bisection on the P gain for a sustained oscillation (growth ratio 1
 /// per period), starting from a bracket around `guess`.
-pub fn nonlinear(setup: &Setup, controller: &str, guess: f64) -> Result<Tuning, String> {
+pub fn nonlinear(setup: &Setup, controller: &str, guess: f64) -> Result<Tuning, Error> {
     let (mut lo, mut hi) = (0.5 * guess, 2.0 * guess);
     let mut period = f64::NAN;
     for _ in 0..14 {
@@ -179,7 +181,7 @@ pub fn nonlinear(setup: &Setup, controller: &str, guess: f64) -> Result<Tuning, 
 
 /// Whether the variant `controller` is the cascade (mode 3): its outer
 /// gains are Kp_outer and Ki_outer.
-pub fn cascade(setup: &Setup, controller: &str) -> Result<bool, String> {
+pub fn cascade(setup: &Setup, controller: &str) -> Result<bool, Error> {
     let v = setup.spec.variant(controller)?;
     Ok(v.parameters.iter().any(|(p, x)| p == "controller.mode" && x.as_f64() == Some(3.0)))
 }

@@ -81,7 +81,7 @@ fn temp(name: &str, text: &str) -> PathBuf {
 
 #[test]
 fn bad_tables_are_refused_with_what_is_wrong() {
-    let e = |name: &str, text: &str| id::alpha0_from_csv(&temp(name, text)).unwrap_err();
+    let e = |name: &str, text: &str| id::alpha0_from_csv(&temp(name, text)).unwrap_err().to_string();
     assert!(e("a.csv", "theta [deg],vol [ml]\n-40,0\n-30,10\n").ends_with("a.csv: no column `volume` (it has `theta`: vol)"));
     assert!(
         e("b.csv", "theta [deg],volume [ml]\n-40,0\n-45,10\n")
@@ -94,7 +94,7 @@ fn bad_tables_are_refused_with_what_is_wrong() {
         e("d.csv", "theta [deg],volume [gal]\n-40,0\n-30,1\n")
             .ends_with("d.csv: column `volume` must be in one of ml, mL, cm3, L, m3 (it is `[gal]`)")
     );
-    let c = |name: &str, text: &str| id::no_load_from_csv(&temp(name, text)).unwrap_err();
+    let c = |name: &str, text: &str| id::no_load_from_csv(&temp(name, text)).unwrap_err().to_string();
     assert!(c("e.csv", "time [s],u_v [V],q_v [L/min]\n0,0,0\n1,1,1\n").ends_with("e.csv: no column `p_s` (it has `time`: u_v, q_v)"));
     assert!(
         c("f.csv", "time [s],u_v [V],q_v [L/min],p_s [bar]\n0,0,0,3\n1,1,1,3\n")
@@ -134,5 +134,5 @@ fn the_general_fit_recovers_a_known_parameter_of_the_closed_loop() {
     // A parameter that does not exist is named before any fit.
     let bad = FitProblem { parameters: vec![FitParameter { path: "plant.nope".into(), lower: 0.0, upper: 1.0, start: 0.5 }], ..problem };
     let e = fit_system(&build, &recorded, &bad, &Options::default()).unwrap_err();
-    assert!(e.contains("plant.nope"), "{e}");
+    assert!(e.to_string().contains("plant.nope"), "{e}");
 }

@@ -3,6 +3,7 @@
 //! the physical loops, the limit cycles and their detuning, the valve's
 //! characteristic.
 
+use crate::Error;
 use crate::identification::{self, Identification};
 use crate::loops::{self, Detuning, LoopRun};
 use crate::{characteristic, paper};
@@ -80,8 +81,9 @@ fn regulator_controller_gains(s: &PidSettings) -> Vec<(String, f64)> {
     g
 }
 
-fn settings(kind: ControllerKind, m: &cosim::identify::Fopdt) -> Result<PidSettings, String> {
-    ziegler_nichols(m, kind, ZnForm::AstromHagglund).ok_or_else(|| format!("no Ziegler-Nichols setting for {kind:?} of {m:?}"))
+fn settings(kind: ControllerKind, m: &cosim::identify::Fopdt) -> Result<PidSettings, Error> {
+    ziegler_nichols(m, kind, ZnForm::AstromHagglund)
+        .ok_or_else(|| Error::Invalid(format!("no Ziegler-Nichols setting for {kind:?} of {m:?}")))
 }
 
 enum Job {
@@ -98,7 +100,7 @@ enum Done {
 }
 
 /// Runs the study on `threads` threads; `progress(n, total, name)` after each job.
-pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Result<Study, String> {
+pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usize, &str) + Sync)) -> Result<Study, Error> {
     let setups: Vec<Setup> = SETS.iter().map(|s| crate::setup(dist, s)).collect::<Result<_, _>>()?;
     let blackbox_setup = crate::blackbox_setup(dist)?;
     // 1. The open-loop step on each set, and the regulators' step on P-CAL.
@@ -107,7 +109,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
     let records = cosim::parallel::map(
         &steps,
         threads,
-        &|s: &Option<&Setup>| -> Result<Identification, String> {
+        &|s: &Option<&Setup>| -> Result<Identification, Error> {
             let r = match s {
                 Some(s) => {
                     identification::valve_step(s.fmu("plant")?, &set_values(s), "phi_m", valve_step(STEP_FROM, STEP_TO, s.step_size))?
@@ -129,7 +131,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
         &|_, _, _| {},
     );
     let mut identification: Vec<Identification> = records.into_iter().collect::<Result<_, _>>()?;
-    let regulators = identification.pop().ok_or("no regulator step")?;
+    let regulators = identification.pop().ok_or_else(|| Error::Invalid("no regulator step".into()))?;
     // 2. Their Ziegler–Nichols gains.
     let gains: Vec<Vec<PidSettings>> = identification
         .iter()
@@ -168,7 +170,7 @@ pub fn run(dist: &std::path::Path, threads: usize, progress: &(dyn Fn(usize, usi
         Job::Blackbox { variant, .. } => format!("black box {variant}"),
         Job::Characteristic { set } => format!("{} valve characteristic", SETS[*set]),
     };
-    let execute = |j: &Job| -> Result<Done, String> {
+    let execute = |j: &Job| -> Result<Done, Error> {
         Ok(match j {
             Job::Physical { set, experiment, variant, gains } => {
                 Done::Run(Box::new(loops::physical(&setups[*set], experiment, variant, gains)?))

@@ -3,6 +3,7 @@
 //! air flows, so the pressures the pair rests at when initialization ends
 //! at `u_start` = u are the blocked-port pressures at u.
 
+use crate::Error;
 use cosim::Setup;
 use cosim::system::Value;
 
@@ -11,7 +12,7 @@ use cosim::system::Value;
 /// (u (V), p1 (Pa), p2 (Pa)) at each voltage.
 pub type Pressures = Vec<(f64, f64, f64)>;
 
-pub fn blocked_port_pressures(setup: &Setup, voltages: &[f64]) -> Result<Pressures, String> {
+pub fn blocked_port_pressures(setup: &Setup, voltages: &[f64]) -> Result<Pressures, Error> {
     let mut out = Vec::new();
     for &u in voltages {
         let mut sys = setup.alone("plant")?;
@@ -22,8 +23,8 @@ pub fn blocked_port_pressures(setup: &Setup, voltages: &[f64]) -> Result<Pressur
         // One step is enough: the state of rest is reported from the start.
         match sys.run(0.0, setup.step_size, setup.step_size) {
             Ok(trace) => out.push((u, trace.column("p1")[0], trace.column("p2")[0])),
-            Err(e) if e.contains("u_start") => continue,
-            Err(e) => return Err(e),
+            Err(e) if e.to_string().contains("u_start") => continue,
+            Err(e) => return Err(e.into()),
         }
     }
     Ok(out)

@@ -2,6 +2,7 @@
 //! `cosim takosoglu identify` (the identification alone, on the plant FMU,
 //! on any FMU with its interface such as the bench proxy, or on a CSV).
 
+use crate::Error;
 use crate::campaign::{self, SETS};
 use crate::{html, identification, plots, report};
 use clap::{Args, Subcommand};
@@ -36,10 +37,10 @@ struct StudyArgs {
     threads: u16,
 }
 
-fn voltage(s: &str) -> Result<f64, String> {
+fn voltage(s: &str) -> Result<f64, Error> {
     match s.trim().trim_end_matches('V').trim().parse::<f64>() {
         Ok(v) if (0.0..=10.0).contains(&v) => Ok(v),
-        _ => Err(format!("`{s}` is not a valve voltage in 0 ... 10 V")),
+        _ => Err(Error::Invalid(format!("`{s}` is not a valve voltage in 0 ... 10 V"))),
     }
 }
 
@@ -67,32 +68,32 @@ struct IdentifyArgs {
     to: f64,
 }
 
-pub fn run(cmd: Command) -> Result<(), String> {
+pub fn run(cmd: Command) -> Result<(), Error> {
     match cmd.action {
         Some(Action::Identify(a)) => identify(a),
         None => study(cmd.study),
     }
 }
 
-fn identify(a: IdentifyArgs) -> Result<(), String> {
+fn identify(a: IdentifyArgs) -> Result<(), Error> {
     if a.from == a.to {
-        return Err(format!("--from and --to are both {} V: no step", a.from));
+        return Err(Error::Invalid(format!("--from and --to are both {} V: no step", a.from)));
     }
     if !SETS.contains(&a.set.as_str()) {
-        return Err(format!("--set {}: the plant has the sets {}", a.set, SETS.join(", ")));
+        return Err(Error::Invalid(format!("--set {}: the plant has the sets {}", a.set, SETS.join(", "))));
     }
     let record = match (&a.csv, &a.fmu) {
         (Some(csv), _) => identification::from_csv(csv)?,
         (None, Some(path)) => {
-            let fmu = cosim::Fmu::load(path)?;
+            let fmu = cosim::Fmu::load(path).map_err(cosim::Error::from)?;
             let output = if fmu.md.variable("phi_m").is_some() { "phi_m" } else { "phi" };
             let mut values = Vec::new();
             for p in &a.params {
-                let (name, value) = p.split_once('=').ok_or(format!("--param {p}: expected NAME=VALUE"))?;
+                let (name, value) = p.split_once('=').ok_or_else(|| Error::Invalid(format!("--param {p}: expected NAME=VALUE")))?;
                 if fmu.md.variable(name.trim()).is_none() {
-                    return Err(format!("--param {p}: {} has no variable `{}`", fmu.model_identifier(), name.trim()));
+                    return Err(Error::Invalid(format!("--param {p}: {} has no variable `{}`", fmu.model_identifier(), name.trim())));
                 }
-                let (value, unit) = cosim::system::number_with_unit(value).map_err(|e| format!("--param {p}: {e}"))?;
+                let (value, unit) = cosim::system::number_with_unit(value).map_err(|e| Error::Invalid(format!("--param {p}: {e}")))?;
                 values.push((name.trim().to_owned(), cosim::system::Value::Number { value, unit }));
             }
             identification::valve_step(&fmu, &values, output, campaign::valve_step(a.from, a.to, 1e-3))?
@@ -131,7 +132,7 @@ fn identify(a: IdentifyArgs) -> Result<(), String> {
     Ok(())
 }
 
-fn study(a: StudyArgs) -> Result<(), String> {
+fn study(a: StudyArgs) -> Result<(), Error> {
     let started = Instant::now();
     let bar_total = std::sync::OnceLock::new();
     let bar: std::sync::OnceLock<cosim::progress::Progress> = std::sync::OnceLock::new();
@@ -161,11 +162,11 @@ fn study(a: StudyArgs) -> Result<(), String> {
     write_all(&study, &a.out, &tables, wall)
 }
 
-fn write_all(study: &campaign::Study, out: &Path, tables: &[report::Table], wall: f64) -> Result<(), String> {
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+fn write_all(study: &campaign::Study, out: &Path, tables: &[report::Table], wall: f64) -> Result<(), Error> {
+    std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
     let write = |name: &str, text: String| {
         let path = out.join(name);
-        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
+        std::fs::write(&path, text).map_err(|e| Error::io(&path, e))
     };
     for t in tables.iter().chain([&report::characteristic(study)]) {
         write(&format!("{}.csv", t.id.replace('-', "_")), t.csv())?;

@@ -4,13 +4,14 @@
 //! detuning, the two-regulator verdict, every plot, the parameters, the
 //! FMUs and the command.
 
+use crate::Error;
 use crate::campaign::Study;
 use crate::paper;
 use crate::report;
 use cosim::report::{FMU_HEADER, PARAMETER_HEADER, Page, command_line, fmu_rows, parameter_rows};
 use std::path::Path;
 
-pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf, String> {
+pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf, Error> {
     let mut page = Page::new("Takosoglu 2020: the antagonistic pneumatic muscle pair, identified and tuned by Ziegler and Nichols");
     page.paragraph(&format!("{}. Paper: {}.", study.spec().description, study.spec().paper));
     page.note(&format!("Made by the command {} in {wall:.2} s of wall time, at a 1 ms communication step.", command_line()));
@@ -68,6 +69,6 @@ pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf,
     page.heading("FMUs");
     page.table("fmus", "The packaged FMUs of the physical loop", &FMU_HEADER, &fmu_rows(setup));
     let path = out.join("report.html");
-    std::fs::write(&path, page.finish()).map_err(|e| format!("{}: {e}", path.display()))?;
+    std::fs::write(&path, page.finish()).map_err(|e| Error::io(&path, e))?;
     Ok(path)
 }

@@ -7,6 +7,7 @@
 //! FMU with the plant's interface (its bench proxy: the rig itself), or
 //! from a user's CSV (`time (s)`, `u (V)`, `phi (rad)` or `phi (deg)`).
 
+use crate::Error;
 use cosim::identify::{self, ControllerKind, Fopdt, LeastSquares, PidSettings, Tangent, TangentOptions, ZnForm};
 use cosim::system::{Order, Value};
 use cosim::{Fmu, System};
@@ -38,7 +39,7 @@ pub struct ValveStep {
 /// `from` V (`u_start`, where the FMU has it), `output` (the sensor's
 /// `phi_m`) recorded at every communication step. `parameters` (name,
 /// value) are set where the FMU has them (a proxy has none of the plant's).
-pub fn valve_step(fmu: &Fmu, parameters: &[(String, Value)], output: &str, test: ValveStep) -> Result<Record, String> {
+pub fn valve_step(fmu: &Fmu, parameters: &[(String, Value)], output: &str, test: ValveStep) -> Result<Record, Error> {
     let ValveStep { from, to, t_step, t_end, h } = test;
     let mut sys = System::new();
     sys.add("plant", fmu)?;
@@ -77,7 +78,7 @@ pub struct RegulatorStep {
 
 /// The regulators' open-loop step on the plant FMU; the record's input is
 /// the pressure difference p1_cmd − p2_cmd (Pa).
-pub fn regulator_step(fmu: &Fmu, parameters: &[(String, Value)], test: RegulatorStep) -> Result<Record, String> {
+pub fn regulator_step(fmu: &Fmu, parameters: &[(String, Value)], test: RegulatorStep) -> Result<Record, Error> {
     let RegulatorStep { p_mean, dp, t_step, t_end, h } = test;
     let mut sys = System::new();
     sys.add("plant", fmu)?;
@@ -109,16 +110,18 @@ pub fn regulator_step(fmu: &Fmu, parameters: &[(String, Value)], test: Regulator
 
 /// A step response a user recorded: columns `time [s]`, `u [V]` and
 /// `phi [rad]` or `phi [deg]` (checked by `cosim::recorded`).
-pub fn from_csv(path: &std::path::Path) -> Result<Record, String> {
+pub fn from_csv(path: &std::path::Path) -> Result<Record, Error> {
     let r = cosim::recorded::Recorded::read(path, Some(("time", "s")))?;
     let u = r.column("u")?.to_vec();
     if r.unit("u") != Some("V") {
-        return Err(format!("{}: the column `u` must be in V, not `{}`", r.source, r.unit("u").unwrap_or("")));
+        return Err(Error::Invalid(format!("{}: the column `u` must be in V, not `{}`", r.source, r.unit("u").unwrap_or(""))));
     }
     let scale = match r.unit("phi") {
         Some("rad") => 1.0,
         Some("deg") => std::f64::consts::PI / 180.0,
-        other => return Err(format!("{}: the column `phi` must be in rad or deg, not `{}`", r.source, other.unwrap_or(""))),
+        other => {
+            return Err(Error::Invalid(format!("{}: the column `phi` must be in rad or deg, not `{}`", r.source, other.unwrap_or(""))));
+        }
     };
     let y = r.column("phi")?.iter().map(|x| x * scale).collect();
     Ok(Record { t: r.time.clone(), u, y, source: r.source.clone() })
@@ -140,8 +143,8 @@ impl Identification {
     }
 }
 
-pub fn identify(record: Record) -> Result<Identification, String> {
-    let what = |e: identify::IdentifyError| format!("{}: {e}", record.source);
+pub fn identify(record: Record) -> Result<Identification, Error> {
+    let what = |e: identify::IdentifyError| cosim::Error::from(e).within(record.source.clone());
     let step = identify::detect_step(&record.t, &record.u).map_err(what)?;
     let tangent = identify::tangent(&record.t, &record.u, &record.y, step, TangentOptions::default()).map_err(what)?;
     let least_squares = identify::least_squares(&record.t, &record.u, &record.y, step, tangent.model).map_err(what)?;

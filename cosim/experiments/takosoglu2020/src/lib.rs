@@ -21,12 +21,15 @@
 pub mod campaign;
 pub mod characteristic;
 pub mod cli;
+mod error;
 pub mod html;
 pub mod identification;
 pub mod loops;
 pub mod paper;
 pub mod plots;
 pub mod report;
+
+pub use error::Error;
 
 use system_spec::SystemSpec;
 
@@ -44,13 +47,13 @@ pub fn blackbox_system() -> SystemSpec {
 }
 
 /// The physical loop's FMUs from `dist` with the plant's set (P-CAL or P-NOM).
-pub fn setup(dist: &std::path::Path, set: &str) -> Result<cosim::Setup, String> {
-    cosim::Setup::load(system(), dist, &[("plant", set)])
+pub fn setup(dist: &std::path::Path, set: &str) -> Result<cosim::Setup, Error> {
+    Ok(cosim::Setup::load(system(), dist, &[("plant", set)])?)
 }
 
 /// The black-box loop's FMUs from `dist`.
-pub fn blackbox_setup(dist: &std::path::Path) -> Result<cosim::Setup, String> {
-    cosim::Setup::load(blackbox_system(), dist, &[])
+pub fn blackbox_setup(dist: &std::path::Path) -> Result<cosim::Setup, Error> {
+    Ok(cosim::Setup::load(blackbox_system(), dist, &[])?)
 }
 
 #[cfg(test)]

@@ -3,6 +3,7 @@
 //! wired from its declaration; their step metrics, the paper's indices
 //! (§3, Table 3), limit cycles, and the detuning that removes a cycle.
 
+use crate::Error;
 use cosim::metrics::{self, Indices, Oscillation, StepMetrics};
 use cosim::{Setup, Trace};
 use signals::Shape;
@@ -33,12 +34,12 @@ fn gains_of(gains: &[(String, f64)]) -> Vec<(String, f64)> {
 
 /// The physical loop: `experiment` (step or ramp) with `variant`, the gains
 /// set on the controller.
-pub fn physical(setup: &Setup, experiment: &str, variant: &str, gains: &[(String, f64)]) -> Result<LoopRun, String> {
+pub fn physical(setup: &Setup, experiment: &str, variant: &str, gains: &[(String, f64)]) -> Result<LoopRun, Error> {
     let mut run = setup.run(experiment)?.variant(variant)?;
     for (name, value) in gains {
         run = run.set(&format!("controller.{name}"), *value);
     }
-    let shape = run.shape_of("phi_ref").cloned().ok_or("the experiment shapes no phi_ref")?;
+    let shape = run.shape_of("phi_ref").cloned().ok_or_else(|| Error::Invalid("the experiment shapes no phi_ref".into()))?;
     let trace = run
         .log("phi_ref", "phi_ref")
         .log("plant.phi", "phi")
@@ -52,12 +53,12 @@ pub fn physical(setup: &Setup, experiment: &str, variant: &str, gains: &[(String
 }
 
 /// The black-box loop with `variant` and the gains.
-pub fn blackbox(setup: &Setup, variant: &str, gains: &[(String, f64)]) -> Result<LoopRun, String> {
+pub fn blackbox(setup: &Setup, variant: &str, gains: &[(String, f64)]) -> Result<LoopRun, Error> {
     let mut run = setup.run("step")?.variant(variant)?;
     for (name, value) in gains {
         run = run.set(&format!("controller.{name}"), *value);
     }
-    let shape = run.shape_of("y_ref").cloned().ok_or("the experiment shapes no y_ref")?;
+    let shape = run.shape_of("y_ref").cloned().ok_or_else(|| Error::Invalid("the experiment shapes no y_ref".into()))?;
     let trace = run.log("y_ref", "phi_ref").log("plant.y", "phi_m").log("controller.u", "u").execute()?;
     Ok(LoopRun { set: String::new(), variant: variant.to_owned(), experiment: "step".into(), gains: gains_of(gains), shape, trace })
 }
@@ -134,7 +135,7 @@ pub struct Detuning {
     pub tries: usize,
 }
 
-pub fn detune(setup: &Setup, experiment: &str, variant: &str, gains: &[(String, f64)]) -> Result<Detuning, String> {
+pub fn detune(setup: &Setup, experiment: &str, variant: &str, gains: &[(String, f64)]) -> Result<Detuning, Error> {
     // The proportional gain: kp on the valve voltage, kp_p on the pressure difference.
     let scaled = |f: f64| -> Vec<(String, f64)> {
         gains.iter().map(|(n, v)| (n.clone(), if n == "kp" || n == "kp_p" { v * f } else { *v })).collect()

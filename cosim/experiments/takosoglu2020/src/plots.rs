@@ -3,6 +3,7 @@
 //! ramp's angle and error (like Fig. 8), the step responses side by side,
 //! the black-box loop, and the limit cycles with their detuning.
 
+use crate::Error;
 use crate::campaign::{SETS, Study};
 use crate::loops::LoopRun;
 use cosim::plot::{BLACK, PALETTE, RGBColor, Series, canvas, err, panel};
@@ -30,7 +31,7 @@ fn column(r: &LoopRun, name: &str, scale: f64, offset: f64) -> Vec<(f64, f64)> {
     r.trace.time.iter().zip(r.trace.column(name)).map(|(t, v)| (*t, (v - offset) * scale)).collect()
 }
 
-pub fn characteristic(study: &Study, path: &Path) -> Result<(), String> {
+pub fn characteristic(study: &Study, path: &Path) -> Result<(), Error> {
     let root = canvas(path, (900, 450))?;
     let mut s: Vec<Series> = Vec::new();
     for (k, (set, pts)) in study.characteristic.iter().enumerate() {
@@ -42,10 +43,10 @@ pub fn characteristic(study: &Study, path: &Path) -> Result<(), String> {
         s.push((format!("{u} V"), GREY, vec![(u, 0.0), (u, top)]));
     }
     panel(&root, "MPYE blocked-port pressures (like Fig. 5): the useful band 4.8-5.2 V", "u [V]", "p, gauge [bar]", &s)?;
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
-pub fn identification(study: &Study, path: &Path) -> Result<(), String> {
+pub fn identification(study: &Study, path: &Path) -> Result<(), Error> {
     let root = canvas(path, (900, 800))?;
     let areas = root.split_evenly((2, 1));
     for ((set, i), area) in SETS.iter().zip(&study.identification).zip(&areas) {
@@ -79,11 +80,11 @@ pub fn identification(study: &Study, path: &Path) -> Result<(), String> {
         );
         panel(area, &title, "t [s]", "phi_m [deg]", &s)?;
     }
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
 /// Angle (and error or command) of runs of one experiment.
-fn runs_plot(study: &Study, runs: &[&LoopRun], title: &str, lower: &str, path: &Path) -> Result<(), String> {
+fn runs_plot(study: &Study, runs: &[&LoopRun], title: &str, lower: &str, path: &Path) -> Result<(), Error> {
     if runs.is_empty() {
         return Ok(());
     }
@@ -105,20 +106,20 @@ fn runs_plot(study: &Study, runs: &[&LoopRun], title: &str, lower: &str, path: &
         .collect();
     let (name, unit) = if lower == "error" { ("Tracking error", "phi_ref - phi_m [deg]") } else { ("Valve command", "u [V]") };
     panel(&bottom, &format!("{name}, P-CAL"), "t [s]", unit, &low)?;
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
-pub fn ramp(study: &Study, path: &Path) -> Result<(), String> {
+pub fn ramp(study: &Study, path: &Path) -> Result<(), Error> {
     let runs: Vec<&LoopRun> = ["p", "pi", "pid", "regulators"].iter().filter_map(|v| study.physical_run(v, "ramp")).collect();
     runs_plot(study, &runs, "Ramp 0 -> 20 deg in 10 s, then held (like Fig. 8), P-CAL", "error", path)
 }
 
-pub fn step(study: &Study, path: &Path) -> Result<(), String> {
+pub fn step(study: &Study, path: &Path) -> Result<(), Error> {
     let runs: Vec<&LoopRun> = ["p", "pi", "pid", "regulators"].iter().filter_map(|v| study.physical_run(v, "step")).collect();
     runs_plot(study, &runs, "Set-point step of 10 deg: P, PI, PID and two regulators, P-CAL", "u", path)
 }
 
-pub fn blackbox(study: &Study, path: &Path) -> Result<(), String> {
+pub fn blackbox(study: &Study, path: &Path) -> Result<(), Error> {
     let root = canvas(path, (900, 700))?;
     let (top, bottom) = root.split_vertically(400);
     let Some(first) = study.blackbox.first() else { return Ok(()) };
@@ -127,14 +128,14 @@ pub fn blackbox(study: &Study, path: &Path) -> Result<(), String> {
     panel(&top, "The black-box loop: Z-N PID on the paper's FOPDT, unit step", "t [s]", "y [1]", &s)?;
     let u: Vec<Series> = study.blackbox.iter().map(|r| (label_bb(&r.variant), colour(&r.variant), column(r, "u", 1.0, 5.0))).collect();
     panel(&bottom, "Controller output about the operating point", "t [s]", "u - 5 V [V]", &u)?;
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
 
 fn label_bb(variant: &str) -> String {
     if variant == "pid_error" { "derivative on the error".into() } else { "derivative on the measurement".into() }
 }
 
-pub fn limit_cycles(study: &Study, path: &Path) -> Result<(), String> {
+pub fn limit_cycles(study: &Study, path: &Path) -> Result<(), Error> {
     let root = canvas(path, (900, 800))?;
     let areas = root.split_evenly((2, 1));
     for (set, area) in SETS.iter().zip(&areas) {
@@ -149,5 +150,5 @@ pub fn limit_cycles(study: &Study, path: &Path) -> Result<(), String> {
         }
         panel(area, &format!("{set}: PID at the Ziegler-Nichols gains of its own identification"), "t [s]", "phi_m [deg]", &s)?;
     }
-    root.present().map_err(err)
+    Ok(root.present().map_err(err)?)
 }
