@@ -1,6 +1,7 @@
 //! `cosim fit`: parameters of any system (an .ssp, or FMUs given one by
 //! one) fitted to a recorded run by least squares (`cosim::fit`).
 
+use crate::error::Error;
 use crate::pair;
 use cosim::fit::{FitParameter, FitProblem, Options, fit_system};
 use cosim::format::{column, sig};
@@ -52,26 +53,26 @@ pub struct FitArgs {
     out: PathBuf,
 }
 
-fn number_in(sys: &System, path: &str, text: &str, what: &str) -> Result<f64, String> {
-    let (v, unit) = value_with_unit(text).map_err(|e| format!("{what}: {e}"))?;
-    let (inst, var) = path.split_once('.').ok_or(format!("{what}: `{path}` must be instance.variable"))?;
-    let md = sys.model_description(inst).map_err(|e| format!("{what}: {e}"))?;
-    let sv = md.variable(var).ok_or(format!("{what}: `{inst}` has no variable `{var}`"))?;
-    md.to_si(sv, v, &unit).map_err(|e| format!("{what}: {e}"))
+fn number_in(sys: &System, path: &str, text: &str, what: &str) -> Result<f64, Error> {
+    let (v, unit) = value_with_unit(text).map_err(|e| Error::Invalid(format!("{what}: {e}")))?;
+    let (inst, var) = path.split_once('.').ok_or_else(|| Error::Invalid(format!("{what}: `{path}` must be instance.variable")))?;
+    let md = sys.model_description(inst).map_err(|e| Error::Invalid(format!("{what}: {e}")))?;
+    let sv = md.variable(var).ok_or_else(|| Error::Invalid(format!("{what}: `{inst}` has no variable `{var}`")))?;
+    md.to_si(sv, v, &unit).map_err(|e| Error::Invalid(format!("{what}: {e}")))
 }
 
-pub fn fit(a: FitArgs) -> Result<(), String> {
+pub fn fit(a: FitArgs) -> Result<(), Error> {
     let ssp = a.ssp.as_deref().map(cosim::ssp::Ssp::load).transpose()?;
     let mut loaded = Vec::new();
     for f in &a.fmus {
         let (name, path) = pair(f, "--fmu")?;
-        loaded.push((name.to_owned(), Fmu::load(Path::new(path))?));
+        loaded.push((name.to_owned(), Fmu::load(Path::new(path)).map_err(cosim::Error::from)?));
     }
     if ssp.is_none() && loaded.is_empty() {
-        return Err("nothing to fit: give --ssp FILE or at least one --fmu NAME=PATH".into());
+        return Err(Error::Invalid("nothing to fit: give --ssp FILE or at least one --fmu NAME=PATH".into()));
     }
     // Everything is checked on one system before the fit begins.
-    let build = || -> Result<System, String> {
+    let build = || -> Result<System, Error> {
         let mut sys = match &ssp {
             Some(s) => s.system()?,
             None => System::new(),
@@ -81,7 +82,7 @@ pub fn fit(a: FitArgs) -> Result<(), String> {
         }
         for c in &a.connections {
             let (from, to) = pair(c, "--connect")?;
-            sys.connect(from, to).map_err(|e| format!("--connect {c}: {e}"))?;
+            sys.connect(from, to).map_err(|e| Error::from(e).within(format!("--connect {c}")))?;
         }
         Ok(sys)
     };
@@ -99,11 +100,11 @@ pub fn fit(a: FitArgs) -> Result<(), String> {
             Some((r, s)) => (r, Some(s)),
             None => (spec, None),
         };
-        let (lo, hi) = range.split_once("..").ok_or(format!("{what}: expected NAME.VAR=LOW..HIGH[@START]"))?;
+        let (lo, hi) = range.split_once("..").ok_or_else(|| Error::Invalid(format!("{what}: expected NAME.VAR=LOW..HIGH[@START]")))?;
         let lower = number_in(&probe, path, lo, &what)?;
         let upper = number_in(&probe, path, hi, &what)?;
         if lower >= upper {
-            return Err(format!("{what}: LOW must be below HIGH"));
+            return Err(Error::Invalid(format!("{what}: LOW must be below HIGH")));
         }
         let start = match start {
             Some(s) => number_in(&probe, path, s, &what)?,
@@ -118,28 +119,28 @@ pub fn fit(a: FitArgs) -> Result<(), String> {
             }
         };
         if !(lower..=upper).contains(&start) {
-            return Err(format!("{what}: the start {start} is not within {lower}..{upper}"));
+            return Err(Error::Invalid(format!("{what}: the start {start} is not within {lower}..{upper}")));
         }
         parameters.push(FitParameter { path: path.to_owned(), lower, upper, start });
     }
     let recorded = Recorded::read(&a.csv, Some(("time", "s")))?;
     for o in &a.outputs {
-        recorded.column(o).map_err(|e| format!("--match {o}: {e}"))?;
+        recorded.column(o).map_err(|e| Error::from(e).within(format!("--match {o}")))?;
         let mut s = build()?;
-        s.log(o, o).map_err(|e| format!("--match {o}: {e}"))?;
+        s.log(o, o).map_err(|e| Error::from(e).within(format!("--match {o}")))?;
     }
     for d in &a.drives {
-        recorded.column(d).map_err(|e| format!("--drive {d}: {e}"))?;
+        recorded.column(d).map_err(|e| Error::from(e).within(format!("--drive {d}")))?;
     }
     let problem = FitProblem { parameters, drive: a.drives.clone(), outputs: a.outputs.clone(), step: a.step };
-    let build_fixed = || -> Result<System, String> {
+    let build_fixed = || -> Result<System, cosim::Error> {
         let mut sys = build()?;
         for (p, v) in &fixed {
             sys.set(p, &Value::si(*v))?;
         }
         Ok(sys)
     };
-    std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    std::fs::create_dir_all(&a.out).map_err(|e| Error::io(&a.out, e))?;
     let started = std::time::Instant::now();
     let result = fit_system(&build_fixed, &recorded, &problem, &Options { relative_step: a.relative_step, ..Options::default() })?;
     let s = &result.solution;
@@ -191,7 +192,7 @@ pub fn fit(a: FitArgs) -> Result<(), String> {
     for (o, rms) in problem.outputs.iter().zip(&result.rms) {
         println!("  RMS of measured - simulated {o}: {} {}", sig(*rms, 4), unit_of(o));
     }
-    std::fs::write(a.out.join("fit.csv"), &table).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    std::fs::write(a.out.join("fit.csv"), &table).map_err(|e| Error::io(&a.out, e))?;
     let mut trace = column("time", "s");
     for o in &problem.outputs {
         let u = unit_of(o);
@@ -206,7 +207,7 @@ pub fn fit(a: FitArgs) -> Result<(), String> {
         }
         trace.push('\n');
     }
-    std::fs::write(a.out.join("fit_trace.csv"), trace).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    std::fs::write(a.out.join("fit_trace.csv"), trace).map_err(|e| Error::io(&a.out, e))?;
     let svg = a.out.join("fit.svg");
     {
         let n = problem.outputs.len() as u32;
@@ -240,7 +241,7 @@ pub fn fit(a: FitArgs) -> Result<(), String> {
         .collect();
     page.table("rms", "RMS of measured - simulated", &["output", "RMS", "unit"], &rms);
     page.svg_file("Measured and simulated outputs after the fit", &svg)?;
-    std::fs::write(a.out.join("report.html"), page.finish()).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    std::fs::write(a.out.join("report.html"), page.finish()).map_err(|e| Error::io(&a.out, e))?;
     println!("Wrote fit.csv, fit_trace.csv, fit.svg and report.html to {}", a.out.display());
     Ok(())
 }

@@ -4,12 +4,14 @@
 //! crate in cosim/experiments (one line each below).
 #![forbid(unsafe_code)]
 
+mod error;
 mod fit;
 mod sweep;
 
 use clap::{Parser, Subcommand};
 use cosim::system::{Order, Value};
 use cosim::{Fmu, System};
+use error::Error;
 use signals::{Chirp, Signal, Sine, SmoothStep, Step, Table};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -48,17 +50,17 @@ enum Command {
     Sweep(sweep::SweepArgs),
 }
 
-fn finite(s: &str) -> Result<f64, String> {
+fn finite(s: &str) -> Result<f64, Error> {
     match s.trim().parse::<f64>() {
         Ok(x) if x.is_finite() => Ok(x),
-        _ => Err(format!("`{s}` is not a finite number")),
+        _ => Err(Error::Invalid(format!("`{s}` is not a finite number"))),
     }
 }
 
-fn positive(s: &str) -> Result<f64, String> {
+fn positive(s: &str) -> Result<f64, Error> {
     match finite(s)? {
         x if x > 0.0 => Ok(x),
-        x => Err(format!("{x} must be above 0")),
+        x => Err(Error::Invalid(format!("{x} must be above 0"))),
     }
 }
 
@@ -134,19 +136,19 @@ struct BenchArgs {
     resume: bool,
 }
 
-fn probability(s: &str) -> Result<f64, String> {
+fn probability(s: &str) -> Result<f64, Error> {
     match finite(s)? {
         p if (0.0..=1.0).contains(&p) => Ok(p),
-        p => Err(format!("{p} is no probability in [0, 1]")),
+        p => Err(Error::Invalid(format!("{p} is no probability in [0, 1]"))),
     }
 }
 
 /// `MIN..MAX` in milliseconds (or one value for both).
-fn millis_range(s: &str) -> Result<(f64, f64), String> {
+fn millis_range(s: &str) -> Result<(f64, f64), Error> {
     let (lo, hi) = s.split_once("..").unwrap_or((s, s));
     let (lo, hi) = (finite(lo)?, finite(hi)?);
     if lo < 0.0 || hi < lo || hi > 10_000.0 {
-        return Err(format!("`{s}`: expected MIN..MAX milliseconds with 0 <= MIN <= MAX <= 10000"));
+        return Err(Error::Invalid(format!("`{s}`: expected MIN..MAX milliseconds with 0 <= MIN <= MAX <= 10000")));
     }
     Ok((lo, hi))
 }
@@ -179,23 +181,23 @@ struct RelayArgs {
     idle_exit: f64,
 }
 
-fn pair<'a>(s: &'a str, what: &str) -> Result<(&'a str, &'a str), String> {
-    s.split_once('=').map(|(a, b)| (a.trim(), b.trim())).ok_or(format!("{what} `{s}`: expected A=B"))
+fn pair<'a>(s: &'a str, what: &str) -> Result<(&'a str, &'a str), Error> {
+    s.split_once('=').map(|(a, b)| (a.trim(), b.trim())).ok_or_else(|| Error::Invalid(format!("{what} `{s}`: expected A=B")))
 }
 
 /// Everything a run needs, checked before any work starts.
-fn run(a: RunArgs) -> Result<(), String> {
+fn run(a: RunArgs) -> Result<(), Error> {
     let ssp = a.system.as_deref().map(cosim::ssp::Ssp::load).transpose()?;
     let mut loaded = Vec::new();
     for f in &a.fmus {
         let (name, path) = pair(f, "--fmu")?;
         if path.ends_with(".ssp") {
-            return Err(format!("--fmu {f}: {path} is an SSP system; give it as `cosim run {path}`"));
+            return Err(Error::Invalid(format!("--fmu {f}: {path} is an SSP system; give it as `cosim run {path}`")));
         }
-        loaded.push((name.to_owned(), Fmu::load(Path::new(path))?));
+        loaded.push((name.to_owned(), Fmu::load(Path::new(path)).map_err(cosim::Error::from)?));
     }
     if ssp.is_none() && loaded.is_empty() {
-        return Err("nothing to run: give an .ssp file or at least one --fmu NAME=PATH".into());
+        return Err(Error::Invalid("nothing to run: give an .ssp file or at least one --fmu NAME=PATH".into()));
     }
     let mut sys = match &ssp {
         Some(s) => s.system()?,
@@ -209,19 +211,20 @@ fn run(a: RunArgs) -> Result<(), String> {
         let v = match cosim::system::number_with_unit(value) {
             Ok((v, unit)) => Value::Number { value: v, unit },
             Err(_) if value == "true" || value == "false" => Value::Boolean(value == "true"),
-            Err(e) => return Err(format!("--param {p}: {e}")),
+            Err(e) => return Err(Error::Invalid(format!("--param {p}: {e}"))),
         };
-        sys.set(var, &v).map_err(|e| format!("--param {p}: {e}"))?;
+        sys.set(var, &v).map_err(|e| Error::from(e).within(format!("--param {p}")))?;
     }
     for c in &a.connections {
         let (from, to) = pair(c, "--connect")?;
-        sys.connect(from, to).map_err(|e| format!("--connect {c}: {e}"))?;
+        sys.connect(from, to).map_err(|e| Error::from(e).within(format!("--connect {c}")))?;
     }
-    let numbers = |s: &str, flag: &str, n: usize, what: &str| -> Result<(String, Vec<f64>), String> {
+    let numbers = |s: &str, flag: &str, n: usize, what: &str| -> Result<(String, Vec<f64>), Error> {
         let (var, spec) = pair(s, flag)?;
-        let v: Vec<f64> = spec.split(',').map(finite).collect::<Result<_, _>>().map_err(|_| format!("{flag} {s}: need {what}"))?;
+        let v: Vec<f64> =
+            spec.split(',').map(finite).collect::<Result<_, _>>().map_err(|_| Error::Invalid(format!("{flag} {s}: need {what}")))?;
         if v.len() != n {
-            return Err(format!("{flag} {s}: need {what}"));
+            return Err(Error::Invalid(format!("{flag} {s}: need {what}")));
         }
         Ok((var.to_owned(), v))
     };
@@ -233,9 +236,9 @@ fn run(a: RunArgs) -> Result<(), String> {
             _ => (var.to_owned(), Order::Value),
         }
     };
-    let mut drive = |var: &str, sig: Arc<dyn Signal>| -> Result<(), String> {
+    let mut drive = |var: &str, sig: Arc<dyn Signal>| -> Result<(), Error> {
         let (var, order) = target(var);
-        sys.drive(&var, sig, order)
+        Ok(sys.drive(&var, sig, order)?)
     };
     for s in &a.sines {
         let (var, v) = numbers(s, "--sine", 3, "OFFSET,AMPLITUDE,FREQUENCY")?;
@@ -244,7 +247,7 @@ fn run(a: RunArgs) -> Result<(), String> {
     for s in &a.chirps {
         let (var, v) = numbers(s, "--chirp", 5, "OFFSET,AMPLITUDE,F0,F1,DURATION")?;
         if !(v[2] > 0.0 && v[3] > 0.0 && v[4] > 0.0) {
-            return Err(format!("--chirp {s}: F0, F1 and DURATION must be above 0"));
+            return Err(Error::Invalid(format!("--chirp {s}: F0, F1 and DURATION must be above 0")));
         }
         drive(&var, Arc::new(Chirp { offset: v[0], amplitude: v[1], f0: v[2], f1: v[3], duration: v[4] }))?;
     }
@@ -255,21 +258,21 @@ fn run(a: RunArgs) -> Result<(), String> {
     for s in &a.smooth_steps {
         let (var, v) = numbers(s, "--smooth-step", 4, "FROM,TO,T0,TAU")?;
         if v[3] <= 0.0 {
-            return Err(format!("--smooth-step {s}: TAU must be above 0"));
+            return Err(Error::Invalid(format!("--smooth-step {s}: TAU must be above 0")));
         }
         drive(&var, Arc::new(SmoothStep::between(v[0], v[1], v[2], v[3])))?;
     }
     for t in &a.tables {
         let (var, file) = pair(t, "--table")?;
-        let text = std::fs::read_to_string(file).map_err(|e| format!("{file}: {e}"))?;
-        drive(var, Arc::new(Table::from_csv(&text).map_err(|e| format!("{file}: {e}"))?))?;
+        let text = std::fs::read_to_string(file).map_err(|e| Error::Invalid(format!("{file}: {e}")))?;
+        drive(var, Arc::new(Table::from_csv(&text).map_err(|e| Error::Invalid(format!("{file}: {e}")))?))?;
     }
     for l in &a.logs {
         sys.log(l, l)?;
     }
     let stop = a.stop.or(ssp.as_ref().and_then(|s| s.stop_time())).unwrap_or(10.0);
     if a.step > stop {
-        return Err(format!("--step {} is longer than the run ({stop} s)", a.step));
+        return Err(Error::Invalid(format!("--step {} is longer than the run ({stop} s)", a.step)));
     }
     let trace = if a.realtime {
         let (trace, stats) = sys.run_realtime(0.0, stop, a.step)?;
@@ -282,23 +285,23 @@ fn run(a: RunArgs) -> Result<(), String> {
         eprintln!("[{inst}] {}: {}", m.category, m.message);
     }
     match a.out {
-        Some(p) => std::fs::write(&p, trace.to_csv()).map_err(|e| format!("{}: {e}", p.display()))?,
+        Some(p) => std::fs::write(&p, trace.to_csv()).map_err(|e| Error::io(&p, e))?,
         None => print!("{}", trace.to_csv()),
     }
     Ok(())
 }
 
-fn bench(a: BenchArgs) -> Result<(), String> {
-    let fmu = Fmu::load(&a.fmu)?;
+fn bench(a: BenchArgs) -> Result<(), Error> {
+    let fmu = Fmu::load(&a.fmu).map_err(cosim::Error::from)?;
     let mut values = Vec::new();
     for p in &a.params {
         let (name, value) = pair(p, "--param")?;
-        let var = fmu.md.variable(name).ok_or(format!("--param {p}: the bench FMU has no `{name}`"))?;
-        let (v, unit) = cosim::system::number_with_unit(value).map_err(|e| format!("--param {p}: {e}"))?;
-        values.push((var.value_reference, fmu.md.to_si(var, v, &unit)?));
+        let var = fmu.md.variable(name).ok_or_else(|| Error::Invalid(format!("--param {p}: the bench FMU has no `{name}`")))?;
+        let (v, unit) = cosim::system::number_with_unit(value).map_err(|e| Error::from(e).within(format!("--param {p}")))?;
+        values.push((var.value_reference, fmu.md.to_si(var, v, &unit).map_err(Error::Invalid)?));
     }
-    let socket = std::net::UdpSocket::bind(&a.listen).map_err(|e| format!("{}: {e}", a.listen))?;
-    eprintln!("bench: {} on {}", fmu.model_identifier(), socket.local_addr().map_err(|e| e.to_string())?);
+    let socket = std::net::UdpSocket::bind(&a.listen).map_err(|e| Error::Invalid(format!("{}: {e}", a.listen)))?;
+    eprintln!("bench: {} on {}", fmu.model_identifier(), socket.local_addr().map_err(|e| Error::Invalid(e.to_string()))?);
     let options = cosim::bench::BenchOptions {
         drop_every: a.drop_every,
         idle_exit: std::time::Duration::from_secs_f64(a.idle_exit),
@@ -310,10 +313,10 @@ fn bench(a: BenchArgs) -> Result<(), String> {
     Ok(())
 }
 
-fn relay(a: RelayArgs) -> Result<(), String> {
+fn relay(a: RelayArgs) -> Result<(), Error> {
     use std::time::Duration;
-    let to: std::net::SocketAddr = a.to.parse().map_err(|e| format!("--to {}: {e}", a.to))?;
-    let socket = std::net::UdpSocket::bind(&a.listen).map_err(|e| format!("--listen {}: {e}", a.listen))?;
+    let to: std::net::SocketAddr = a.to.parse().map_err(|e| Error::Invalid(format!("--to {}: {e}", a.to)))?;
+    let socket = std::net::UdpSocket::bind(&a.listen).map_err(|e| Error::Invalid(format!("--listen {}: {e}", a.listen)))?;
     let options = cosim::relay::RelayOptions {
         loss: a.loss,
         duplicate: a.duplicate,
@@ -325,7 +328,7 @@ fn relay(a: RelayArgs) -> Result<(), String> {
     options.check()?;
     eprintln!(
         "relay: on {} to {to}: loss {} duplicate {} reorder {} jitter {}..{} ms seed {}",
-        socket.local_addr().map_err(|e| e.to_string())?,
+        socket.local_addr().map_err(|e| Error::Invalid(e.to_string()))?,
         a.loss,
         a.duplicate,
         a.reorder,
@@ -343,9 +346,9 @@ fn relay(a: RelayArgs) -> Result<(), String> {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Meller(c) => meller2018::cli::run(c),
-        Command::Takosoglu(c) => takosoglu2020::cli::run(c),
-        Command::Hildebrandt(c) => hildebrandt2005::cli::run(c),
+        Command::Meller(c) => meller2018::cli::run(c).map_err(Error::from),
+        Command::Takosoglu(c) => takosoglu2020::cli::run(c).map_err(Error::from),
+        Command::Hildebrandt(c) => hildebrandt2005::cli::run(c).map_err(Error::from),
         Command::Run(a) => run(a),
         Command::Bench(a) => bench(a),
         Command::Relay(a) => relay(a),

@@ -2,6 +2,7 @@
 //! declared system, evaluated by that system's experiments (the one place
 //! that names systems is `evaluator` below: one line per paper).
 
+use crate::error::Error;
 use cosim::sweep::{self, Design, Distribution, Evaluator, Factor, Kind};
 use cosim::system::number_with_unit as value_with_unit;
 use std::path::PathBuf;
@@ -55,32 +56,34 @@ pub struct SweepArgs {
     count: bool,
 }
 
-fn design(a: &SweepArgs, ev: &dyn Evaluator) -> Result<Design, String> {
+fn design(a: &SweepArgs, ev: &dyn Evaluator) -> Result<Design, Error> {
     let mut factors = Vec::new();
     for p in &a.params {
-        let (path, spec) = p.split_once('=').ok_or(format!("--param {p}: expected NAME.VAR=SPEC"))?;
+        let (path, spec) = p.split_once('=').ok_or_else(|| Error::Invalid(format!("--param {p}: expected NAME.VAR=SPEC")))?;
         let path = path.trim();
-        ev.parameter_unit(path).map_err(|e| format!("--param {p}: {e}"))?;
-        let number = |s: &str| -> Result<f64, String> {
+        ev.parameter_unit(path).map_err(|e| Error::from(e).within(format!("--param {p}")))?;
+        let number = |s: &str| -> Result<f64, cosim::Error> {
             let (v, unit) = value_with_unit(s)?;
             ev.to_si(path, v, &unit)
         };
-        let distribution = Distribution::parse(spec.trim(), &number).map_err(|e| format!("--param {p}: {e}"))?;
+        let distribution = Distribution::parse(spec.trim(), &number).map_err(|e| Error::from(e).within(format!("--param {p}")))?;
         factors.push(Factor { path: path.to_owned(), distribution });
     }
     let kind = match (a.grid, a.runs) {
         (true, None) => Kind::Grid,
         (false, Some(runs)) => Kind::MonteCarlo { runs: runs as usize, seed: a.seed },
-        (true, Some(_)) => return Err("--grid and --runs exclude each other: a grid has as many points as its levels combine".into()),
-        (false, None) => return Err("say which points: --runs N (Monte Carlo) or --grid (levels)".into()),
+        (true, Some(_)) => {
+            return Err(Error::Invalid("--grid and --runs exclude each other: a grid has as many points as its levels combine".into()));
+        }
+        (false, None) => return Err(Error::Invalid("say which points: --runs N (Monte Carlo) or --grid (levels)".into())),
     };
-    Design::new(factors, kind)
+    Ok(Design::new(factors, kind)?)
 }
 
-pub fn sweep(a: SweepArgs) -> Result<(), String> {
+pub fn sweep(a: SweepArgs) -> Result<(), Error> {
     if let Some(out) = &a.out {
         if out.is_dir() {
-            return Err(format!("--out {}: is a folder; give a file such as {}/sweep.csv", out.display(), out.display()));
+            return Err(Error::Invalid(format!("--out {}: is a folder; give a file such as {}/sweep.csv", out.display(), out.display())));
         }
     }
     match a.system.as_str() {
@@ -89,11 +92,11 @@ pub fn sweep(a: SweepArgs) -> Result<(), String> {
             let ev = meller2018::sweep::MellerSweep::new(&setup, a.controllers.clone(), Vec::new())?.experiments(&a.experiments)?;
             run(&a, &ev)
         }
-        other => Err(format!("--system {other}: no such system (meller2018)")),
+        other => Err(Error::Invalid(format!("--system {other}: no such system (meller2018)"))),
     }
 }
 
-fn run(a: &SweepArgs, ev: &dyn Evaluator) -> Result<(), String> {
+fn run(a: &SweepArgs, ev: &dyn Evaluator) -> Result<(), Error> {
     let d = design(a, ev)?;
     if a.count {
         println!("{}", d.len());

@@ -11,6 +11,7 @@
 
 #![forbid(unsafe_code)]
 
+mod error;
 mod parameters;
 mod sequence;
 mod states;
@@ -20,6 +21,7 @@ mod values;
 mod watch;
 
 use clap::{Parser, ValueEnum};
+use error::Error;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -99,15 +101,15 @@ struct Listed {
 }
 
 /// Reads the regression corpus; a malformed line is an error naming it.
-fn corpus(file: &std::path::Path, dist: &std::path::Path) -> Result<Vec<Listed>, String> {
-    let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
+fn corpus(file: &std::path::Path, dist: &std::path::Path) -> Result<Vec<Listed>, Error> {
+    let text = std::fs::read_to_string(file).map_err(|e| Error::io(file, e))?;
     let mut listed = Vec::new();
     for (k, line) in text.lines().enumerate() {
         let line = line.split('#').next().unwrap_or("").trim();
         if line.is_empty() {
             continue;
         }
-        let bad = || format!("{}:{}: `{line}`: want `ModelIdentifier mode seed case`", file.display(), k + 1);
+        let bad = || Error::Invalid(format!("{}:{}: `{line}`: want `ModelIdentifier mode seed case`", file.display(), k + 1));
         let f: Vec<&str> = line.split_whitespace().collect();
         let [model, mode, seed, case] = f[..] else { return Err(bad()) };
         let mode = Mode::from_str(mode, true).map_err(|_| bad())?;
@@ -134,18 +136,20 @@ fn case_seed(seed: u64, fmu: &str, mode: Mode, case: u64) -> u64 {
     z ^ (z >> 31)
 }
 
-fn fmus(args: &Args) -> Result<Vec<PathBuf>, String> {
+fn fmus(args: &Args) -> Result<Vec<PathBuf>, Error> {
     if !args.fmus.is_empty() {
         return Ok(args.fmus.clone());
     }
     let mut found: Vec<PathBuf> = std::fs::read_dir(&args.dist)
-        .map_err(|e| format!("{}: {e} (build the FMUs with build-scripts/build-fmus.sh, or pass --fmu)", args.dist.display()))?
+        .map_err(|e| {
+            Error::Invalid(format!("{}: {e} (build the FMUs with build-scripts/build-fmus.sh, or pass --fmu)", args.dist.display()))
+        })?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "fmu"))
         .collect();
     found.sort();
     if found.is_empty() {
-        return Err(format!("no .fmu in {}", args.dist.display()));
+        return Err(Error::Invalid(format!("no .fmu in {}", args.dist.display())));
     }
     Ok(found)
 }
@@ -159,7 +163,7 @@ fn main() {
 }
 
 /// Replays the regression corpus: every case listed, without a trace.
-fn replay(args: &Args, file: &std::path::Path) -> Result<(), String> {
+fn replay(args: &Args, file: &std::path::Path) -> Result<(), Error> {
     let listed = corpus(file, &args.dist)?;
     println!("fmu-fuzz: replaying the {} cases of {}", listed.len(), file.display());
     watch::start_watchdog(Duration::from_secs_f64(args.hang));
@@ -180,7 +184,7 @@ fn replay(args: &Args, file: &std::path::Path) -> Result<(), String> {
 }
 
 /// The serialized states a `states` case mutates, drawn once per FMU and seed.
-fn bases(subject: &Subject, mode: Mode, seed: u64) -> Result<Vec<Vec<u8>>, String> {
+fn bases(subject: &Subject, mode: Mode, seed: u64) -> Result<Vec<Vec<u8>>, Error> {
     let mut base_rng = fastrand::Rng::with_seed(case_seed(seed, &subject.name, mode, u64::MAX));
     if mode == Mode::States { states::bases(subject, &mut base_rng) } else { Ok(Vec::new()) }
 }
@@ -214,7 +218,7 @@ fn run_case(
 
 /// Prints the first finding of each kind and message with its replay
 /// command; an error if there was any.
-fn report(findings: &[Finding]) -> Result<(), String> {
+fn report(findings: &[Finding]) -> Result<(), Error> {
     if findings.is_empty() {
         return Ok(());
     }
@@ -224,12 +228,12 @@ fn report(findings: &[Finding]) -> Result<(), String> {
             println!("FINDING [{}] {}\n    replay: {}", f.kind, f.detail, f.case.replay());
         }
     }
-    Err(format!("{} findings ({} distinct)", findings.len(), seen.len()))
+    Err(Error::Invalid(format!("{} findings ({} distinct)", findings.len(), seen.len())))
 }
 
-fn run(args: &Args) -> Result<(), String> {
+fn run(args: &Args) -> Result<(), Error> {
     if !(args.call_limit > 0.0 && args.hang > args.call_limit && args.seconds > 0.0) {
-        return Err("--call-limit and --seconds must be positive and --hang larger than --call-limit".into());
+        return Err(Error::Invalid("--call-limit and --seconds must be positive and --hang larger than --call-limit".into()));
     }
     if let Some(file) = &args.replay {
         return replay(args, file);
@@ -237,7 +241,7 @@ fn run(args: &Args) -> Result<(), String> {
     let modes: Vec<Mode> = if args.mode == Mode::All { vec![Mode::Sequence, Mode::States, Mode::Parameters] } else { vec![args.mode] };
     let paths = fmus(args)?;
     if args.case.is_some() && (args.seed.is_none() || paths.len() != 1 || modes.len() != 1) {
-        return Err("--case replays one case: give --seed, one --fmu and one --mode".into());
+        return Err(Error::Invalid("--case replays one case: give --seed, one --fmu and one --mode".into()));
     }
     let seed =
         args.seed.unwrap_or_else(|| std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(1, |d| d.as_nanos() as u64));

@@ -135,7 +135,7 @@ pub fn run(s: &Subject, table: &Table, w: &mut Watch, rng: &mut Rng, max_calls: 
         (Some(i), None) => i,
     };
     if let Err(e) = s.pin(&mut inst) {
-        w.find("pin", e);
+        w.find("pin", e.to_string());
         return;
     }
     let mut case = Case { s, table, w, rng, inst, machine: Machine::Instantiated, time: 0.0, saved: Vec::new(), bytes: Vec::new() };
@@ -288,7 +288,7 @@ impl Case<'_> {
             // pinned ones too, and leaves the start time to a new setup.
             self.time = f64::NAN;
             if let Err(e) = self.s.pin(&mut self.inst) {
-                self.w.find("pin", e);
+                self.w.find("pin", e.to_string());
             }
         }
     }

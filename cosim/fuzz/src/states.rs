@@ -5,6 +5,7 @@
 //! what is tested), restored, and stepped from. A restored state must
 //! never lead to fmi2Fatal, a hang, or a non-finite value with fmi2OK.
 
+use crate::error::Error;
 use crate::subject::Subject;
 use crate::values;
 use crate::watch::Watch;
@@ -22,21 +23,21 @@ fn payload_start(data: &[u8]) -> Option<usize> {
 
 /// Serialized states of one instance: instantiated, in initialization,
 /// after steps with random inputs, terminated.
-pub fn bases(s: &Subject, rng: &mut Rng) -> Result<Vec<Vec<u8>>, String> {
+pub fn bases(s: &Subject, rng: &mut Rng) -> Result<Vec<Vec<u8>>, Error> {
     let mut inst = s.instance()?;
     let mut out = Vec::new();
     let live = Target::Live;
-    let mut take = |inst: &mut fmi2_host::ffi::raw::RawInstance<'_>| -> Result<(), String> {
+    let mut take = |inst: &mut fmi2_host::ffi::raw::RawInstance<'_>| -> Result<(), Error> {
         let mut h = StateHandle(0);
         if inst.get_state(live, Some(&mut h)) != 0 {
-            return Err(format!("{}: fmi2GetFMUstate failed: {:?}", s.name, inst.take_log()));
+            return Err(Error::Invalid(format!("{}: fmi2GetFMUstate failed: {:?}", s.name, inst.take_log())));
         }
         let (_, size) = inst.state_size(live, h, true);
         let mut buf = vec![0u8; size];
         let st = inst.serialize(live, h, Some(&mut buf));
         inst.free_state(live, Some(&mut h));
         if st != 0 {
-            return Err(format!("{}: fmi2SerializeFMUstate failed: {:?}", s.name, inst.take_log()));
+            return Err(Error::Invalid(format!("{}: fmi2SerializeFMUstate failed: {:?}", s.name, inst.take_log())));
         }
         out.push(buf);
         Ok(())
@@ -46,7 +47,7 @@ pub fn bases(s: &Subject, rng: &mut Rng) -> Result<Vec<Vec<u8>>, String> {
     inst.simple(live, SimpleCall::EnterInitializationMode);
     take(&mut inst)?;
     if inst.simple(live, SimpleCall::ExitInitializationMode) != 0 {
-        return Err(format!("{}: fmi2ExitInitializationMode failed: {:?}", s.name, inst.take_log()));
+        return Err(Error::Invalid(format!("{}: fmi2ExitInitializationMode failed: {:?}", s.name, inst.take_log())));
     }
     let inputs: Vec<_> = s.of_kind(Type::Real).filter(|v| v.causality == "input").cloned().collect();
     let mut t = 0.0;

@@ -4,6 +4,7 @@
 //! thread, and the parameters that connect the two are pinned: the
 //! fuzzers never change them, so the proxy always has a bench to talk to.
 
+use crate::error::Error;
 use fmi2_host::Fmu;
 use fmi2_host::ffi::raw::{Array, Callbacks, InstantiateArgs, RawApi, RawInstance, Target};
 use fmi2_schema::c_api::fmi2CoSimulation;
@@ -70,9 +71,9 @@ pub struct Subject {
 }
 
 impl Subject {
-    pub fn load(path: &Path) -> Result<Subject, String> {
+    pub fn load(path: &Path) -> Result<Subject, Error> {
         let fmu = Fmu::load(path)?;
-        let cs = fmu.md.co_simulation.clone().ok_or(format!("{}: not a co-simulation FMU", path.display()))?;
+        let cs = fmu.md.co_simulation.clone().ok_or_else(|| Error::Invalid(format!("{}: not a co-simulation FMU", path.display())))?;
         let api = std::sync::Arc::clone(fmu.api());
         let vars = fmu
             .md
@@ -90,7 +91,7 @@ impl Subject {
             .collect::<Vec<_>>();
         let categories =
             fmu.md.log_categories.iter().flat_map(|c| c.categories.iter()).filter_map(|c| CString::new(c.name.as_str()).ok()).collect();
-        let text = |s: &str| CString::new(s).map_err(|e| e.to_string());
+        let text = |s: &str| CString::new(s);
         let mut subject = Subject {
             name: cs.model_identifier.clone(),
             path: path.to_path_buf(),
@@ -123,12 +124,15 @@ impl Subject {
     }
 
     /// Starts the bench emulator of a proxy and pins the proxy to it.
-    fn attach_bench(&mut self, path: &Path, port_vr: u32) -> Result<(), String> {
-        let plant_name = self.name.strip_suffix("Proxy").ok_or(format!("{}: has bench_port but is no <Plant>Proxy", self.name))?;
+    fn attach_bench(&mut self, path: &Path, port_vr: u32) -> Result<(), Error> {
+        let plant_name = self
+            .name
+            .strip_suffix("Proxy")
+            .ok_or_else(|| Error::Invalid(format!("{}: has bench_port but is no <Plant>Proxy", self.name)))?;
         let plant_path = path.with_file_name(format!("{plant_name}.fmu"));
-        let plant = Fmu::load(&plant_path).map_err(|e| format!("the bench of {}: {e}", self.name))?;
-        let socket = UdpSocket::bind("127.0.0.1:0").map_err(|e| format!("bench socket: {e}"))?;
-        let port = socket.local_addr().map_err(|e| e.to_string())?.port();
+        let plant = Fmu::load(&plant_path).map_err(|e| Error::from(e).within(format!("the bench of {}", self.name)))?;
+        let socket = UdpSocket::bind("127.0.0.1:0").map_err(|e| Error::Invalid(format!("bench socket: {e}")))?;
+        let port = socket.local_addr().map_err(|e| Error::Invalid(e.to_string()))?.port();
         std::thread::spawn(move || {
             let options = cosim::bench::BenchOptions { idle_exit: Duration::from_secs(24 * 3600), ..Default::default() };
             // The plant may refuse what the fuzzer sends through the proxy;
@@ -166,23 +170,27 @@ impl Subject {
     }
 
     /// Sets the pinned parameters (after instantiation and reset).
-    pub fn pin(&self, inst: &mut RawInstance<'_>) -> Result<(), String> {
+    pub fn pin(&self, inst: &mut RawInstance<'_>) -> Result<(), Error> {
         for (vr, value) in &self.pinned {
             let st = match value {
                 Pinned::Integer(v) => inst.set_integer(Target::Live, Array::Of(&[*vr]), Array::Of(&[*v])),
                 Pinned::Real(v) => inst.set_real(Target::Live, Array::Of(&[*vr]), Array::Of(&[*v])),
             };
             if st != 0 {
-                return Err(format!("{}: pinning value reference {vr} to {value:?} returned {st}: {:?}", self.name, inst.take_log()));
+                return Err(Error::Invalid(format!(
+                    "{}: pinning value reference {vr} to {value:?} returned {st}: {:?}",
+                    self.name,
+                    inst.take_log()
+                )));
             }
         }
         Ok(())
     }
 
     /// A valid instance, pinned.
-    pub fn instance(&self) -> Result<RawInstance<'_>, String> {
+    pub fn instance(&self) -> Result<RawInstance<'_>, Error> {
         let (inst, log) = RawInstance::instantiate(&self.api, &self.valid_args());
-        let mut inst = inst.ok_or_else(|| format!("{}: fmi2Instantiate failed: {log:?}", self.name))?;
+        let mut inst = inst.ok_or_else(|| Error::Invalid(format!("{}: fmi2Instantiate failed: {log:?}", self.name)))?;
         self.pin(&mut inst)?;
         Ok(inst)
     }
