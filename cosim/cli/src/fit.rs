@@ -57,7 +57,9 @@ fn number_in(sys: &System, path: &str, text: &str, what: &str) -> Result<f64, Er
     let (v, unit) = value_with_unit(text).map_err(|e| Error::Invalid(format!("{what}: {e}")))?;
     let (inst, var) = path.split_once('.').ok_or_else(|| Error::Invalid(format!("{what}: `{path}` must be instance.variable")))?;
     let md = sys.model_description(inst).map_err(|e| Error::Invalid(format!("{what}: {e}")))?;
-    let sv = md.variable(var).ok_or_else(|| Error::Invalid(format!("{what}: `{inst}` has no variable `{var}`")))?;
+    let sv = md
+        .variable(var)
+        .ok_or_else(|| Error::Invalid(format!("{what}: `{inst}` has no variable `{var}`{}", cosim::system::did_you_mean(md, var))))?;
     md.to_si(sv, v, &unit).map_err(|e| Error::Invalid(format!("{what}: {e}")))
 }
 

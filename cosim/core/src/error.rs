@@ -20,12 +20,13 @@ pub enum Error {
     /// A step response that cannot be identified.
     #[error(transparent)]
     Identify(#[from] IdentifyError),
-    /// No instance of that name in the system.
-    #[error("no instance named `{instance}`")]
-    NoInstance { instance: String },
+    /// No instance of that name in the system (`suggestion`: "; did you
+    /// mean `x`?" or empty).
+    #[error("no instance named `{instance}`{suggestion}")]
+    NoInstance { instance: String, suggestion: String },
     /// The instance's FMU has no variable of that name.
-    #[error("`{instance}` has no variable `{name}`")]
-    NoVariable { instance: String, name: String },
+    #[error("`{instance}` has no variable `{name}`{suggestion}")]
+    NoVariable { instance: String, name: String, suggestion: String },
     /// Reading or writing a file failed.
     #[error("{}: {source}", path.display())]
     Io { path: PathBuf, source: std::io::Error },

@@ -14,6 +14,7 @@ use fmi2_host::{FmiError, Fmu, Instance, LogMessage};
 use fmi2_schema::model_description::{ModelDescription, ScalarVariable, Type};
 use signals::Signal;
 use std::sync::Arc;
+use system_spec::names::suggestion;
 
 /// Which of a signal's values drives an input.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -156,6 +157,33 @@ pub fn number_with_unit(s: &str) -> Result<(f64, String), Error> {
     Ok((v, unit.to_owned()))
 }
 
+/// "; did you mean `x`?" for a variable name `name` that `md` lacks, with
+/// its closest variable, or "".
+pub fn did_you_mean(md: &ModelDescription, name: &str) -> String {
+    suggestion(name, md.variables().iter().map(|v| v.name.as_str()))
+}
+
+/// Why `value` in the display unit `unit` lies outside the variable's
+/// range, said in that unit (the FMU would refuse it in SI at
+/// initialization); `None` when it is inside, or given in SI, where the
+/// FMU's own message already speaks the user's unit.
+fn outside_in_unit(md: &ModelDescription, v: &ScalarVariable, value: f64, unit: &str, si: f64) -> Option<String> {
+    let base = v.unit().unwrap_or("");
+    if unit.is_empty() || unit == base {
+        return None;
+    }
+    let real = v.real.as_ref()?;
+    let shown = |x: f64| md.in_unit(v, x, unit).map_or(format!("{x}"), |d| crate::format::sig(d, 10));
+    let (name, user) = (&v.name, crate::format::sig(value, 10));
+    if let Some(min) = real.min.filter(|&m| si < m) {
+        return Some(format!("`{name}` = {user} {unit} is below its minimum {} {unit} ({si} {base} < {min} {base})", shown(min)));
+    }
+    if let Some(max) = real.max.filter(|&m| si > m) {
+        return Some(format!("`{name}` = {user} {unit} is above its maximum {} {unit} ({si} {base} > {max} {base})", shown(max)));
+    }
+    None
+}
+
 fn split(path: &str) -> Result<(&str, &str), Error> {
     path.split_once('.').ok_or_else(|| Error::Invalid(format!("`{path}` must be instance.variable")))
 }
@@ -189,13 +217,21 @@ impl System {
     }
 
     fn node(&self, name: &str) -> Result<usize, Error> {
-        self.nodes.iter().position(|n| n.name == name).ok_or_else(|| Error::NoInstance { instance: name.to_owned() })
+        self.nodes.iter().position(|n| n.name == name).ok_or_else(|| Error::NoInstance {
+            instance: name.to_owned(),
+            suggestion: suggestion(name, self.nodes.iter().map(|n| n.name.as_str())),
+        })
     }
 
     fn variable(&self, path: &str) -> Result<(usize, &ScalarVariable), Error> {
         let (inst, var) = split(path)?;
         let n = self.node(inst)?;
-        let v = self.fmus_md[n].variable(var).ok_or_else(|| Error::NoVariable { instance: inst.to_owned(), name: var.to_owned() })?;
+        let md = &self.fmus_md[n];
+        let v = md.variable(var).ok_or_else(|| Error::NoVariable {
+            instance: inst.to_owned(),
+            name: var.to_owned(),
+            suggestion: did_you_mean(md, var),
+        })?;
         Ok((n, v))
     }
 
@@ -223,6 +259,9 @@ impl System {
         match (kind, value) {
             (Type::Real, Value::Number { value, unit }) => {
                 let si = self.fmus_md[n].to_si(v, *value, unit).map_err(Error::Invalid)?;
+                if let Some(why) = outside_in_unit(&self.fmus_md[n], v, *value, unit, si) {
+                    return Err(Error::Invalid(why));
+                }
                 self.nodes[node].reals.push((vr, si));
             }
             (Type::Integer | Type::Enumeration, Value::Number { value, unit })

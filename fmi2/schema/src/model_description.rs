@@ -334,6 +334,13 @@ impl ModelDescription {
         }
     }
 
+    /// An SI value in `unit`, one of the display units of the variable's
+    /// unit (the inverse of [`ModelDescription::to_si`]); `None` if it is not one.
+    pub fn in_unit(&self, var: &ScalarVariable, si: f64, unit: &str) -> Option<f64> {
+        let du = self.unit_definition(var.unit().unwrap_or(""))?.display_units.iter().find(|du| du.name == unit)?;
+        Some(du.factor * si + du.offset)
+    }
+
     /// An SI value in the variable's display unit, for reports: (value, unit).
     pub fn to_display(&self, var: &ScalarVariable, si: f64) -> (f64, String) {
         let base = var.unit().unwrap_or("").to_owned();

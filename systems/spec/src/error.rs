@@ -17,13 +17,13 @@ pub enum Error {
     #[error("no component `{component}`")]
     NoComponent { component: String },
     /// No experiment of that name; the ones there are.
-    #[error("{system} has no experiment `{name}` (it has: {})", has.join(", "))]
+    #[error("{system} has no experiment `{name}` (it has: {}){}", has.join(", "), crate::names::suggestion(name, has.iter().map(String::as_str)))]
     NoExperiment { system: String, name: String, has: Vec<String> },
     /// No variant of that key; the ones there are.
-    #[error("unknown variant `{key}` of {system} (choose from: {})", keys.join(", "))]
+    #[error("unknown variant `{key}` of {system} (choose from: {}){}", keys.join(", "), crate::names::suggestion(key, keys.iter().map(String::as_str)))]
     NoVariant { system: String, key: String, keys: Vec<String> },
     /// A parameter set the component does not offer; the ones it offers.
-    #[error("`{set}` is not a parameter set of {component} (choose from: {})", offered.join(", "))]
+    #[error("`{set}` is not a parameter set of {component} (choose from: {}){}", offered.join(", "), crate::names::suggestion(set, offered.iter().map(String::as_str)))]
     NoParameterSet { component: String, set: String, offered: Vec<String> },
     /// Any other inconsistency, as a sentence.
     #[error("{0}")]

@@ -18,6 +18,7 @@ use signals::Shape;
 use std::collections::BTreeMap;
 
 mod error;
+pub mod names;
 pub use error::{Error, Result};
 
 /// The file as written.

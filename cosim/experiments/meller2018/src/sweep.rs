@@ -82,7 +82,9 @@ impl<'a> MellerSweep<'a> {
             .fmu(inst)
             .map_err(|_| Error::Invalid(format!("`{path}`: the system has no component `{inst}` (plant, controller, reference)")))?
             .md;
-        let v = md.variable(var).ok_or_else(|| Error::Invalid(format!("`{path}`: {inst} has no variable `{var}`")))?;
+        let v = md
+            .variable(var)
+            .ok_or_else(|| Error::Invalid(format!("`{path}`: {inst} has no variable `{var}`{}", cosim::system::did_you_mean(md, var))))?;
         if v.causality != "parameter" {
             return Err(Error::Invalid(format!("`{path}` is a {} {}, not a parameter", v.variability, v.causality)));
         }

@@ -91,7 +91,12 @@ fn identify(a: IdentifyArgs) -> Result<(), Error> {
             for p in &a.params {
                 let (name, value) = p.split_once('=').ok_or_else(|| Error::Invalid(format!("--param {p}: expected NAME=VALUE")))?;
                 if fmu.md.variable(name.trim()).is_none() {
-                    return Err(Error::Invalid(format!("--param {p}: {} has no variable `{}`", fmu.model_identifier(), name.trim())));
+                    return Err(Error::Invalid(format!(
+                        "--param {p}: {} has no variable `{}`{}",
+                        fmu.model_identifier(),
+                        name.trim(),
+                        cosim::system::did_you_mean(&fmu.md, name.trim())
+                    )));
                 }
                 let (value, unit) = cosim::system::number_with_unit(value).map_err(|e| Error::Invalid(format!("--param {p}: {e}")))?;
                 values.push((name.trim().to_owned(), cosim::system::Value::Number { value, unit }));
