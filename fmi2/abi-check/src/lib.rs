@@ -122,20 +122,8 @@ mod probe {
     use fmi2_slave::{Experiment, Model, ModelError, ModelInfo, Restored, SnapshotError, StateReader, StateWriter, Values};
     use std::path::Path;
 
-    static INFO: ModelInfo = ModelInfo {
-        model_identifier: "Probe",
-        description: "the export macro's output, for the signature check",
-        author: "tests",
-        copyright: "",
-        license: "",
-        variables: &[],
-        units: &[],
-        default_start_time: 0.0,
-        default_stop_time: 1.0,
-        default_step_size: 1e-3,
-        can_interpolate_inputs: false,
-        outputs_depend_on_inputs: false,
-    };
+    static INFO: ModelInfo =
+        ModelInfo { default_stop_time: 1.0, ..ModelInfo::new("Probe", "the export macro's output, for the signature check", &[], &[]) };
 
     pub struct Probe;
 

@@ -21,20 +21,7 @@ static VARIABLES: [Variable; 5] = [
     Variable::integer(MAX_STEPS, "max_steps").parameter(1000.0).range(1.0, 1e6).describe("Solver steps per doStep"),
 ];
 
-static INFO: ModelInfo = ModelInfo {
-    model_identifier: "Oscillator",
-    description: "A test plant",
-    author: "",
-    copyright: "",
-    license: "",
-    variables: &VARIABLES,
-    units: &[],
-    default_start_time: 0.0,
-    default_stop_time: 1.0,
-    default_step_size: 1e-3,
-    can_interpolate_inputs: false,
-    outputs_depend_on_inputs: false,
-};
+static INFO: ModelInfo = ModelInfo { default_stop_time: 1.0, ..ModelInfo::new("Oscillator", "A test plant", &VARIABLES, &[]) };
 
 struct Oscillator;
 
