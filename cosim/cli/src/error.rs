@@ -3,21 +3,14 @@
 
 use std::path::{Path, PathBuf};
 
-/// A failure of a command: the master's, a paper's, or the command line's own.
+/// A failure of a command: the master's (the papers' experiments fail with
+/// it too), or the command line's own.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
-    /// The master failed: loading, wiring or running a system, a fit, a sweep.
+    /// The master failed: loading, wiring or running a system, a fit, a
+    /// sweep, a paper's experiment.
     #[error(transparent)]
     Cosim(#[from] cosim::Error),
-    /// Meller 2018's experiments.
-    #[error(transparent)]
-    Meller2018(#[from] meller2018::Error),
-    /// Takosoglu 2020's experiments.
-    #[error(transparent)]
-    Takosoglu2020(#[from] takosoglu2020::Error),
-    /// Hildebrandt 2005's experiments.
-    #[error(transparent)]
-    Hildebrandt2005(#[from] hildebrandt2005::Error),
     /// Reading or writing a file failed.
     #[error("{}: {source}", path.display())]
     Io { path: PathBuf, source: std::io::Error },

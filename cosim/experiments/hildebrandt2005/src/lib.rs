@@ -20,7 +20,6 @@
 
 pub mod campaign;
 pub mod cli;
-mod error;
 pub mod html;
 pub mod paper;
 pub mod plots;
@@ -29,7 +28,9 @@ pub mod stiffness;
 pub mod torque;
 pub mod tracking;
 
-pub use error::Error;
+/// The experiments fail with the master's error: every reason they give is one
+/// it already has (a declaration, a file, an FMI call, an invalid argument).
+pub use cosim::Error;
 
 use pneumatic_robot::RobotParameters;
 use system_spec::SystemSpec;
@@ -52,12 +53,12 @@ pub fn joints_system() -> SystemSpec {
 
 /// The TCP loop's FMUs and sets from `dist`.
 pub fn setup(dist: &std::path::Path) -> Result<cosim::Setup, Error> {
-    Ok(cosim::Setup::load(system(), dist, &[])?)
+    cosim::Setup::load(system(), dist, &[])
 }
 
 /// The joint-space loop's FMUs and sets from `dist`.
 pub fn joints_setup(dist: &std::path::Path) -> Result<cosim::Setup, Error> {
-    Ok(cosim::Setup::load(joints_system(), dist, &[])?)
+    cosim::Setup::load(joints_system(), dist, &[])
 }
 
 #[cfg(test)]

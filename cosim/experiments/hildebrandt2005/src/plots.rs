@@ -47,7 +47,7 @@ fn xy(study: &Study, path: &Path) -> Result<(), Error> {
         }
     }
     panel(&root, "TCP paths (5 cm circles at 0.25 and 0.5 Hz, a line), mode 1", "x [mm]", "y [mm]", &s)?;
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 fn joint2(study: &Study, path: &Path) -> Result<(), Error> {
@@ -71,7 +71,7 @@ fn joint2(study: &Study, path: &Path) -> Result<(), Error> {
         }
     }
     panel(&bottom, "Tracking errors", "t [s]", "error [deg]", &e)?;
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 fn pressures(study: &Study, path: &Path) -> Result<(), Error> {
@@ -100,7 +100,7 @@ fn pressures(study: &Study, path: &Path) -> Result<(), Error> {
         }
     }
     panel(&areas[2], "Mean pressure references of the pairs", "t [s]", "p_m [bar]", &m)?;
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 fn bode(study: &Study, path: &Path) -> Result<(), Error> {
@@ -118,7 +118,7 @@ fn bode(study: &Study, path: &Path) -> Result<(), Error> {
     mag.push(("-3 dB".into(), GREY, vec![(1.0, -3.0), (100.0, -3.0)]));
     panel_styled(&top, "Torque loop tau/tau_d (mode 1): magnitude", "f [Hz]", "|tau/tau_d| [dB]", &mag, style)?;
     panel_styled(&bottom, "Torque loop tau/tau_d: phase", "f [Hz]", "phase [deg]", &phase, style)?;
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 fn stiffness(study: &Study, path: &Path) -> Result<(), Error> {
@@ -151,7 +151,7 @@ fn stiffness(study: &Study, path: &Path) -> Result<(), Error> {
             style,
         )?;
     }
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 fn modelling(study: &Study, path: &Path) -> Result<(), Error> {
@@ -163,7 +163,7 @@ fn modelling(study: &Study, path: &Path) -> Result<(), Error> {
         }
     }
     panel(&root, "TCP error on the 0.5 Hz circle: the paper's force law or F = p A", "t [s]", "|TCP - reference| [mm]", &s)?;
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 /// Every plot into `out`.

@@ -75,7 +75,7 @@ pub fn run(setup: &Setup, joint: usize, mean: Mean, measure: Measure) -> Result<
         Measure::Static => r.set("controller.freeze_at", T_STEP).set("plant.b_j", B_FROZEN).stop_time(T_STEP + 2.5),
         Measure::Settled => r.stop_time(T_STEP + 1.5),
     };
-    Ok(r.log("plant.q1", "q1").log("plant.q2", "q2").log("controller.p_mean1", "p_mean1").log("controller.p_mean2", "p_mean2").execute()?)
+    r.log("plant.q1", "q1").log("plant.q2", "q2").log("controller.p_mean1", "p_mean1").log("controller.p_mean2", "p_mean2").execute()
 }
 
 /// One joint, one mean-pressure choice, every measure.

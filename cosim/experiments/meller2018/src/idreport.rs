@@ -58,7 +58,7 @@ pub fn alpha0_files(out: &Path, geometry: &MuscleArmGeometry, fit: &Alpha0Fit, d
         &series,
         Style { points_only: 1, ..Style::default() },
     )?;
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 pub fn cv_files(out: &Path, fit: &CvFit, tests: &[NoLoadTest], set: &str) -> Result<(), Error> {
@@ -130,7 +130,7 @@ pub fn cv_files(out: &Path, fit: &CvFit, tests: &[NoLoadTest], set: &str) -> Res
         &b,
         Style { points_only: 1, ..Style::default() },
     )?;
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 /// The summary rows: quantity, identified, ±95 %, unit, the FMU's value, the paper's.

@@ -18,7 +18,6 @@
 #![forbid(unsafe_code)]
 
 pub mod cli;
-mod error;
 pub mod html;
 pub mod identify;
 pub mod idreport;
@@ -30,7 +29,9 @@ pub mod suite;
 pub mod sweep;
 pub mod tuning;
 
-pub use error::Error;
+/// The experiments fail with the master's error: every reason they give is one
+/// it already has (a declaration, a file, an FMI call, an invalid argument).
+pub use cosim::Error;
 
 use system_spec::SystemSpec;
 
@@ -44,7 +45,7 @@ pub fn system() -> SystemSpec {
 /// Loads the system's FMUs from `dist` with the plant's parameter set `set`
 /// (M-CAL or M-STIFF).
 pub fn setup(dist: &std::path::Path, set: &str) -> Result<cosim::Setup, Error> {
-    Ok(cosim::Setup::load(system(), dist, &[("plant", set)])?)
+    cosim::Setup::load(system(), dist, &[("plant", set)])
 }
 
 #[cfg(test)]

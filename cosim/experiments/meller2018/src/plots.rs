@@ -54,7 +54,7 @@ pub fn step(setup: &Setup, results: &[RunResult], path: &Path) -> Result<(), Err
     let u: Vec<Series> =
         steps.iter().map(|r| (label(setup, &r.controller), color(setup, &r.controller), window(r, "u_v", from, to, 1.0))).collect();
     panel(&bottom, &format!("Valve command, {}", set_name(setup)), "t [s]", "u_v [V]", &u)?;
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 pub fn bode(setup: &Setup, results: &[RunResult], path: &Path) -> Result<(), Error> {
@@ -81,7 +81,7 @@ pub fn bode(setup: &Setup, results: &[RunResult], path: &Path) -> Result<(), Err
     panel_styled(&areas[0], &format!("Magnitude, {set}"), "f [Hz]", "|theta/theta_ref| [dB]", &mag, style)?;
     panel_styled(&areas[1], &format!("Phase, {set}"), "f [Hz]", "phase [deg]", &phase, style)?;
     panel_styled(&areas[2], &format!("RMS tracking error, {set}"), "f [Hz]", "RMS error [deg]", &rms, style)?;
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 pub fn tracking(setup: &Setup, results: &[RunResult], frequency: f64, path: &Path) -> Result<(), Error> {
@@ -105,5 +105,5 @@ pub fn tracking(setup: &Setup, results: &[RunResult], frequency: f64, path: &Pat
         })
         .collect();
     panel(&bottom, &format!("Tracking error, {set}"), "t [s]", "theta_ref - theta [deg]", &e)?;
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }

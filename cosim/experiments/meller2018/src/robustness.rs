@@ -36,7 +36,7 @@ pub const SETTLING_CENSOR: f64 = 15.0;
 pub fn design(setup: &Setup, runs: usize, seed: u64) -> Result<Design, Error> {
     let p = crate::identify::plant_parameters(setup)?;
     let u = |low: f64, high: f64| Distribution::Uniform { low, high };
-    Ok(Design::new(
+    Design::new(
         vec![
             Factor { path: "plant.m_load".into(), distribution: u(0.0, 9.07) },
             Factor { path: "plant.beta_e".into(), distribution: u(0.5 * p.beta_e, 1.5 * p.beta_e) },
@@ -44,7 +44,7 @@ pub fn design(setup: &Setup, runs: usize, seed: u64) -> Result<Design, Error> {
             Factor { path: "plant.c_v".into(), distribution: u(0.8 * p.valve.c_v, 1.2 * p.valve.c_v) },
         ],
         Kind::MonteCarlo { runs, seed },
-    )?)
+    )
 }
 
 /// A metric's badness values for one controller over the rows (NaN for
@@ -200,7 +200,7 @@ fn plots(setup: &Setup, a: &Analysis, rows: &[Row], outputs: &[(String, String)]
             .collect();
         cosim::plot::histogram_panel(area, &format!("{title}, {set}"), &format!("{title} [{unit}]"), &samples, 30)?;
     }
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 fn page(setup: &Setup, design: &Design, a: &Analysis, wall: f64, threads: usize, out: &Path) -> Result<(), Error> {

@@ -104,8 +104,7 @@ impl Evaluator for MellerSweep<'_> {
         for c in &self.controllers {
             for test in self.tests() {
                 let what = if test == Test::Step { "step" } else { "sine 1 Hz" };
-                let run = suite::run_with(self.setup, c, test, &settings, None, 1)
-                    .map_err(|e| cosim::Error::from(e).within(format!("{c} {what}")))?;
+                let run = suite::run_with(self.setup, c, test, &settings, None, 1).map_err(|e| e.within(format!("{c} {what}")))?;
                 if test == Test::Step {
                     let m = run.step_metrics();
                     out.extend([m.rise.unwrap_or(nan), m.settling.unwrap_or(nan), m.overshoot]);

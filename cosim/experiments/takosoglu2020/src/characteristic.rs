@@ -24,7 +24,7 @@ pub fn blocked_port_pressures(setup: &Setup, voltages: &[f64]) -> Result<Pressur
         match sys.run(0.0, setup.step_size, setup.step_size) {
             Ok(trace) => out.push((u, trace.column("p1")[0], trace.column("p2")[0])),
             Err(e) if e.to_string().contains("u_start") => continue,
-            Err(e) => return Err(e.into()),
+            Err(e) => return Err(e),
         }
     }
     Ok(out)

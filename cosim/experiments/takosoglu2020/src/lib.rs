@@ -21,7 +21,6 @@
 pub mod campaign;
 pub mod characteristic;
 pub mod cli;
-mod error;
 pub mod html;
 pub mod identification;
 pub mod loops;
@@ -29,7 +28,9 @@ pub mod paper;
 pub mod plots;
 pub mod report;
 
-pub use error::Error;
+/// The experiments fail with the master's error: every reason they give is one
+/// it already has (a declaration, a file, an FMI call, an invalid argument).
+pub use cosim::Error;
 
 use system_spec::SystemSpec;
 
@@ -48,12 +49,12 @@ pub fn blackbox_system() -> SystemSpec {
 
 /// The physical loop's FMUs from `dist` with the plant's set (P-CAL or P-NOM).
 pub fn setup(dist: &std::path::Path, set: &str) -> Result<cosim::Setup, Error> {
-    Ok(cosim::Setup::load(system(), dist, &[("plant", set)])?)
+    cosim::Setup::load(system(), dist, &[("plant", set)])
 }
 
 /// The black-box loop's FMUs from `dist`.
 pub fn blackbox_setup(dist: &std::path::Path) -> Result<cosim::Setup, Error> {
-    Ok(cosim::Setup::load(blackbox_system(), dist, &[])?)
+    cosim::Setup::load(blackbox_system(), dist, &[])
 }
 
 #[cfg(test)]

@@ -43,7 +43,7 @@ pub fn characteristic(study: &Study, path: &Path) -> Result<(), Error> {
         s.push((format!("{u} V"), GREY, vec![(u, 0.0), (u, top)]));
     }
     panel(&root, "MPYE blocked-port pressures (like Fig. 5): the useful band 4.8-5.2 V", "u [V]", "p, gauge [bar]", &s)?;
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 pub fn identification(study: &Study, path: &Path) -> Result<(), Error> {
@@ -80,7 +80,7 @@ pub fn identification(study: &Study, path: &Path) -> Result<(), Error> {
         );
         panel(area, &title, "t [s]", "phi_m [deg]", &s)?;
     }
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 /// Angle (and error or command) of runs of one experiment.
@@ -106,7 +106,7 @@ fn runs_plot(study: &Study, runs: &[&LoopRun], title: &str, lower: &str, path: &
         .collect();
     let (name, unit) = if lower == "error" { ("Tracking error", "phi_ref - phi_m [deg]") } else { ("Valve command", "u [V]") };
     panel(&bottom, &format!("{name}, P-CAL"), "t [s]", unit, &low)?;
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 pub fn ramp(study: &Study, path: &Path) -> Result<(), Error> {
@@ -128,7 +128,7 @@ pub fn blackbox(study: &Study, path: &Path) -> Result<(), Error> {
     panel(&top, "The black-box loop: Z-N PID on the paper's FOPDT, unit step", "t [s]", "y [1]", &s)?;
     let u: Vec<Series> = study.blackbox.iter().map(|r| (label_bb(&r.variant), colour(&r.variant), column(r, "u", 1.0, 5.0))).collect();
     panel(&bottom, "Controller output about the operating point", "t [s]", "u - 5 V [V]", &u)?;
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
 
 fn label_bb(variant: &str) -> String {
@@ -150,5 +150,5 @@ pub fn limit_cycles(study: &Study, path: &Path) -> Result<(), Error> {
         }
         panel(area, &format!("{set}: PID at the Ziegler-Nichols gains of its own identification"), "t [s]", "phi_m [deg]", &s)?;
     }
-    Ok(root.present().map_err(err)?)
+    root.present().map_err(err)
 }
