@@ -8,7 +8,7 @@
 //! (docs/master-overhead.md).
 
 use crate::Error;
-use crate::system::{Order, Source, System};
+use crate::system::{Source, System};
 use fmi2_host::FmiError;
 
 /// Where the bare loop takes an input's value from.
@@ -45,14 +45,7 @@ impl Bare {
                     Source::Output { node, slot } => Link::Output { node: *node, slot: *slot },
                     Source::Signal { signal, order } => {
                         let column = table.len() / steps.max(1);
-                        table.extend((0..steps).map(|k| {
-                            let t = t0 + k as f64 * h;
-                            match order {
-                                Order::Value => signal.value(t),
-                                Order::Derivative => signal.derivative(t),
-                                Order::SecondDerivative => signal.second_derivative(t),
-                            }
-                        }));
+                        table.extend((0..steps).map(|k| order.of(signal.as_ref(), t0 + k as f64 * h)));
                         Link::Table { column }
                     }
                 });

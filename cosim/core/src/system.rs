@@ -24,6 +24,17 @@ pub enum Order {
     SecondDerivative,
 }
 
+impl Order {
+    /// This value of `signal` at `t`.
+    pub fn of(self, signal: &dyn Signal, t: f64) -> f64 {
+        match self {
+            Order::Value => signal.value(t),
+            Order::Derivative => signal.derivative(t),
+            Order::SecondDerivative => signal.second_derivative(t),
+        }
+    }
+}
+
 /// Where an input takes its value from.
 #[derive(Clone)]
 pub(crate) enum Source {
@@ -366,28 +377,16 @@ impl System {
     fn value(nodes: &[Node], source: &Source, t: f64) -> f64 {
         match source {
             Source::Output { node, slot } => nodes[*node].output_values[*slot],
-            Source::Signal { signal, order: Order::Value } => signal.value(t),
-            Source::Signal { signal, order: Order::Derivative } => signal.derivative(t),
-            Source::Signal { signal, order: Order::SecondDerivative } => signal.second_derivative(t),
+            Source::Signal { signal, order } => order.of(signal.as_ref(), t),
         }
     }
 
     fn set_inputs(&mut self, i: usize, t: f64) -> Result<(), FmiError> {
-        // Node i's inputs are written while the others' outputs are read:
-        // split the nodes around i (no output feeds its own node).
-        let (before, rest) = self.nodes.split_at_mut(i);
-        let Some((n, after)) = rest.split_first_mut() else { return Ok(()) };
-        for (v, source) in n.input_values.iter_mut().zip(&n.input_sources) {
-            *v = match source {
-                Source::Output { node, slot } => {
-                    let from = if *node < i { &before[*node] } else { &after[*node - i - 1] };
-                    from.output_values[*slot]
-                }
-                Source::Signal { signal, order: Order::Value } => signal.value(t),
-                Source::Signal { signal, order: Order::Derivative } => signal.derivative(t),
-                Source::Signal { signal, order: Order::SecondDerivative } => signal.second_derivative(t),
-            };
+        for k in 0..self.nodes[i].input_sources.len() {
+            let v = Self::value(&self.nodes, &self.nodes[i].input_sources[k], t);
+            self.nodes[i].input_values[k] = v;
         }
+        let n = &mut self.nodes[i];
         if n.input_vrs.is_empty() {
             return Ok(());
         }
