@@ -110,29 +110,29 @@
     <ScalarVariable name="ref_der_source" valueReference="16" description="Reference derivative for the feedforward: 1 = input theta_ref_der, 2 = derivative of theta_ref given by fmi2SetRealInputDerivatives, 3 = backward difference of theta_ref over one sample" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="N" valueReference="17" description="Number of muscles in parallel (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="N" valueReference="17" description="Number of muscles in parallel" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000" start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="r0" valueReference="18" description="Initial muscle radius (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r0" valueReference="18" description="Initial muscle radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.0001" max="1" start="0.00635"/>
     </ScalarVariable>
-    <ScalarVariable name="l0" valueReference="19" description="Active muscle length at rest (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l0" valueReference="19" description="Active muscle length at rest" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="10" start="0.1778"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0" valueReference="20" description="Initial braid angle, below the neutral 54.7 deg (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha0" valueReference="20" description="Initial braid angle, below the neutral 54.7 deg" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0" max="0.9553166181245094" start="0.5183627878423158"/>
     </ScalarVariable>
-    <ScalarVariable name="R" valueReference="21" description="Moment arm of the muscle attachment (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R" valueReference="21" description="Moment arm of the muscle attachment" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="10" start="0.034"/>
     </ScalarVariable>
-    <ScalarVariable name="theta0" valueReference="22" description="Arm angle at which the muscles are at rest length (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="theta0" valueReference="22" description="Angle at rest length of the muscles; lower end stop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="-0.6981317007977318"/>
     </ScalarVariable>
     <ScalarVariable name="c_v" valueReference="23" description="Valve flow coefficient; the feedforward gain is 1/K_q0 with K_q0 = c_v sqrt(p_s/2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/(s.V.Pa0.5)" displayUnit="L/(min.V.bar0.5)" min="0.000000000001" max="0.001" nominal="0.0000001" start="0.00000007062"/>
     </ScalarVariable>
     <ScalarVariable name="p_s" valueReference="24" description="Supply gauge pressure: feedforward gain and upper clamp of p_ref" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="1000" max="100000000" nominal="100000" start="760000"/>
+      <Real unit="Pa" displayUnit="bar" min="1000" max="100000000" start="760000"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

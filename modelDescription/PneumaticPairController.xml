@@ -108,28 +108,28 @@
     <ScalarVariable name="p_max" valueReference="18" description="Largest pressure command (mode 4): dp is limited to 2 min(p_max - p_mean, p_mean)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="0" max="500000" nominal="100000" start="500000"/>
     </ScalarVariable>
-    <ScalarVariable name="r0" valueReference="19" description="Braid radius at full extension (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r0" valueReference="19" description="Braid radius at full extension (internal diameter Dn / 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="0.1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha0" valueReference="20" description="Braid angle at full extension (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha0" valueReference="20" description="Braid angle at full extension, below the neutral 54.7 deg" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.001" max="0.9553166181245093" start="0.5260040448925764"/>
     </ScalarVariable>
-    <ScalarVariable name="k_tl" valueReference="21" description="Contraction correction of the Tondu-Lopez law (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_tl" valueReference="21" description="Contraction correction k of the Tondu-Lopez law" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.1" max="10" start="1.1357147750980883"/>
     </ScalarVariable>
-    <ScalarVariable name="L_max" valueReference="22" description="Fully extended muscle length (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="L_max" valueReference="22" description="Fully extended muscle length (reference of the contraction)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.01" max="10" start="0.41"/>
     </ScalarVariable>
-    <ScalarVariable name="L_n" valueReference="23" description="Nominal muscle length (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="L_n" valueReference="23" description="Nominal muscle length; the pre-tension spring pulls above it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.01" max="10" start="0.33"/>
     </ScalarVariable>
-    <ScalarVariable name="k_el" valueReference="24" description="Pre-tension spring (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_el" valueReference="24" description="Stiffness of the pre-tension spring (bladder stretched beyond L_n)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000" start="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="l_c" valueReference="25" description="Muscle length at phi = 0 (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l_c" valueReference="25" description="Length of both muscles at phi = 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.01" max="10" start="0.35"/>
     </ScalarVariable>
-    <ScalarVariable name="r_a" valueReference="26" description="Attachment radius of the muscles (feedforward model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_a" valueReference="26" description="Attachment radius of the muscles on the arm" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="10" start="0.1"/>
     </ScalarVariable>
   </ModelVariables>

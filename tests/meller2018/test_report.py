@@ -39,7 +39,9 @@ def test_the_report_loads_offline_with_every_plot_and_the_csv_numbers(rust_suite
     assert {r[1] for r in fmus[1:]} == {"MuscleArmController", "HydraulicMuscleArm"}
     assert all(len(r[3]) == 38 and r[3].startswith("{") for r in fmus[1:])
     plant = {r[0]: r for r in table(browser, "#plant-parameters")[1:]}
-    assert plant["p_s"][2] == "bar" and plant["p_s"][3] == "FMU default"
+    # The set lists every physical parameter; the FMU's own ones keep their defaults.
+    assert plant["p_s"][2] == "bar" and plant["p_s"][3] == "M-CAL"
+    assert plant["enc_counts"][3] == "FMU default"
     assert plant["beta_e"][3] == "M-CAL" and float(plant["beta_e"][1]) > 0
     assert "cosim" in browser.find_element("css selector", "p.note").text
 

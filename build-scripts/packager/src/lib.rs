@@ -15,6 +15,7 @@ use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+pub mod docs_tables;
 mod documentation;
 mod error;
 pub mod icons;

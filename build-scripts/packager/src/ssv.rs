@@ -45,10 +45,15 @@ impl Collected {
     pub fn add(&mut self, info: &ModelInfo, values: &[(String, Value)], prefix: &str, set: &str) -> Result<(), Error> {
         for (n, value) in values {
             let (v, unit) = typed(info, n, value, set)?;
-            if let Some(u) = unit {
+            // SSP requires a BaseUnit for every Unit, with integer
+            // exponents; a unit with none (c_v's m3/(s.V.Pa0.5) has a half
+            // power) is left out, and its parameters are written without a
+            // unit: their values are in the FMU's declared unit.
+            let base = unit.and_then(|u| units::find(info.units, u)).and_then(|d| d.base).map(fmi2_schema::BaseUnit::of);
+            let unit = unit.filter(|_| base.is_some());
+            if let (Some(u), Some(base)) = (unit, base) {
                 if !self.units.iter().any(|x| x.name == u) {
-                    let base = units::find(info.units, u).and_then(|d| d.base).map(fmi2_schema::BaseUnit::of);
-                    self.units.push(ssv::Unit { name: u.into(), base });
+                    self.units.push(ssv::Unit { name: u.into(), base: Some(base) });
                 }
             }
             self.parameters.push(Parameter::new(format!("{prefix}{n}"), v, unit.map(Into::into)));
@@ -70,5 +75,5 @@ pub fn parameter_file(info: &ModelInfo, name: &str, description: &str, values: &
 
 /// The values of a model's named parameter set.
 pub fn set_values(set: &fmi2_slave::ParameterSet) -> Vec<(String, Value)> {
-    set.values.iter().map(|&(n, v)| (n.to_owned(), Value::Number(v))).collect()
+    set.values().into_iter().map(|(n, v)| (n.to_owned(), Value::Number(v))).collect()
 }

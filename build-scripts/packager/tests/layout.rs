@@ -82,30 +82,7 @@ fn dependencies(manifest: &Path) -> Vec<String> {
 #[test]
 fn the_generic_layers_know_no_system() {
     let root = root();
-    // Crates that name a system, a muscle, a paper or an FMU: the physics
-    // of muscles, valves and bodies, the experiments, and every FMU crate
-    // (a cdylib).
-    let fmu_crate = |name: &str| {
-        ["fmu-plant", "fmu-controller", "fmu-common"]
-            .iter()
-            .any(|d| std::fs::read_to_string(root.join(d).join(name).join("Cargo.toml")).is_ok_and(|m| m.contains("cdylib")))
-    };
-    let specific = |name: &str| {
-        [
-            "hydraulics",
-            "mckibben",
-            "pneumatics",
-            "rigid-body",
-            "two-link",
-            "pneumatic-robot",
-            "meller2018",
-            "takosoglu2020",
-            "hildebrandt2005",
-            "fmu-packager",
-        ]
-        .contains(&name)
-            || fmu_crate(name)
-    };
+    // The generic layers, by folder.
     let generic = [
         "fmi2/schema",
         "fmi2/slave",
@@ -113,10 +90,42 @@ fn the_generic_layers_know_no_system() {
         "fmi2/plant",
         "physics/ode",
         "physics/signals",
+        "physics/parameters",
         "systems/spec",
         "cosim/core",
         "cosim/fuzz",
     ];
+    // Crates that name a system, a muscle, a paper or an FMU, read from the
+    // tree: every crate of physics/ that is not generic (muscles, valves,
+    // bodies), every experiment crate, every FMU crate (a cdylib; the
+    // libraries of fmu-common, such as the bench protocol, are generic),
+    // the packager.
+    let crate_names = |folder: &str| -> Vec<(String, String)> {
+        std::fs::read_dir(root.join(folder))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.join("Cargo.toml").is_file())
+            .map(|p| {
+                let manifest: toml::Table = std::fs::read_to_string(p.join("Cargo.toml")).unwrap().parse().unwrap();
+                let name = manifest["package"]["name"].as_str().unwrap().to_owned();
+                (format!("{folder}/{}", p.file_name().unwrap().to_str().unwrap()), name)
+            })
+            .collect()
+    };
+    let mut specific_crates: Vec<String> = ["physics", "cosim/experiments", "fmu-plant", "fmu-controller", "fmu-common"]
+        .iter()
+        .flat_map(|f| crate_names(f))
+        .filter(|(dir, _)| !generic.contains(&dir.as_str()))
+        .filter(|(dir, _)| {
+            !dir.starts_with("fmu-") || std::fs::read_to_string(root.join(dir).join("Cargo.toml")).is_ok_and(|m| m.contains("cdylib"))
+        })
+        .map(|(_, name)| name)
+        .collect();
+    specific_crates.push("fmu-packager".to_owned());
+    for expected in ["hydraulics", "muscle-pair", "pneumatic-robot", "two-link", "meller2018", "hydraulic-muscle-arm"] {
+        assert!(specific_crates.iter().any(|c| c == expected), "the scan misses {expected}");
+    }
+    let specific = |name: &str| specific_crates.iter().any(|c| c == name);
     for crate_dir in generic {
         for dep in dependencies(&root.join(crate_dir).join("Cargo.toml")) {
             assert!(!specific(&dep), "{crate_dir} depends on {dep}, which names a system");

@@ -13,6 +13,7 @@
 
 #[allow(unsafe_code)]
 pub mod boundary;
+pub mod declaration;
 pub mod description;
 pub mod guid;
 pub mod instance;
@@ -24,6 +25,7 @@ pub mod state;
 pub mod values;
 pub mod variables;
 
+pub use declaration::Declaration;
 /// The C types of the FMI 2.0 headers (from `fmi2-schema`).
 pub use fmi2_schema::c_api as ffi;
 pub use fmi2_schema::units::{self, Unit, si};

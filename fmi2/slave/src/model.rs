@@ -101,6 +101,12 @@ impl ModelError {
     }
 }
 
+impl From<parameters::Violation> for ModelError {
+    fn from(e: parameters::Violation) -> ModelError {
+        ModelError::parameter(e.name, e.value, &e.limit)
+    }
+}
+
 /// What a model is told about a state being restored.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Restored {
@@ -126,8 +132,22 @@ pub struct Experiment {
 pub struct ParameterSet {
     pub name: &'static str,
     pub description: &'static str,
-    /// (variable name, value); Integer parameters take integral values.
-    pub values: &'static [(&'static str, f64)],
+    /// The physical parameters of the set, from their declaration
+    /// (`parameters::Declared::values` of the set's constant), or
+    /// `Vec::new` for none.
+    pub physics: fn() -> Vec<(&'static str, f64)>,
+    /// The FMU's own parameters the set gives (an integrator, say).
+    pub more: &'static [(&'static str, f64)],
+}
+
+impl ParameterSet {
+    /// (variable name, value) of every parameter of the set; Integer
+    /// parameters take integral values.
+    pub fn values(&self) -> Vec<(&'static str, f64)> {
+        let mut v = (self.physics)();
+        v.extend_from_slice(self.more);
+        v
+    }
 }
 
 pub trait Model: Sized + Send + 'static {

@@ -76,6 +76,17 @@ impl Values {
     }
     /// The value of a Real, Integer or Boolean variable as a number (0/1
     /// for Booleans, NaN for Strings).
+    /// Sets `var` from a number as a parameter set gives it (Integers and
+    /// Booleans from integral values); a String is left alone.
+    pub fn set_number(&mut self, var: &Variable, x: f64) {
+        match var.kind {
+            Kind::Real => self.set_real(var.vr, x),
+            Kind::Integer => self.set_integer(var.vr, x as i32),
+            Kind::Boolean => self.set_boolean(var.vr, x != 0.0),
+            Kind::String => {}
+        }
+    }
+
     pub fn number(&self, var: &Variable) -> f64 {
         match var.kind {
             Kind::Real => self.real(var.vr),

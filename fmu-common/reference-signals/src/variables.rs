@@ -3,7 +3,7 @@
 //! system's declaration says which channel drives which input; the
 //! packager writes the channel parameters of each experiment as .ssv files.
 
-use fmi2_slave::{Unit, Variable, Vr, si};
+use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 
 pub const CHANNELS: usize = 4;
 /// Variables per channel.
@@ -87,21 +87,7 @@ const fn channel(k: usize) -> [Variable; PER_CHANNEL] {
     ]
 }
 
-const fn all() -> [Variable; CHANNELS * PER_CHANNEL] {
-    let blocks = [channel(0), channel(1), channel(2), channel(3)];
-    let mut out = [blocks[0][0]; CHANNELS * PER_CHANNEL];
-    let mut k = 0;
-    while k < CHANNELS {
-        let mut i = 0;
-        while i < PER_CHANNEL {
-            out[k * PER_CHANNEL + i] = blocks[k][i];
-            i += 1;
-        }
-        k += 1;
-    }
-    out
-}
-
-pub static VARIABLES: [Variable; CHANNELS * PER_CHANNEL] = all();
+pub static VARIABLES: [Variable; CHANNELS * PER_CHANNEL] =
+    Declaration::new().variables(&channel(0)).variables(&channel(1)).variables(&channel(2)).variables(&channel(3)).done();
 
 pub const UNITS: &[Unit] = &[si::S, si::HZ, si::RAD];

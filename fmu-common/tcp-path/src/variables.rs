@@ -3,9 +3,10 @@
 //! (the robot's shared declarations of `l1`, `l2`, `q1_neutral`,
 //! `q2_neutral`) as parameters.
 
-use fmi2_slave::{Unit, Variable, Vr, si};
-use pneumatic_robot_params::{EMPTY, LINKS, Spec, find};
+use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
+use parameters::{Declared, Parameter, find};
 use std::f64::consts::PI;
+use two_link::Links;
 
 /// The units the variables use.
 pub const UNITS: &[Unit] = &[si::RAD, si::RAD_PER_S, si::RAD_PER_S2, si::M, si::S, si::HZ];
@@ -47,57 +48,54 @@ const fn point(vr: Vr, name: &'static str, start: f64, text: &'static str) -> Va
     Variable::real(vr, name).parameter(start).unit("m").display("mm").range(-10.0, 10.0).describe(text)
 }
 
-const SHARED: [Spec; 4] = [find(&LINKS, "l1"), find(&LINKS, "l2"), find(&LINKS, "q1_neutral"), find(&LINKS, "q2_neutral")];
+const LINKS: &[Parameter<Links>] = Links::PARAMETERS;
 
-const fn declare() -> [Variable; COUNT] {
-    let mut v = [EMPTY; COUNT];
-    v[0] = out(Q_REF[0], "q1_ref", "rad", "deg", "Joint 1 angle (from the neutral pose) that puts the TCP on the path");
-    v[1] = out(Q_REF[1], "q2_ref", "rad", "deg", "Joint 2 angle (from the neutral pose) that puts the TCP on the path");
-    v[2] = out(DQ_REF[0], "dq1_ref", "rad/s", "deg/s", "First derivative of q1_ref (exact, through the inverse kinematics)");
-    v[3] = out(DQ_REF[1], "dq2_ref", "rad/s", "deg/s", "First derivative of q2_ref (exact, through the inverse kinematics)");
-    v[4] = out(DDQ_REF[0], "ddq1_ref", "rad/s2", "deg/s2", "Second derivative of q1_ref (exact)");
-    v[5] = out(DDQ_REF[1], "ddq2_ref", "rad/s2", "deg/s2", "Second derivative of q2_ref (exact)");
-    v[6] = out(X_REF, "x_ref", "m", "mm", "x of the TCP on the path (joint 1 at the origin)");
-    v[7] = out(Y_REF, "y_ref", "m", "mm", "y of the TCP on the path");
-    v[8] = Variable::integer(PATH, "path").parameter(1.0).range(1.0, 3.0).describe(
+pub static VARIABLES: [Variable; COUNT] = Declaration::new()
+    .variables(&[
+        out(Q_REF[0], "q1_ref", "rad", "deg", "Joint 1 angle (from the neutral pose) that puts the TCP on the path"),
+        out(Q_REF[1], "q2_ref", "rad", "deg", "Joint 2 angle (from the neutral pose) that puts the TCP on the path"),
+        out(DQ_REF[0], "dq1_ref", "rad/s", "deg/s", "First derivative of q1_ref (exact, through the inverse kinematics)"),
+        out(DQ_REF[1], "dq2_ref", "rad/s", "deg/s", "First derivative of q2_ref (exact, through the inverse kinematics)"),
+        out(DDQ_REF[0], "ddq1_ref", "rad/s2", "deg/s2", "Second derivative of q1_ref (exact)"),
+        out(DDQ_REF[1], "ddq2_ref", "rad/s2", "deg/s2", "Second derivative of q2_ref (exact)"),
+        out(X_REF, "x_ref", "m", "mm", "x of the TCP on the path (joint 1 at the origin)"),
+        out(Y_REF, "y_ref", "m", "mm", "y of the TCP on the path"),
+        Variable::integer(PATH, "path").parameter(1.0).range(1.0, 3.0).describe(
         "Path: 1 = hold (x_a, y_a); 2 = straight line from (x_a, y_a) to (x_b, y_b) over duration from t0, rest to rest \
              (quintic time law); 3 = circle around (x_c, y_c) of radius and frequency from phase, its speed rising smoothly \
              over duration from t0",
-    );
-    v[9] = point(X_A, "x_a", -0.4, "x of the hold point and the line's start (default: the TCP of the neutral pose)");
-    v[10] = point(Y_A, "y_a", 0.5, "y of the hold point and the line's start");
-    v[11] = point(X_B, "x_b", -0.35, "x of the line's end");
-    v[12] = point(Y_B, "y_b", 0.45, "y of the line's end");
-    v[13] = point(X_C, "x_c", -0.42, "x of the circle's centre (default: the circle through the neutral TCP)");
-    v[14] = point(Y_C, "y_c", 0.5, "y of the circle's centre");
-    v[15] = Variable::real(RADIUS, "radius").parameter(0.02).unit("m").display("mm").range(0.0, 10.0).describe("Radius of the circle");
-    v[16] = Variable::real(FREQUENCY, "frequency")
+    ),
+        point(X_A, "x_a", -0.4, "x of the hold point and the line's start (default: the TCP of the neutral pose)"),
+        point(Y_A, "y_a", 0.5, "y of the hold point and the line's start"),
+        point(X_B, "x_b", -0.35, "x of the line's end"),
+        point(Y_B, "y_b", 0.45, "y of the line's end"),
+        point(X_C, "x_c", -0.42, "x of the circle's centre (default: the circle through the neutral TCP)"),
+        point(Y_C, "y_c", 0.5, "y of the circle's centre"),
+        Variable::real(RADIUS, "radius").parameter(0.02).unit("m").display("mm").range(0.0, 10.0).describe("Radius of the circle"),
+        Variable::real(FREQUENCY, "frequency")
         .parameter(0.5)
         .unit("Hz")
         .range(-100.0, 100.0)
-        .describe("Revolutions per second on the circle (negative: clockwise)");
-    v[17] = Variable::real(PHASE, "phase")
+        .describe("Revolutions per second on the circle (negative: clockwise)"),
+        Variable::real(PHASE, "phase")
         .parameter(0.0)
         .unit("rad")
         .display("deg")
         .range(-2.0 * PI, 2.0 * PI)
-        .describe("Angle of the circle's start point seen from its centre (0: to the right of the centre)");
-    v[18] =
-        Variable::real(T0, "t0").parameter(0.0).unit("s").range(-1e9, 1e9).describe("Time at which the line or the circle starts to move");
-    v[19] = Variable::real(DURATION, "duration")
+        .describe("Angle of the circle's start point seen from its centre (0: to the right of the centre)"),
+        Variable::real(T0, "t0").parameter(0.0).unit("s").range(-1e9, 1e9).describe("Time at which the line or the circle starts to move"),
+        Variable::real(DURATION, "duration")
         .parameter(1.0)
         .unit("s")
         .range(0.0, 1e6)
-        .describe("Duration of the line's motion; for the circle the time over which its speed rises from 0 (0: at once)");
-    v[20] = Variable::integer(ELBOW, "elbow")
+        .describe("Duration of the line's motion; for the circle the time over which its speed rises from 0 (0: at once)"),
+        Variable::integer(ELBOW, "elbow")
         .parameter(1.0)
         .range(-1.0, 1.0)
-        .describe("Elbow branch of the inverse kinematics: +1 = angle of link 2 against link 1 in [0, 180 deg] (the neutral pose's), -1 = the mirror image");
-    v[21] = SHARED[0].variable(L1);
-    v[22] = SHARED[1].variable(L2);
-    v[23] = SHARED[2].variable(Q1_NEUTRAL);
-    v[24] = SHARED[3].variable(Q2_NEUTRAL);
-    v
-}
-
-pub static VARIABLES: [Variable; COUNT] = declare();
+        .describe("Elbow branch of the inverse kinematics: +1 = angle of link 2 against link 1 in [0, 180 deg] (the neutral pose's), -1 = the mirror image"),
+        Variable::declared(L1, &find(LINKS, "l1")),
+        Variable::declared(L2, &find(LINKS, "l2")),
+        Variable::declared(Q1_NEUTRAL, &find(LINKS, "q1_neutral")),
+        Variable::declared(Q2_NEUTRAL, &find(LINKS, "q2_neutral")),
+    ])
+    .done();

@@ -15,6 +15,7 @@ use crate::variables::*;
 use fmi2_slave::{Experiment, Model, ModelError, ModelInfo, Restored, SnapshotError, StateReader, StateWriter, Values};
 use hydraulics::null_flow_gain;
 use mckibben::{ALPHA_NEUTRAL, Kinematics, MuscleArmGeometry};
+use parameters::Declared;
 use std::path::Path;
 
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -79,7 +80,7 @@ fn gains(v: &Values) -> Gains {
 
 fn geometry(v: &Values) -> MuscleArmGeometry {
     // Every name is declared (a test checks it), so the lookup cannot fail.
-    MuscleArmGeometry::from_lookup(&INFO.lookup(v)).expect("the controller declares the feedforward geometry")
+    MuscleArmGeometry::from_lookup(INFO.lookup(v)).expect("the controller declares the feedforward geometry")
 }
 
 fn write_outputs(v: &mut Values, c: Command) {
@@ -163,14 +164,10 @@ impl Model for Controller {
     }
 
     fn validate(&self, v: &Values) -> Result<(), ModelError> {
-        for (vr, name) in [(R0, "r0"), (L0, "l0"), (R, "R"), (C_V, "c_v"), (P_S, "p_s")] {
-            if v.real(vr) <= 0.0 {
-                return Err(ModelError::parameter(name, v.real(vr), "must be > 0"));
-            }
-        }
-        let alpha0 = v.real(ALPHA0);
-        if !(alpha0 > 0.0 && alpha0 < ALPHA_NEUTRAL) {
-            return Err(ModelError::parameter("alpha0", alpha0, "must lie in (0, 54.7356 deg) = (0, 0.955317 rad)"));
+        let g = geometry(v);
+        g.check()?;
+        if !(g.alpha0 > 0.0 && g.alpha0 < ALPHA_NEUTRAL) {
+            return Err(ModelError::parameter("alpha0", g.alpha0, "must lie in (0, 54.7356 deg) = (0, 0.955317 rad)"));
         }
         if v.real(U_MIN) >= v.real(U_MAX) {
             return Err(ModelError::parameter("u_min", v.real(U_MIN), &format!("must be below u_max = {}", v.real(U_MAX))));

@@ -3,14 +3,14 @@
 //! names are a contract (docs/meller2018.md and the controller issue).
 
 use fmi2_slave::units::display;
-use fmi2_slave::{Unit, Variable, Vr, si};
+use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 use hydraulics::PlantParameters;
 use hydraulics::servovalve::{C_V_DISPLAY, C_V_UNIT};
+use mckibben::MuscleArmGeometry;
+use parameters::{Declared, Parameter, find};
 use std::f64::consts::PI;
 
 const DEG: f64 = PI / 180.0;
-/// The feedforward model's defaults: the plant's M-CAL set.
-const M: PlantParameters = PlantParameters::M_CAL;
 
 /// The units the variables use: SI ones, and the gains of the control laws.
 pub const UNITS: &[Unit] = &[
@@ -59,172 +59,137 @@ pub const DER_FROM_INPUT: i32 = 1;
 pub const DER_FROM_INPUT_DERIVATIVES: i32 = 2;
 pub const DER_BACKWARD_DIFFERENCE: i32 = 3;
 
-pub static VARIABLES: [Variable; 25] = [
-    Variable::real(THETA_REF, "theta_ref")
-        .input(-10.0 * DEG)
-        .range(-PI, PI)
-        .unit("rad")
-        .display("deg")
-        .describe("Reference arm angle theta_d (from horizontal, up positive)"),
-    Variable::real(THETA_REF_DER, "theta_ref_der")
-        .input(0.0)
-        .range(-100.0, 100.0)
-        .unit("rad/s")
-        .display("deg/s")
-        .describe("Time derivative of the reference angle, used by the feedforward (ref_der_source = 1)"),
-    Variable::real(THETA, "theta")
-        .input(-10.0 * DEG)
-        .range(-PI, PI)
-        .unit("rad")
-        .display("deg")
-        .describe("Measured arm angle (connect the plant's theta_enc)"),
-    Variable::real(P_M, "p_m")
-        .input(2.13e5)
-        .range(-1e5, 1e8)
-        .nominal(1e5)
-        .unit("Pa")
-        .display("bar")
-        .describe("Measured muscle gauge pressure (used by mode 3; its start value is the M-CAL holding pressure at -10 deg)"),
-    Variable::real(U_V, "u_v").output().discrete().unit("V").describe("Valve command, saturated to [u_min, u_max], held between samples"),
-    Variable::real(U_FF, "u_ff")
-        .output()
-        .discrete()
-        .unit("V")
-        .describe("Feedforward part of u_v, Q_m(theta_ref, theta_ref_der)/K_q0 (0 in mode 1)"),
-    Variable::real(P_REF, "p_ref")
-        .output()
-        .discrete()
-        .nominal(1e5)
-        .unit("Pa")
-        .display("bar")
-        .describe("Pressure reference of the inner loop, clamped to [0, p_s] (mode 3; 0 otherwise)"),
-    Variable::integer(MODE, "mode")
-        .parameter(1.0)
-        .range(1.0, 3.0)
-        .describe("Control law: 1 = PI, 2 = PI + model feedforward, 3 = cascaded PI-P + feedforward")
-        .source("[M18 3.1-3.3]"),
-    Variable::real(KP, "Kp")
-        .parameter(2.984)
-        .tunable()
-        .range(0.0, 1e6)
-        .unit("V/rad")
-        .display("V/deg")
-        .describe("Proportional gain of the angle PI (modes 1, 2)")
-        .source("Tyreus-Luyben on M-CAL (0.0521 V/deg)"),
-    Variable::real(KI, "Ki")
-        .parameter(3.598)
-        .tunable()
-        .range(0.0, 1e6)
-        .unit("V/(rad.s)")
-        .display("V/(deg.s)")
-        .describe("Integral gain of the angle PI (modes 1, 2)")
-        .source("Tyreus-Luyben on M-CAL (0.0628 V/(deg s))"),
-    Variable::real(KP_OUTER, "Kp_outer")
-        .parameter(1.109e6)
-        .nominal(1e6)
-        .tunable()
-        .range(0.0, 1e12)
-        .unit("Pa/rad")
-        .display("bar/deg")
-        .describe("Proportional gain of the outer angle PI of the cascade (mode 3)")
-        .source("Tyreus-Luyben, inner loop closed (0.1935 bar/deg)"),
-    Variable::real(KI_OUTER, "Ki_outer")
-        .parameter(1.532e6)
-        .nominal(1e6)
-        .tunable()
-        .range(0.0, 1e12)
-        .unit("Pa/(rad.s)")
-        .display("bar/(deg.s)")
-        .describe("Integral gain of the outer angle PI of the cascade (mode 3)")
-        .source("Tyreus-Luyben, inner loop closed (0.2673 bar/(deg s))"),
-    Variable::real(KP_INNER, "Kp_inner")
-        .parameter(2e-5)
-        .nominal(1e-5)
-        .tunable()
-        .range(0.0, 1e3)
-        .unit("V/Pa")
-        .display("V/bar")
-        .describe("Proportional gain of the inner pressure loop (mode 3)")
-        .source("[CAL] 2 V/bar"),
-    Variable::real(U_MIN, "u_min")
-        .parameter(-10.0)
-        .tunable()
-        .range(-10.0, 10.0)
-        .unit("V")
-        .describe("Lower limit of the valve command")
-        .source("[M18 4.2] valve input range +-10 V"),
-    Variable::real(U_MAX, "u_max")
-        .parameter(10.0)
-        .tunable()
-        .range(-10.0, 10.0)
-        .unit("V")
-        .describe("Upper limit of the valve command")
-        .source("[M18 4.2] valve input range +-10 V"),
-    Variable::real(TS, "Ts")
-        .parameter(1e-3)
-        .range(1e-6, 1.0)
-        .unit("s")
-        .display("ms")
-        .describe("Sample period: inputs are sampled and outputs updated at start time + k Ts")
-        .source("[M18 p.6] 1 kHz"),
-    Variable::integer(REF_DER_SOURCE, "ref_der_source").parameter(1.0).range(1.0, 3.0).describe(
-        "Reference derivative for the feedforward: 1 = input theta_ref_der, 2 = derivative of theta_ref given by \
+/// The feedforward's model of the plant: the plant's own declarations
+/// (`mckibben`, `hydraulics`), with its defaults.
+const G: &[Parameter<MuscleArmGeometry>] = MuscleArmGeometry::PARAMETERS;
+
+pub static VARIABLES: [Variable; 25] = Declaration::new()
+    .variables(&[
+        Variable::real(THETA_REF, "theta_ref")
+            .input(-10.0 * DEG)
+            .range(-PI, PI)
+            .unit("rad")
+            .display("deg")
+            .describe("Reference arm angle theta_d (from horizontal, up positive)"),
+        Variable::real(THETA_REF_DER, "theta_ref_der")
+            .input(0.0)
+            .range(-100.0, 100.0)
+            .unit("rad/s")
+            .display("deg/s")
+            .describe("Time derivative of the reference angle, used by the feedforward (ref_der_source = 1)"),
+        Variable::real(THETA, "theta")
+            .input(-10.0 * DEG)
+            .range(-PI, PI)
+            .unit("rad")
+            .display("deg")
+            .describe("Measured arm angle (connect the plant's theta_enc)"),
+        Variable::real(P_M, "p_m")
+            .input(2.13e5)
+            .range(-1e5, 1e8)
+            .nominal(1e5)
+            .unit("Pa")
+            .display("bar")
+            .describe("Measured muscle gauge pressure (used by mode 3; its start value is the M-CAL holding pressure at -10 deg)"),
+        Variable::real(U_V, "u_v")
+            .output()
+            .discrete()
+            .unit("V")
+            .describe("Valve command, saturated to [u_min, u_max], held between samples"),
+        Variable::real(U_FF, "u_ff")
+            .output()
+            .discrete()
+            .unit("V")
+            .describe("Feedforward part of u_v, Q_m(theta_ref, theta_ref_der)/K_q0 (0 in mode 1)"),
+        Variable::real(P_REF, "p_ref")
+            .output()
+            .discrete()
+            .nominal(1e5)
+            .unit("Pa")
+            .display("bar")
+            .describe("Pressure reference of the inner loop, clamped to [0, p_s] (mode 3; 0 otherwise)"),
+        Variable::integer(MODE, "mode")
+            .parameter(1.0)
+            .range(1.0, 3.0)
+            .describe("Control law: 1 = PI, 2 = PI + model feedforward, 3 = cascaded PI-P + feedforward")
+            .source("[M18 3.1-3.3]"),
+        Variable::real(KP, "Kp")
+            .parameter(2.984)
+            .tunable()
+            .range(0.0, 1e6)
+            .unit("V/rad")
+            .display("V/deg")
+            .describe("Proportional gain of the angle PI (modes 1, 2)")
+            .source("Tyreus-Luyben on M-CAL (0.0521 V/deg)"),
+        Variable::real(KI, "Ki")
+            .parameter(3.598)
+            .tunable()
+            .range(0.0, 1e6)
+            .unit("V/(rad.s)")
+            .display("V/(deg.s)")
+            .describe("Integral gain of the angle PI (modes 1, 2)")
+            .source("Tyreus-Luyben on M-CAL (0.0628 V/(deg s))"),
+        Variable::real(KP_OUTER, "Kp_outer")
+            .parameter(1.109e6)
+            .nominal(1e6)
+            .tunable()
+            .range(0.0, 1e12)
+            .unit("Pa/rad")
+            .display("bar/deg")
+            .describe("Proportional gain of the outer angle PI of the cascade (mode 3)")
+            .source("Tyreus-Luyben, inner loop closed (0.1935 bar/deg)"),
+        Variable::real(KI_OUTER, "Ki_outer")
+            .parameter(1.532e6)
+            .nominal(1e6)
+            .tunable()
+            .range(0.0, 1e12)
+            .unit("Pa/(rad.s)")
+            .display("bar/(deg.s)")
+            .describe("Integral gain of the outer angle PI of the cascade (mode 3)")
+            .source("Tyreus-Luyben, inner loop closed (0.2673 bar/(deg s))"),
+        Variable::real(KP_INNER, "Kp_inner")
+            .parameter(2e-5)
+            .nominal(1e-5)
+            .tunable()
+            .range(0.0, 1e3)
+            .unit("V/Pa")
+            .display("V/bar")
+            .describe("Proportional gain of the inner pressure loop (mode 3)")
+            .source("[CAL] 2 V/bar"),
+        Variable::real(U_MIN, "u_min")
+            .parameter(-10.0)
+            .tunable()
+            .range(-10.0, 10.0)
+            .unit("V")
+            .describe("Lower limit of the valve command")
+            .source("[M18 4.2] valve input range +-10 V"),
+        Variable::real(U_MAX, "u_max")
+            .parameter(10.0)
+            .tunable()
+            .range(-10.0, 10.0)
+            .unit("V")
+            .describe("Upper limit of the valve command")
+            .source("[M18 4.2] valve input range +-10 V"),
+        Variable::real(TS, "Ts")
+            .parameter(1e-3)
+            .range(1e-6, 1.0)
+            .unit("s")
+            .display("ms")
+            .describe("Sample period: inputs are sampled and outputs updated at start time + k Ts")
+            .source("[M18 p.6] 1 kHz"),
+        Variable::integer(REF_DER_SOURCE, "ref_der_source").parameter(1.0).range(1.0, 3.0).describe(
+            "Reference derivative for the feedforward: 1 = input theta_ref_der, 2 = derivative of theta_ref given by \
              fmi2SetRealInputDerivatives, 3 = backward difference of theta_ref over one sample",
-    ),
-    Variable::integer(N, "N")
-        .parameter(M.geometry.n)
-        .range(1.0, 1000.0)
-        .describe("Number of muscles in parallel (feedforward model)")
-        .source("[M18 p.5]"),
-    Variable::real(R0, "r0")
-        .parameter(M.geometry.r0)
-        .range(1e-4, 1.0)
-        .unit("m")
-        .display("mm")
-        .describe("Initial muscle radius (feedforward model)")
-        .source("[ASSUMED] half the bladder OD 12.7 mm [M18 p.5]"),
-    Variable::real(L0, "l0")
-        .parameter(M.geometry.l0)
-        .range(1e-3, 10.0)
-        .unit("m")
-        .display("mm")
-        .describe("Active muscle length at rest (feedforward model)")
-        .source("[M18 p.5] 7 in"),
-    Variable::real(ALPHA0, "alpha0")
-        .parameter(M.geometry.alpha0)
-        .range(0.0, 54.735_610_317_245_35 * DEG)
-        .unit("rad")
-        .display("deg")
-        .describe("Initial braid angle, below the neutral 54.7 deg (feedforward model)")
-        .source("[M18 4.1] identified from Fig. 6"),
-    Variable::real(R, "R")
-        .parameter(M.geometry.r)
-        .range(1e-3, 10.0)
-        .unit("m")
-        .display("mm")
-        .describe("Moment arm of the muscle attachment (feedforward model)")
-        .source("[ASSUMED] 33.5 mm stroke over -40..+20 deg"),
-    Variable::real(THETA0, "theta0")
-        .parameter(M.geometry.theta0)
-        .range(-90.0 * DEG, 90.0 * DEG)
-        .unit("rad")
-        .display("deg")
-        .describe("Arm angle at which the muscles are at rest length (feedforward model)")
-        .source("[ASSUMED] lower end of Fig. 6"),
-    Variable::real(C_V, "c_v")
-        .parameter(M.valve.c_v)
-        .nominal(1e-7)
-        .range(1e-12, 1e-3)
-        .unit(C_V_UNIT)
-        .display("L/(min.V.bar0.5)")
-        .describe("Valve flow coefficient; the feedforward gain is 1/K_q0 with K_q0 = c_v sqrt(p_s/2)")
-        .source("[M18 4.2] 1.34 L/min/(V sqrt(bar))"),
-    Variable::real(P_S, "p_s")
-        .parameter(M.valve.p_s)
-        .nominal(1e5)
-        .range(1e3, 1e8)
-        .unit("Pa")
-        .display("bar")
-        .describe("Supply gauge pressure: feedforward gain and upper clamp of p_ref")
-        .source("[M18 p.5] 110 psi"),
-];
+        ),
+        Variable::declared(N, &find(G, "N")),
+        Variable::declared(R0, &find(G, "r0")),
+        Variable::declared(L0, &find(G, "l0")),
+        Variable::declared(ALPHA0, &find(G, "alpha0")),
+        Variable::declared(R, &find(G, "R")),
+        Variable::declared(THETA0, &find(G, "theta0")),
+        // The plant's declarations, with what the controller does with them.
+        Variable::declared(C_V, &find(PlantParameters::PARAMETERS, "c_v"))
+            .describe("Valve flow coefficient; the feedforward gain is 1/K_q0 with K_q0 = c_v sqrt(p_s/2)"),
+        Variable::declared(P_S, &find(PlantParameters::PARAMETERS, "p_s"))
+            .describe("Supply gauge pressure: feedforward gain and upper clamp of p_ref"),
+    ])
+    .done();

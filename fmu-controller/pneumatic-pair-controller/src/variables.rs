@@ -5,14 +5,12 @@
 //! checks them against `cosim::identify`).
 
 use fmi2_slave::units::display;
-use fmi2_slave::{Unit, Variable, Vr, si};
-use mckibben::ALPHA_NEUTRAL;
+use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 use muscle_pair::PairParameters;
+use parameters::{Declared, Parameter, find};
 use std::f64::consts::PI;
 
 const DEG: f64 = PI / 180.0;
-/// The feedforward model's defaults: the plant's P-CAL muscle and arm.
-const M: PairParameters = PairParameters::P_CAL;
 
 pub const UNITS: &[Unit] = &[
     si::RAD,
@@ -61,146 +59,145 @@ pub const KP_DEFAULT: f64 = -3.124;
 pub const TI_DEFAULT: f64 = 0.22;
 pub const TD_DEFAULT: f64 = 0.055;
 
-const fn model_par(vr: Vr, name: &'static str, start: f64, unit: &'static str, text: &'static str) -> Variable {
-    Variable::real(vr, name).parameter(start).unit(unit).describe(text).source("the plant's P-CAL value")
-}
+const P: &[Parameter<PairParameters>] = PairParameters::PARAMETERS;
 
-pub static VARIABLES: [Variable; 27] = [
-    Variable::real(PHI_REF, "phi_ref").input(0.0).range(-PI, PI).unit("rad").display("deg").describe("Reference arm angle"),
-    Variable::real(PHI_REF_DER, "phi_ref_der")
-        .input(0.0)
-        .range(-100.0, 100.0)
-        .unit("rad/s")
-        .display("deg/s")
-        .describe("Time derivative of the reference: extrapolates phi_ref to the samples inside a communication step"),
-    Variable::real(PHI, "phi")
-        .input(0.0)
-        .range(-PI, PI)
-        .unit("rad")
-        .display("deg")
-        .describe("Measured arm angle (connect the plant's phi_m)"),
-    Variable::real(U, "u")
-        .output()
-        .discrete()
-        .unit("V")
-        .describe("Valve voltage, clamped to [u_min, u_max] and held between samples (u_bias in mode 4)"),
-    Variable::real(P1_CMD, "p1_cmd")
-        .output()
-        .discrete()
-        .unit("Pa")
-        .display("bar")
-        .nominal(1e5)
-        .describe("Gauge pressure command of muscle 1's regulator, p_mean + dp/2 (mode 4; p_mean otherwise)"),
-    Variable::real(P2_CMD, "p2_cmd")
-        .output()
-        .discrete()
-        .unit("Pa")
-        .display("bar")
-        .nominal(1e5)
-        .describe("Gauge pressure command of muscle 2's regulator, p_mean - dp/2 (mode 4; p_mean otherwise)"),
-    Variable::integer(MODE, "mode")
-        .parameter(3.0)
-        .range(1.0, 4.0)
-        .describe(
-            "Control law: 1 = P, 2 = PI, 3 = PID on the valve voltage; 4 = PID on the pressure difference of two \
+pub static VARIABLES: [Variable; 27] = Declaration::new()
+    .variables(&[
+        Variable::real(PHI_REF, "phi_ref").input(0.0).range(-PI, PI).unit("rad").display("deg").describe("Reference arm angle"),
+        Variable::real(PHI_REF_DER, "phi_ref_der")
+            .input(0.0)
+            .range(-100.0, 100.0)
+            .unit("rad/s")
+            .display("deg/s")
+            .describe("Time derivative of the reference: extrapolates phi_ref to the samples inside a communication step"),
+        Variable::real(PHI, "phi")
+            .input(0.0)
+            .range(-PI, PI)
+            .unit("rad")
+            .display("deg")
+            .describe("Measured arm angle (connect the plant's phi_m)"),
+        Variable::real(U, "u")
+            .output()
+            .discrete()
+            .unit("V")
+            .describe("Valve voltage, clamped to [u_min, u_max] and held between samples (u_bias in mode 4)"),
+        Variable::real(P1_CMD, "p1_cmd")
+            .output()
+            .discrete()
+            .unit("Pa")
+            .display("bar")
+            .nominal(1e5)
+            .describe("Gauge pressure command of muscle 1's regulator, p_mean + dp/2 (mode 4; p_mean otherwise)"),
+        Variable::real(P2_CMD, "p2_cmd")
+            .output()
+            .discrete()
+            .unit("Pa")
+            .display("bar")
+            .nominal(1e5)
+            .describe("Gauge pressure command of muscle 2's regulator, p_mean - dp/2 (mode 4; p_mean otherwise)"),
+        Variable::integer(MODE, "mode")
+            .parameter(3.0)
+            .range(1.0, 4.0)
+            .describe(
+                "Control law: 1 = P, 2 = PI, 3 = PID on the valve voltage; 4 = PID on the pressure difference of two \
              regulators around p_mean, with the static torque balance as feedforward",
-        )
-        .source("[T20 Sec. 3.1] PID; mode 4 [T20 Sec. 4] two proportional pressure valves"),
-    Variable::real(KP, "kp")
-        .parameter(KP_DEFAULT)
-        .tunable()
-        .range(-1e6, 1e6)
-        .unit("V/rad")
-        .display("V/deg")
-        .describe("Proportional gain on the valve voltage (modes 1-3); negative: below 5 V the angle grows")
-        .source("[DERIVED] Ziegler-Nichols PID 1.2 T/(k T0) of P-CAL's identification"),
-    Variable::real(TI, "Ti")
-        .parameter(TI_DEFAULT)
-        .tunable()
-        .range(1e-6, 1e6)
-        .unit("s")
-        .describe("Integral time (modes 2-4)")
-        .source("[DERIVED] 2 T0"),
-    Variable::real(TD, "Td")
-        .parameter(TD_DEFAULT)
-        .tunable()
-        .range(0.0, 1e6)
-        .unit("s")
-        .describe("Derivative time (modes 3, 4)")
-        .source("[DERIVED] T0 / 2"),
-    Variable::real(N, "N")
-        .parameter(10.0)
-        .tunable()
-        .range(1.0, 1e3)
-        .unit("1")
-        .describe("Derivative filter ratio: the derivative is filtered with Td/N")
-        .source("[ASSUMED]"),
-    Variable::boolean(D_ON_ERROR, "d_on_error")
-        .parameter(0.0)
-        .describe("Derivative on the error (a set-point step kicks) instead of on the measurement"),
-    Variable::real(U_BIAS, "u_bias")
-        .parameter(5.0)
-        .tunable()
-        .range(0.0, 10.0)
-        .unit("V")
-        .describe("Valve voltage at zero control action (5 V closes every way)")
-        .source("[T20 Sec. 2]"),
-    Variable::real(U_MIN, "u_min")
-        .parameter(0.0)
-        .tunable()
-        .range(0.0, 10.0)
-        .unit("V")
-        .describe("Lower limit of the valve voltage")
-        .source("[T20 Sec. 2] 0..10 V"),
-    Variable::real(U_MAX, "u_max")
-        .parameter(10.0)
-        .tunable()
-        .range(0.0, 10.0)
-        .unit("V")
-        .describe("Upper limit of the valve voltage")
-        .source("[T20 Sec. 2] 0..10 V"),
-    Variable::real(TS, "Ts")
-        .parameter(1e-3)
-        .range(1e-6, 1.0)
-        .unit("s")
-        .display("ms")
-        .describe("Sample period: inputs are sampled and outputs updated at start time + k Ts")
-        .source("[ASSUMED] 1 kHz"),
-    Variable::real(KP_P, "kp_p")
-        .parameter(1.606e6)
-        .tunable()
-        .range(-1e12, 1e12)
-        .nominal(1e5)
-        .unit("Pa/rad")
-        .display("bar/deg")
-        .describe("Proportional gain on the pressure difference (mode 4)")
-        .source("[DERIVED] half the Ziegler-Nichols PID gain 3.21e6 Pa/rad of P-CAL's regulator step (the full gain limit-cycles)"),
-    Variable::real(P_MEAN, "p_mean")
-        .parameter(2.5e5)
-        .tunable()
-        .range(0.0, 5e5)
-        .unit("Pa")
-        .display("bar")
-        .nominal(1e5)
-        .describe("Mean gauge pressure of the two muscles (mode 4): sets the pair's stiffness")
-        .source("[ASSUMED] half the supply"),
-    Variable::real(P_MAX, "p_max")
-        .parameter(5e5)
-        .tunable()
-        .range(0.0, 5e5)
-        .unit("Pa")
-        .display("bar")
-        .nominal(1e5)
-        .describe("Largest pressure command (mode 4): dp is limited to 2 min(p_max - p_mean, p_mean)")
-        .source("[T20 Table 1] 0.5 MPa"),
-    model_par(R0, "r0", M.muscle.r0, "m", "Braid radius at full extension (feedforward model)").display("mm").range(1e-3, 0.1),
-    model_par(ALPHA0, "alpha0", M.muscle.alpha0, "rad", "Braid angle at full extension (feedforward model)")
-        .display("deg")
-        .range(1e-3, ALPHA_NEUTRAL),
-    model_par(K_TL, "k_tl", M.muscle.k, "1", "Contraction correction of the Tondu-Lopez law (feedforward model)").range(0.1, 10.0),
-    model_par(L_MAX, "L_max", M.muscle.l_max, "m", "Fully extended muscle length (feedforward model)").display("mm").range(0.01, 10.0),
-    model_par(L_N, "L_n", M.muscle.l_n, "m", "Nominal muscle length (feedforward model)").display("mm").range(0.01, 10.0),
-    model_par(K_EL, "k_el", M.muscle.k_el, "N/m", "Pre-tension spring (feedforward model)").range(0.0, 1e6),
-    model_par(L_C, "l_c", M.l_c, "m", "Muscle length at phi = 0 (feedforward model)").display("mm").range(0.01, 10.0),
-    model_par(R_A, "r_a", M.r_a, "m", "Attachment radius of the muscles (feedforward model)").display("mm").range(1e-3, 10.0),
-];
+            )
+            .source("[T20 Sec. 3.1] PID; mode 4 [T20 Sec. 4] two proportional pressure valves"),
+        Variable::real(KP, "kp")
+            .parameter(KP_DEFAULT)
+            .tunable()
+            .range(-1e6, 1e6)
+            .unit("V/rad")
+            .display("V/deg")
+            .describe("Proportional gain on the valve voltage (modes 1-3); negative: below 5 V the angle grows")
+            .source("[DERIVED] Ziegler-Nichols PID 1.2 T/(k T0) of P-CAL's identification"),
+        Variable::real(TI, "Ti")
+            .parameter(TI_DEFAULT)
+            .tunable()
+            .range(1e-6, 1e6)
+            .unit("s")
+            .describe("Integral time (modes 2-4)")
+            .source("[DERIVED] 2 T0"),
+        Variable::real(TD, "Td")
+            .parameter(TD_DEFAULT)
+            .tunable()
+            .range(0.0, 1e6)
+            .unit("s")
+            .describe("Derivative time (modes 3, 4)")
+            .source("[DERIVED] T0 / 2"),
+        Variable::real(N, "N")
+            .parameter(10.0)
+            .tunable()
+            .range(1.0, 1e3)
+            .unit("1")
+            .describe("Derivative filter ratio: the derivative is filtered with Td/N")
+            .source("[ASSUMED]"),
+        Variable::boolean(D_ON_ERROR, "d_on_error")
+            .parameter(0.0)
+            .describe("Derivative on the error (a set-point step kicks) instead of on the measurement"),
+        Variable::real(U_BIAS, "u_bias")
+            .parameter(5.0)
+            .tunable()
+            .range(0.0, 10.0)
+            .unit("V")
+            .describe("Valve voltage at zero control action (5 V closes every way)")
+            .source("[T20 Sec. 2]"),
+        Variable::real(U_MIN, "u_min")
+            .parameter(0.0)
+            .tunable()
+            .range(0.0, 10.0)
+            .unit("V")
+            .describe("Lower limit of the valve voltage")
+            .source("[T20 Sec. 2] 0..10 V"),
+        Variable::real(U_MAX, "u_max")
+            .parameter(10.0)
+            .tunable()
+            .range(0.0, 10.0)
+            .unit("V")
+            .describe("Upper limit of the valve voltage")
+            .source("[T20 Sec. 2] 0..10 V"),
+        Variable::real(TS, "Ts")
+            .parameter(1e-3)
+            .range(1e-6, 1.0)
+            .unit("s")
+            .display("ms")
+            .describe("Sample period: inputs are sampled and outputs updated at start time + k Ts")
+            .source("[ASSUMED] 1 kHz"),
+        Variable::real(KP_P, "kp_p")
+            .parameter(1.606e6)
+            .tunable()
+            .range(-1e12, 1e12)
+            .nominal(1e5)
+            .unit("Pa/rad")
+            .display("bar/deg")
+            .describe("Proportional gain on the pressure difference (mode 4)")
+            .source("[DERIVED] half the Ziegler-Nichols PID gain 3.21e6 Pa/rad of P-CAL's regulator step (the full gain limit-cycles)"),
+        Variable::real(P_MEAN, "p_mean")
+            .parameter(2.5e5)
+            .tunable()
+            .range(0.0, 5e5)
+            .unit("Pa")
+            .display("bar")
+            .nominal(1e5)
+            .describe("Mean gauge pressure of the two muscles (mode 4): sets the pair's stiffness")
+            .source("[ASSUMED] half the supply"),
+        Variable::real(P_MAX, "p_max")
+            .parameter(5e5)
+            .tunable()
+            .range(0.0, 5e5)
+            .unit("Pa")
+            .display("bar")
+            .nominal(1e5)
+            .describe("Largest pressure command (mode 4): dp is limited to 2 min(p_max - p_mean, p_mean)")
+            .source("[T20 Table 1] 0.5 MPa"),
+        // The feedforward's model of the plant: the plant's declarations and P-CAL defaults.
+        Variable::declared(R0, &find(P, "r0")),
+        Variable::declared(ALPHA0, &find(P, "alpha0")),
+        Variable::declared(K_TL, &find(P, "k_tl")),
+        Variable::declared(L_MAX, &find(P, "L_max")),
+        Variable::declared(L_N, &find(P, "L_n")),
+        Variable::declared(K_EL, &find(P, "k_el")),
+        Variable::declared(L_C, &find(P, "l_c")),
+        Variable::declared(R_A, &find(P, "r_a")),
+    ])
+    .done();

@@ -11,6 +11,7 @@
 use crate::laws::{Command, Law, Measurement, Memory, Mode};
 use crate::variables::*;
 use fmi2_slave::{Experiment, Model, ModelError, ModelInfo, Restored, SnapshotError, StateReader, StateWriter, Values, Vr};
+use parameters::Declared;
 use pneumatic_robot::Drive;
 use pneumatic_robot::allocation::PressureRange;
 use pneumatic_robot::two_link::{Dynamics, Links};
@@ -292,7 +293,7 @@ mod tests {
 
     #[test]
     fn the_set_h_spec_holds_declared_parameters_at_their_defaults() {
-        for &(name, value) in crate::parameter_sets::H_SPEC.values {
+        for (name, value) in crate::parameter_sets::H_SPEC.values() {
             let v = INFO.variable(name).unwrap_or_else(|| panic!("{name}"));
             assert_eq!(v.start, Some(value), "{name}");
         }

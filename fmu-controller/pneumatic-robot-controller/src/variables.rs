@@ -1,16 +1,16 @@
 //! The interface of PneumaticRobotController: the one declaration from
 //! which value references, modelDescription.xml and the documentation come.
 //! The model parameters (links, muscles, valves, air) are the plant's, by
-//! the same names and defaults (`pneumatic_robot_params`).
+//! the same declarations and defaults (`two_link`, `pneumatic_robot`).
 
 use fmi2_slave::units::display;
-use fmi2_slave::{Unit, Variable, Vr, si};
+use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
+use parameters::{Declared, find};
 use pneumatic_robot::RobotParameters;
-use pneumatic_robot_params::{DRIVE, EMPTY, LINKS, place};
+use pneumatic_robot::drive::Drive;
+use pneumatic_robot::two_link::Links;
 use std::f64::consts::PI;
 
-const DEG: f64 = PI / 180.0;
-const H: RobotParameters = RobotParameters::H_SPEC;
 /// ω_n = 2π·3 rad/s of the computed torque.
 const OMEGA_N: f64 = 2.0 * PI * 3.0;
 /// The diagonal of M at the neutral pose (H-SPEC): 0.826667 and 0.16 kg m².
@@ -65,9 +65,9 @@ pub const TAU_DQ: Vr = 38;
 pub const FREEZE_AT: Vr = 39;
 pub const Q_MAX: Vr = 40;
 pub const TAU_DP: Vr = 41;
+/// The first of the plant's model parameters: the links, then the drives.
 pub const FIRST_LINK: usize = 42;
-pub const FIRST_DRIVE: usize = FIRST_LINK + LINKS.len();
-pub const COUNT: usize = FIRST_DRIVE + DRIVE.len();
+pub const COUNT: usize = FIRST_LINK + Links::PARAMETERS.len() + Drive::PARAMETERS.len();
 
 /// `freeze_at` that never comes.
 pub const NEVER: f64 = 1e9;
@@ -88,50 +88,50 @@ const P_IN: &str = "Measured gauge pressure of muscle (connect the plant's p)";
 const U_OUT: &str = "Valve command of muscle in [-1, 1] (connect to the plant's u)";
 const P_D_OUT: &str = "Pressure reference of muscle, gauge, within [p_min, p_max]";
 
-const fn declare() -> [Variable; COUNT] {
-    let mut v = [EMPTY; COUNT];
-    v[0] = input(Q_REF[0], "q1_ref", "rad", "Reference angle of joint 1 (from the neutral pose)").display("deg").range(-PI, PI);
-    v[1] = input(Q_REF[1], "q2_ref", "rad", "Reference angle of joint 2 (from the neutral pose)").display("deg").range(-PI, PI);
-    v[2] = input(DQ_REF[0], "dq1_ref", "rad/s", "First derivative of q1_ref").display("deg/s").range(-100.0, 100.0);
-    v[3] = input(DQ_REF[1], "dq2_ref", "rad/s", "First derivative of q2_ref").display("deg/s").range(-100.0, 100.0);
-    v[4] = input(DDQ_REF[0], "ddq1_ref", "rad/s2", "Second derivative of q1_ref").display("deg/s2").range(-1e4, 1e4);
-    v[5] = input(DDQ_REF[1], "ddq2_ref", "rad/s2", "Second derivative of q2_ref").display("deg/s2").range(-1e4, 1e4);
-    v[6] = input(Q[0], "q1", "rad", "Measured angle of joint 1 (connect the plant's q1_enc)").display("deg").range(-PI, PI);
-    v[7] = input(Q[1], "q2", "rad", "Measured angle of joint 2 (connect the plant's q2_enc)").display("deg").range(-PI, PI);
-    v[8] = Variable::real(P[0], "p1").input(3e5).unit("Pa").display("bar").nominal(1e5).range(-1e5, 2e6).describe(P_IN);
-    v[9] = Variable::real(P[1], "p2").input(3e5).unit("Pa").display("bar").nominal(1e5).range(-1e5, 2e6).describe(P_IN);
-    v[10] = Variable::real(P[2], "p3").input(3e5).unit("Pa").display("bar").nominal(1e5).range(-1e5, 2e6).describe(P_IN);
-    v[11] = Variable::real(P[3], "p4").input(3e5).unit("Pa").display("bar").nominal(1e5).range(-1e5, 2e6).describe(P_IN);
-    v[12] = out(U[0], "u1", "V", U_OUT);
-    v[13] = out(U[1], "u2", "V", U_OUT);
-    v[14] = out(U[2], "u3", "V", U_OUT);
-    v[15] = out(U[3], "u4", "V", U_OUT);
-    v[16] = out(TAU_D[0], "tau1_d", "N.m", "Joint torque demanded of joint 1, limited to what [p_min, p_max] allows");
-    v[17] = out(TAU_D[1], "tau2_d", "N.m", "Joint torque demanded of joint 2, limited to what [p_min, p_max] allows");
-    v[18] = out(P_D[0], "p1_d", "Pa", P_D_OUT).display("bar").nominal(1e5);
-    v[19] = out(P_D[1], "p2_d", "Pa", P_D_OUT).display("bar").nominal(1e5);
-    v[20] = out(P_D[2], "p3_d", "Pa", P_D_OUT).display("bar").nominal(1e5);
-    v[21] = out(P_D[3], "p4_d", "Pa", P_D_OUT).display("bar").nominal(1e5);
-    v[22] = out(P_MEAN_OUT[0], "p_mean1", "Pa", "Mean pressure reference of joint 1's pair").display("bar").nominal(1e5);
-    v[23] = out(P_MEAN_OUT[1], "p_mean2", "Pa", "Mean pressure reference of joint 2's pair").display("bar").nominal(1e5);
-    v[24] = out(DQ_EST[0], "dq1_est", "rad/s", "Velocity of joint 1 estimated from the encoder").display("deg/s");
-    v[25] = out(DQ_EST[1], "dq2_est", "rad/s", "Velocity of joint 2 estimated from the encoder").display("deg/s");
-    v[26] = Variable::integer(MODE, "mode")
+pub static VARIABLES: [Variable; COUNT] = Declaration::new()
+    .variables(&[
+        input(Q_REF[0], "q1_ref", "rad", "Reference angle of joint 1 (from the neutral pose)").display("deg").range(-PI, PI),
+        input(Q_REF[1], "q2_ref", "rad", "Reference angle of joint 2 (from the neutral pose)").display("deg").range(-PI, PI),
+        input(DQ_REF[0], "dq1_ref", "rad/s", "First derivative of q1_ref").display("deg/s").range(-100.0, 100.0),
+        input(DQ_REF[1], "dq2_ref", "rad/s", "First derivative of q2_ref").display("deg/s").range(-100.0, 100.0),
+        input(DDQ_REF[0], "ddq1_ref", "rad/s2", "Second derivative of q1_ref").display("deg/s2").range(-1e4, 1e4),
+        input(DDQ_REF[1], "ddq2_ref", "rad/s2", "Second derivative of q2_ref").display("deg/s2").range(-1e4, 1e4),
+        input(Q[0], "q1", "rad", "Measured angle of joint 1 (connect the plant's q1_enc)").display("deg").range(-PI, PI),
+        input(Q[1], "q2", "rad", "Measured angle of joint 2 (connect the plant's q2_enc)").display("deg").range(-PI, PI),
+        Variable::real(P[0], "p1").input(3e5).unit("Pa").display("bar").nominal(1e5).range(-1e5, 2e6).describe(P_IN),
+        Variable::real(P[1], "p2").input(3e5).unit("Pa").display("bar").nominal(1e5).range(-1e5, 2e6).describe(P_IN),
+        Variable::real(P[2], "p3").input(3e5).unit("Pa").display("bar").nominal(1e5).range(-1e5, 2e6).describe(P_IN),
+        Variable::real(P[3], "p4").input(3e5).unit("Pa").display("bar").nominal(1e5).range(-1e5, 2e6).describe(P_IN),
+        out(U[0], "u1", "V", U_OUT),
+        out(U[1], "u2", "V", U_OUT),
+        out(U[2], "u3", "V", U_OUT),
+        out(U[3], "u4", "V", U_OUT),
+        out(TAU_D[0], "tau1_d", "N.m", "Joint torque demanded of joint 1, limited to what [p_min, p_max] allows"),
+        out(TAU_D[1], "tau2_d", "N.m", "Joint torque demanded of joint 2, limited to what [p_min, p_max] allows"),
+        out(P_D[0], "p1_d", "Pa", P_D_OUT).display("bar").nominal(1e5),
+        out(P_D[1], "p2_d", "Pa", P_D_OUT).display("bar").nominal(1e5),
+        out(P_D[2], "p3_d", "Pa", P_D_OUT).display("bar").nominal(1e5),
+        out(P_D[3], "p4_d", "Pa", P_D_OUT).display("bar").nominal(1e5),
+        out(P_MEAN_OUT[0], "p_mean1", "Pa", "Mean pressure reference of joint 1's pair").display("bar").nominal(1e5),
+        out(P_MEAN_OUT[1], "p_mean2", "Pa", "Mean pressure reference of joint 2's pair").display("bar").nominal(1e5),
+        out(DQ_EST[0], "dq1_est", "rad/s", "Velocity of joint 1 estimated from the encoder").display("deg/s"),
+        out(DQ_EST[1], "dq2_est", "rad/s", "Velocity of joint 2 estimated from the encoder").display("deg/s"),
+        Variable::integer(MODE, "mode")
         .parameter(1.0)
         .range(1.0, 3.0)
         .describe(
             "Position law and mean pressure: 1 = computed torque, mean pressure of maximum stiffness; 2 = computed torque, \
              fixed mean pressure p_mean; 3 = PD with gravity compensation, mean pressure of maximum stiffness",
         )
-        .source("[H05] Fig. 6 and text");
-    v[27] = Variable::real(TS, "Ts")
+        .source("[H05] Fig. 6 and text"),
+        Variable::real(TS, "Ts")
         .parameter(1e-3)
         .range(1e-5, 1.0)
         .unit("s")
         .display("ms")
         .describe("Sample period: inputs are sampled and outputs updated at start time + k Ts")
-        .source("[ASSUMED] 1 kHz for a 20 Hz torque loop [H05]");
-    v[28] = gain(
+        .source("[ASSUMED] 1 kHz for a 20 Hz torque loop [H05]"),
+        gain(
         OMEGA,
         "omega_n",
         OMEGA_N,
@@ -140,16 +140,14 @@ const fn declare() -> [Variable; COUNT] {
         "[ASSUMED] 3 Hz",
     )
     .display("Hz")
-    .range(0.0, 1e3);
-    v[29] = gain(ZETA, "zeta", 1.0, "1", "Damping ratio of the computed-torque error dynamics: K_D = 2 zeta omega_n", "[ASSUMED] critical")
-        .range(0.0, 10.0);
-    v[30] =
+    .range(0.0, 1e3),
+        gain(ZETA, "zeta", 1.0, "1", "Damping ratio of the computed-torque error dynamics: K_D = 2 zeta omega_n", "[ASSUMED] critical")
+        .range(0.0, 10.0),
         gain(KP_PD[0], "Kp_pd1", M11 * OMEGA_N * OMEGA_N, "N.m/rad", "Proportional gain of joint 1 (mode 3)", "[DERIVED] M11(0) omega_n^2")
-            .range(0.0, 1e6);
-    v[31] =
+            .range(0.0, 1e6),
         gain(KP_PD[1], "Kp_pd2", M22 * OMEGA_N * OMEGA_N, "N.m/rad", "Proportional gain of joint 2 (mode 3)", "[DERIVED] M22 omega_n^2")
-            .range(0.0, 1e6);
-    v[32] = gain(
+            .range(0.0, 1e6),
+        gain(
         KD_PD[0],
         "Kd_pd1",
         M11 * 2.0 * OMEGA_N,
@@ -157,12 +155,11 @@ const fn declare() -> [Variable; COUNT] {
         "Derivative gain of joint 1 (mode 3)",
         "[DERIVED] M11(0) 2 zeta omega_n",
     )
-    .range(0.0, 1e5);
-    v[33] =
+    .range(0.0, 1e5),
         gain(KD_PD[1], "Kd_pd2", M22 * 2.0 * OMEGA_N, "N.m.s/rad", "Derivative gain of joint 2 (mode 3)", "[DERIVED] M22 2 zeta omega_n")
-            .range(0.0, 1e5);
-    v[34] = gain(P_MIN, "p_min", 0.3e5, "Pa", "Lowest pressure reference, gauge", "[ASSUMED] 0.3 bar").display("bar").range(0.0, 1e6);
-    v[35] = gain(
+            .range(0.0, 1e5),
+        gain(P_MIN, "p_min", 0.3e5, "Pa", "Lowest pressure reference, gauge", "[ASSUMED] 0.3 bar").display("bar").range(0.0, 1e6),
+        gain(
         P_MAX,
         "p_max",
         5e5,
@@ -171,11 +168,11 @@ const fn declare() -> [Variable; COUNT] {
         "[ASSUMED] 1 bar below p_s: the valve keeps 60 % of its filling flow there",
     )
     .display("bar")
-    .range(0.0, 1e6);
-    v[36] = gain(P_MEAN, "p_mean", 3e5, "Pa", "Mean pressure of each pair in mode 2, gauge (within [p_min, p_max])", "[ASSUMED]")
+    .range(0.0, 1e6),
+        gain(P_MEAN, "p_mean", 3e5, "Pa", "Mean pressure of each pair in mode 2, gauge (within [p_min, p_max])", "[ASSUMED]")
         .display("bar")
-        .range(0.0, 1e6);
-    v[37] = gain(
+        .range(0.0, 1e6),
+        gain(
         K_P,
         "k_p",
         2.0 * PI * 20.0,
@@ -184,35 +181,29 @@ const fn declare() -> [Variable; COUNT] {
         "[ASSUMED] 20 Hz [H05]",
     )
     .display("Hz")
-    .range(0.0, 1e5);
-    v[38] = Variable::real(TAU_DQ, "tau_dq")
+    .range(0.0, 1e5),
+        Variable::real(TAU_DQ, "tau_dq")
         .parameter(10e-3)
         .range(0.0, 1.0)
         .unit("s")
         .display("ms")
         .describe("Time constant of the low-pass on the encoder difference that estimates the joint velocity (0 = plain difference)")
-        .source("[ASSUMED]");
-    v[39] = Variable::real(FREEZE_AT, "freeze_at").parameter(NEVER).range(0.0, NEVER).unit("s").describe(
+        .source("[ASSUMED]"),
+        Variable::real(FREEZE_AT, "freeze_at").parameter(NEVER).range(0.0, NEVER).unit("s").describe(
         "From the first sample at or after this time the pressure references (and tau_d, p_mean) are held and only \
              the pressure loops run: the position loop is opened, for the static-stiffness experiment (1e9 s: never)",
-    );
-    v[40] = Variable::real(Q_MAX, "q_max")
-        .parameter(H.stops.q_max)
-        .range(0.1 * DEG, 90.0 * DEG)
-        .unit("rad")
-        .display("deg")
-        .describe("The plant's stop angle: the muscle model is evaluated at measured angles within +-2 q_max, where the plant checks it")
-        .source("[H05] +-15 deg");
-    v[41] = Variable::real(TAU_DP, "tau_dp")
+    ),
+        Variable::declared(Q_MAX, &find(RobotParameters::PARAMETERS, "q_max")).describe(
+            "The plant's stop angle: the muscle model is evaluated at measured angles within +-2 q_max, where the plant checks it",
+        ),
+        Variable::real(TAU_DP, "tau_dp")
         .parameter(10e-3)
         .range(0.0, 1.0)
         .unit("s")
         .display("ms")
         .describe("Time constant of the low-pass on the difference of the pressure references that gives their rate dp_d/dt for the pressure loops (0 = plain difference)")
-        .source("[ASSUMED]");
-    v = place(v, FIRST_LINK, &LINKS);
-    v = place(v, FIRST_DRIVE, &DRIVE);
-    v
-}
-
-pub static VARIABLES: [Variable; COUNT] = declare();
+        .source("[ASSUMED]"),
+    ])
+    .parameters(Links::PARAMETERS)
+    .parameters(Drive::PARAMETERS)
+    .done();

@@ -23,7 +23,7 @@ fn bench(c: &mut Criterion) {
     for (label, stiff, solver, h_fixed) in cases {
         let mut fmu = Instance::new(Arc::clone(&api), "bench", &guid, "", false).unwrap();
         if stiff {
-            for &(name, value) in hydraulic_muscle_arm::parameter_sets::M_STIFF.values {
+            for (name, value) in hydraulic_muscle_arm::parameter_sets::M_STIFF.values() {
                 let v = hydraulic_muscle_arm::INFO.variable(name).unwrap();
                 if v.kind == fmi2_slave::variables::Kind::Real {
                     fmu.set_real(&[v.vr], &[value]).unwrap();

@@ -8,6 +8,7 @@ use fmi2_slave::{ModelError, ModelInfo, Values};
 use hydraulics::arm::{self as plant, Driven, HydraulicArm, PlantParameters, Ports, State};
 use mckibben::ALPHA_NEUTRAL;
 use ode::{IntegrationError, Limits, Tolerance};
+use parameters::Declared;
 use std::f64::consts::PI;
 
 /// Scales of the states for the absolute tolerance: θ, ω, p_m, x_v, V_in.
@@ -54,15 +55,6 @@ fn write_outputs(arm: &HydraulicArm, y: &State, v: &mut Values) {
     v.set_real(V_IN, y[plant::V_IN]);
 }
 
-fn positive(v: &Values, checks: &[(u32, &str)]) -> Result<(), ModelError> {
-    for &(vr, name) in checks {
-        if v.real(vr).is_nan() || v.real(vr) <= 0.0 {
-            return Err(ModelError::parameter(name, v.real(vr), "must be > 0"));
-        }
-    }
-    Ok(())
-}
-
 impl ContinuousPlant<{ plant::N }> for Arm {
     type Physics = HydraulicArm;
     const INFO: &'static ModelInfo = &INFO;
@@ -81,37 +73,19 @@ impl ContinuousPlant<{ plant::N }> for Arm {
     }
 
     fn validate(v: &Values) -> Result<(), ModelError> {
-        positive(
-            v,
-            &[
-                (L0, "l0"),
-                (R0, "r0"),
-                (R, "R"),
-                (L, "L"),
-                (M_LOAD, "m_load"),
-                (G, "g"),
-                (W_EPS, "w_eps"),
-                (P_S, "p_s"),
-                (C_V, "c_v"),
-                (TAU_V, "tau_v"),
-                (Q_SAT, "q_sat"),
-                (BETA_E, "beta_e"),
-                (V_H, "V_h"),
-                (DP_REG, "dp_reg"),
-            ],
-        )?;
-        let alpha0 = v.real(ALPHA0);
-        if !(alpha0 > 0.0 && alpha0 < ALPHA_NEUTRAL) {
-            return Err(ModelError::parameter("alpha0", alpha0, "must lie in (0, 54.7356 deg) = (0, 0.955317 rad)"));
+        let p = parameters(v);
+        p.check()?;
+        if !(p.geometry.alpha0 > 0.0 && p.geometry.alpha0 < ALPHA_NEUTRAL) {
+            return Err(ModelError::parameter("alpha0", p.geometry.alpha0, "must lie in (0, 54.7356 deg) = (0, 0.955317 rad)"));
         }
-        let (p_s, p_t, p_floor) = (v.real(P_S), v.real(P_T), v.real(P_FLOOR));
+        let (p_s, p_t, p_floor) = (p.valve.p_s, p.valve.p_t, p.p_floor);
         if p_t >= p_s {
             return Err(ModelError::parameter("p_t", p_t, &format!("must be below p_s = {p_s}")));
         }
         if p_floor >= p_t {
             return Err(ModelError::parameter("p_floor", p_floor, &format!("must be below p_t = {p_t}")));
         }
-        let (lo, start, hi) = (v.real(THETA0), v.real(THETA_START), v.real(THETA_MAX));
+        let (lo, start, hi) = (p.geometry.theta0, v.real(THETA_START), p.theta_max);
         if !(lo < start && start < hi) {
             return Err(ModelError::parameter(
                 "theta_start",
@@ -119,12 +93,12 @@ impl ContinuousPlant<{ plant::N }> for Arm {
                 &format!("must lie strictly between theta0 = {lo} and theta_max = {hi}"),
             ));
         }
-        let arm = HydraulicArm::new(&parameters(v));
+        let arm = HydraulicArm::new(&p);
         let p_hold = arm.holding_pressure(start);
         if p_hold.is_nan() || p_hold >= p_s {
             return Err(ModelError::parameter(
                 "m_load",
-                v.real(M_LOAD),
+                p.m_load,
                 &format!(
                     "the muscles cannot hold it at theta_start = {start} rad: holding pressure {p_hold} Pa is not below p_s = {p_s} Pa"
                 ),

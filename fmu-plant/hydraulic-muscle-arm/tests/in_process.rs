@@ -11,7 +11,7 @@ static A: CountingAllocator = CountingAllocator;
 
 /// Applies the M-STIFF set (its Real values; the solver is set by each test).
 fn stiff(s: &Slave<Plant>) {
-    for &(name, value) in hydraulic_muscle_arm::parameter_sets::M_STIFF.values {
+    for (name, value) in hydraulic_muscle_arm::parameter_sets::M_STIFF.values() {
         let v = hydraulic_muscle_arm::INFO.variable(name).unwrap();
         if v.kind == fmi2_slave::variables::Kind::Real {
             assert_eq!(s.set_real(&[v.vr], &[value]), 0);
@@ -110,7 +110,7 @@ fn instances_on_threads_are_independent() {
 fn declaration_follows_the_rules_and_holds_every_parameter_of_the_physics() {
     fmi2_slave::variables::check_declaration(&VARIABLES, UNITS).unwrap();
     let values = fmi2_slave::Values::at_start(&VARIABLES);
-    let p = hydraulics::PlantParameters::from_lookup(hydraulic_muscle_arm::INFO.lookup(&values)).unwrap();
+    let p = <hydraulics::PlantParameters as parameters::Declared>::from_lookup(hydraulic_muscle_arm::INFO.lookup(&values)).unwrap();
     // The defaults are the M-CAL set, bit for bit.
     assert_eq!(p, hydraulics::PlantParameters::M_CAL);
 }

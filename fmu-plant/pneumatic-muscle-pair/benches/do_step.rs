@@ -20,8 +20,11 @@ fn bench(c: &mut Criterion) {
         [("P-CAL", &P_CAL, VALVE_MPYE), ("P-NOM", &P_NOM, VALVE_MPYE), ("P-CAL, regulators", &P_CAL, VALVE_REGULATORS)]
     {
         let mut fmu = Instance::new(Arc::clone(&api), "bench", &guid, "", false).unwrap();
-        for &(name, value) in set.values {
-            fmu.set_real(&[pneumatic_muscle_pair::INFO.variable(name).unwrap().vr], &[value]).unwrap();
+        for (name, value) in set.values() {
+            let v = pneumatic_muscle_pair::INFO.variable(name).unwrap();
+            if v.kind == fmi2_slave::variables::Kind::Real {
+                fmu.set_real(&[v.vr], &[value]).unwrap();
+            }
         }
         fmu.set_integer(&[VALVE], &[valve]).unwrap();
         fmu.setup_experiment(0.0, None).unwrap();

@@ -9,6 +9,7 @@ use mckibben::ALPHA_NEUTRAL;
 use muscle_pair::pair::{self, N, State};
 use muscle_pair::{Command, Driven, MusclePair, PairParameters, Rest, ValveMode, steady_state};
 use ode::{IntegrationError, Limits, Tolerance};
+use parameters::Declared;
 
 /// Scales of the states for the absolute tolerance: φ, ω, p1, p2, s, the
 /// line pressures, the two filter stages, the regulator pressures.
@@ -103,6 +104,7 @@ impl ContinuousPlant<N> for Pair {
 
     fn validate(v: &Values) -> Result<(), ModelError> {
         let p = parameters(v);
+        p.check()?;
         let m = &p.muscle;
         if !(m.alpha0 > 0.0 && m.alpha0 < ALPHA_NEUTRAL) {
             return Err(ModelError::parameter("alpha0", m.alpha0, "must lie in (0, 54.7356 deg) = (0, 0.955317 rad)"));

@@ -1,15 +1,13 @@
 //! The interface of PneumaticMusclePair: the one declaration from which
 //! value references, modelDescription.xml and the documentation come. Names
-//! are a contract; the defaults are the set P-CAL of `muscle-pair` (see
-//! docs/takosoglu2020.md for their sources).
+//! are a contract. The physical parameters are the table of `muscle-pair`,
+//! their defaults the set P-CAL (see docs/takosoglu2020.md for their
+//! sources); the FMU adds its inputs, outputs, start and tolerance.
 
 use fmi2_slave::units::display;
-use fmi2_slave::{Unit, Variable, Vr, si};
-use mckibben::ALPHA_NEUTRAL;
+use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 use muscle_pair::PairParameters;
-
-/// The defaults.
-const D: PairParameters = PairParameters::P_CAL;
+use parameters::{Declared, Parameter, split};
 
 /// Sonic conductance (ISO 6358), shown in the catalogues' L/(s bar).
 pub const CONDUCTANCE: Unit = Unit::new("m3/(s.Pa)", [-1, 4, 1, 0, 0, 0, 0, 0], &[display("L/(s.bar)", 1e8)]);
@@ -47,38 +45,21 @@ pub const F1: Vr = 9;
 pub const F2: Vr = 10;
 pub const MDOT1: Vr = 11;
 pub const MDOT2: Vr = 12;
-pub const R0: Vr = 13;
-pub const ALPHA0: Vr = 14;
-pub const K_TL: Vr = 15;
-pub const L_MAX: Vr = 16;
-pub const L_N: Vr = 17;
-pub const K_EL: Vr = 18;
-pub const V_D: Vr = 19;
-pub const L_C: Vr = 20;
-pub const R_A: Vr = 21;
-pub const J: Vr = 22;
-pub const B_V: Vr = 23;
-pub const P_S: Vr = 24;
-pub const P_ATM: Vr = 25;
-pub const C_MAX: Vr = 26;
-pub const B_CR: Vr = 27;
-pub const EPS_LEAK: Vr = 28;
-pub const TAU_V: Vr = 29;
-pub const CHI: Vr = 30;
-pub const R_AIR: Vr = 31;
-pub const T_AIR: Vr = 32;
-pub const U_START: Vr = 33;
-pub const VALVE: Vr = 34;
-pub const G_V: Vr = 35;
-pub const U_DB: Vr = 36;
-pub const V_LINE: Vr = 37;
-pub const C_LINE: Vr = 38;
-pub const B_LINE: Vr = 39;
-pub const TAU_F: Vr = 40;
-pub const TAU_R: Vr = 41;
-pub const C_REG: Vr = 42;
-pub const P_START: Vr = 43;
-pub const RTOL: Vr = 44;
+/// The first physical parameter.
+pub const FIRST_PHYSICS: Vr = 13;
+pub const U_START: Vr = FIRST_PHYSICS + BEFORE_VALVE.len() as Vr;
+pub const VALVE: Vr = U_START + 1;
+pub const TAU_F: Vr = VALVE + parameters::position(FROM_VALVE, "tau_f") as Vr;
+pub const V_LINE: Vr = VALVE + parameters::position(FROM_VALVE, "V_line") as Vr;
+pub const G_V: Vr = VALVE + parameters::position(FROM_VALVE, "g_v") as Vr;
+pub const P_START: Vr = VALVE + FROM_VALVE.len() as Vr;
+pub const RTOL: Vr = P_START + 1;
+pub const COUNT: usize = RTOL as usize + 1;
+
+/// The pair's table around `u_start`, which the FMU numbered before the
+/// valve mode and the elements added with it.
+const BEFORE_VALVE: &[Parameter<PairParameters>] = split(PairParameters::PARAMETERS, "valve").0;
+const FROM_VALVE: &[Parameter<PairParameters>] = split(PairParameters::PARAMETERS, "valve").1;
 
 /// Values of `valve`.
 pub const VALVE_MPYE: i32 = 1;
@@ -88,11 +69,8 @@ const fn out(vr: Vr, name: &'static str, unit: &'static str, text: &'static str)
     Variable::real(vr, name).output().unit(unit).describe(text)
 }
 
-const fn par(vr: Vr, name: &'static str, start: f64, unit: &'static str, text: &'static str, src: &'static str) -> Variable {
-    Variable::real(vr, name).parameter(start).unit(unit).describe(text).source(src)
-}
-
-pub static VARIABLES: [Variable; 45] = [
+pub static VARIABLES: [Variable; COUNT] = Declaration::new()
+    .variables(&[
     Variable::real(U, "u")
         .input(5.0)
         .range(-100.0, 100.0)
@@ -122,80 +100,21 @@ pub static VARIABLES: [Variable; 45] = [
     out(F2, "F2", "N", "Pulling force of muscle 2"),
     out(MDOT1, "mdot1", "kg/s", "Net mass flow into muscle 1").display("g/s").nominal(1e-3),
     out(MDOT2, "mdot2", "kg/s", "Net mass flow into muscle 2").display("g/s").nominal(1e-3),
-    par(R0, "r0", D.muscle.r0, "m", "Braid radius at full extension (internal diameter Dn / 2)", "[T20 Table 1] Dn = 20 mm")
-        .display("mm")
-        .range(1e-3, 0.1),
-    par(ALPHA0, "alpha0", D.muscle.alpha0, "rad", "Braid angle at full extension, below the neutral 54.7 deg", "[DERIVED] 775 N at 5 bar, eps = 0 [T20 Table 1]")
-        .display("deg")
-        .range(1e-3, ALPHA_NEUTRAL),
-    par(K_TL, "k_tl", D.muscle.k, "1", "Contraction correction k of the Tondu-Lopez law", "[DERIVED] no force at L_min, 5 bar [T20 Table 1]")
-        .range(0.1, 10.0),
-    par(L_MAX, "L_max", D.muscle.l_max, "m", "Fully extended muscle length (reference of the contraction)", "[T20 Table 1]")
-        .display("mm")
-        .range(0.01, 10.0),
-    par(L_N, "L_n", D.muscle.l_n, "m", "Nominal muscle length; the pre-tension spring pulls above it", "[T20 Table 1]")
-        .display("mm")
-        .range(0.01, 10.0),
-    par(K_EL, "k_el", D.muscle.k_el, "N/m", "Stiffness of the pre-tension spring (bladder stretched beyond L_n)", "[ASSUMED]")
-        .range(0.0, 1e6),
-    par(V_D, "V_d", D.v_d, "m3", "Dead volume of each muscle (end fittings; tubing when there is no line)", "[ASSUMED]")
-        .display("ml")
-        .nominal(1e-5)
-        .range(0.0, 1e-2),
-    par(L_C, "l_c", D.l_c, "m", "Length of both muscles at phi = 0", "[ASSUMED]").display("mm").range(0.01, 10.0),
-    par(R_A, "r_a", D.r_a, "m", "Attachment radius of the muscles on the arm", "[ASSUMED]").display("mm").range(1e-3, 10.0),
-    par(J, "J", D.j, "kg.m2", "Moment of inertia of the arm about the pivot", "[ASSUMED]").range(1e-5, 1e3),
-    par(B_V, "b_v", D.b_v, "N.m.s/rad", "Viscous damping of joint and muscles", "[CAL] P-CAL; 0.5 in P-NOM").range(0.0, 1e3),
-    par(P_S, "p_s", D.valve.p_s, "Pa", "Supply gauge pressure (at most the muscles' 0.5 MPa)", "[T20 Table 1]")
-        .display("bar")
-        .nominal(1e5)
-        .range(1e3, 5e5),
-    par(P_ATM, "p_atm", D.p_atm, "Pa", "Atmospheric (exhaust) pressure, absolute", "[EXT]")
-        .display("bar")
-        .nominal(1e5)
-        .range(5e4, 1.2e5),
-    par(C_MAX, "C_max", D.valve.c_max, "m3/(s.Pa)", "Sonic conductance of a fully open valve edge", "[DERIVED] 700 l/min at 6 -> 5 bar(g), b = 0.32")
-        .display("L/(s.bar)")
-        .nominal(1e-8)
-        .range(1e-12, 1e-5),
-    par(B_CR, "b_cr", D.valve.b_cr, "1", "Critical pressure ratio of the valve edges and regulators", "[EXT] ISO 6358, large opening").range(0.0, 0.9),
-    par(EPS_LEAK, "eps_leak", D.valve.eps_leak, "1", "Leakage conductance of every edge, as a fraction of g_v C_max", "[CAL] the 4.8..5.2 V band [T20 Sec. 4]")
-        .range(1e-6, 1.0),
-    par(TAU_V, "tau_v", D.valve.tau_v, "s", "Time constant of the spool (first-order, 100 Hz)", "[EXT] Festo MPYE")
-        .display("ms")
-        .range(1e-4, 1.0),
-    par(CHI, "chi", D.chi, "1", "Polytropic exponent of the muscles' air", "[EXT] Hildebrandt et al. 2005").range(1.0, 1.4),
-    par(R_AIR, "R_air", D.r_air, "J/(kg.K)", "Specific gas constant of air", "[EXT]").range(200.0, 500.0),
-    par(T_AIR, "T_air", D.t_air, "K", "Air temperature", "[ASSUMED]").range(200.0, 400.0),
-    par(U_START, "u_start", 5.0, "V", "Valve voltage the pair rests at when initialization ends (valve = 1)", "")
+    ])
+    .parameters(BEFORE_VALVE)
+    .variables(&[
+    Variable::real(U_START, "u_start")
+        .parameter(5.0)
+        .unit("V")
+        .describe("Valve voltage the pair rests at when initialization ends (valve = 1)")
         .range(0.0, 10.0),
-    Variable::integer(VALVE, "valve")
-        .parameter(1.0)
-        .range(1.0, 2.0)
-        .describe("Valve: 1 = one 5/3 proportional flow valve (input u), 2 = two proportional pressure regulators (inputs p1_cmd, p2_cmd)"),
-    par(G_V, "g_v", D.valve.g_v, "1", "Null flow gain factor: an edge opens g_v C_max per unit spool travel, up to C_max; leakage scales with it", "[CAL] P-CAL; 1 in P-NOM")
-        .range(1.0, 100.0),
-    par(U_DB, "u_db", D.valve.u_db, "V", "Dead band of the spool either side of 5 V", "[ASSUMED] 0").range(0.0, 2.0),
-    par(V_LINE, "V_line", D.line.v_line, "m3", "Volume of the line between valve port and muscle (0: no line)", "[ASSUMED] 1 m of 4 mm ID tube; 0 in P-NOM")
-        .display("ml")
-        .nominal(1e-5)
-        .range(0.0, 1e-2),
-    par(C_LINE, "C_line", D.line.c_line, "m3/(s.Pa)", "Sonic conductance of the line", "[ASSUMED] 1 m of 4 mm ID tube")
-        .display("L/(s.bar)")
-        .nominal(1e-8)
-        .range(1e-12, 1e-5),
-    par(B_LINE, "b_line", D.line.b_line, "1", "Critical pressure ratio of the line", "[ASSUMED]").range(0.0, 0.9),
-    par(TAU_F, "tau_f", D.tau_f, "s", "Time constant of each of the angle sensor's two low-pass stages (0: no filter)", "[CAL] P-CAL; 0 in P-NOM")
-        .display("ms")
-        .range(0.0, 10.0),
-    par(TAU_R, "tau_r", D.regulator.tau_r, "s", "Time constant of the regulators' pressure response (valve = 2)", "[ASSUMED]")
-        .display("ms")
-        .range(1e-4, 10.0),
-    par(C_REG, "C_reg", D.regulator.c_reg, "m3/(s.Pa)", "Sonic conductance (flow limit) of each regulator (valve = 2)", "[ASSUMED] the MPYE's C_max")
-        .display("L/(s.bar)")
-        .nominal(1e-8)
-        .range(1e-12, 1e-5),
-    par(P_START, "p_start", 2.5e5, "Pa", "Gauge pressure both muscles rest at when initialization ends (valve = 2)", "")
+    ])
+    .parameters(FROM_VALVE)
+    .variables(&[
+    Variable::real(P_START, "p_start")
+        .parameter(2.5e5)
+        .unit("Pa")
+        .describe("Gauge pressure both muscles rest at when initialization ends (valve = 2)")
         .display("bar")
         .nominal(1e5)
         .range(0.0, 5e5),
@@ -207,4 +126,5 @@ pub static VARIABLES: [Variable; 45] = [
             "Relative tolerance of the integrator (absolute: rtol times 1 rad, 1 rad/s, 1 bar, 1); a smaller tolerance \
              from fmi2SetupExperiment wins",
         ),
-];
+    ])
+    .done();

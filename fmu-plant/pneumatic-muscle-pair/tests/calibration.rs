@@ -20,11 +20,16 @@ const T_STEP: f64 = 1.0;
 const RECORD: f64 = 10.0;
 const H: f64 = 1e-3;
 
+/// The value reference of a physical parameter (numbered by its table).
+fn vr(name: &str) -> u32 {
+    pneumatic_muscle_pair::INFO.variable(name).map(|v| v.vr).unwrap()
+}
+
 /// The record (t, u, phi_m) of the step with `set` and then `overrides`.
 fn step_record(set: &ParameterSet, overrides: &[(u32, f64)]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let mut v = Values::at_start(&VARIABLES);
-    for &(name, value) in set.values {
-        v.set_real(pneumatic_muscle_pair::INFO.variable(name).unwrap().vr, value);
+    for (name, value) in set.values() {
+        v.set_number(pneumatic_muscle_pair::INFO.variable(name).unwrap(), value);
     }
     for &(vr, x) in overrides {
         v.set_real(vr, x);
@@ -101,8 +106,10 @@ fn calibrate_and_show_the_sensitivities() {
         let (tg, _) = identify(&P_CAL, &[(G_V, g), (TAU_F, tf)]);
         [tg.model.t - 0.64, tg.model.t0 - 0.11]
     };
-    let (mut g, mut tf) =
-        (pneumatic_muscle_pair::variables::VARIABLES[G_V as usize].start.unwrap(), P_CAL.values.iter().find(|v| v.0 == "tau_f").unwrap().1);
+    let (mut g, mut tf) = (
+        pneumatic_muscle_pair::variables::VARIABLES[G_V as usize].start.unwrap(),
+        P_CAL.values().into_iter().find(|v| v.0 == "tau_f").unwrap().1,
+    );
     for it in 0..6 {
         let r = target(g, tf);
         println!("iteration {it}: g_v = {g:.5}, tau_f = {tf:.5} s: T - 0.64 = {:+.5}, T0 - 0.11 = {:+.5}", r[0], r[1]);
@@ -116,20 +123,22 @@ fn calibrate_and_show_the_sensitivities() {
     }
     let nominal: Vec<(&str, Vec<(u32, f64)>)> = vec![
         ("P-NOM", vec![]),
-        ("P-NOM + line (12.57 ml, 1e-8), V_d 5 ml", vec![(V_LINE, 12.57e-6), (V_D, 5e-6)]),
+        ("P-NOM + line (12.57 ml, 1e-8), V_d 5 ml", vec![(V_LINE, 12.57e-6), (vr("V_d"), 5e-6)]),
         ("P-NOM + g_v", vec![(G_V, g)]),
         ("P-NOM + sensor filter", vec![(TAU_F, tf)]),
-        ("P-NOM + dead band 0.02 V", vec![(U_DB, 0.02)]),
-        ("P-NOM, J = 0.2", vec![(J, 0.2)]),
-        ("P-NOM, b_v = 2", vec![(B_V, 2.0)]),
+        ("P-NOM + dead band 0.02 V", vec![(vr("u_db"), 0.02)]),
+        ("P-NOM, J = 0.2", vec![(vr("J"), 0.2)]),
+        ("P-NOM, b_v = 2", vec![(vr("b_v"), 2.0)]),
     ];
     for (label, o) in nominal {
         let (tg, ls) = identify(&P_NOM, &o);
         show(label, &tg, &ls);
     }
-    for (label, o) in
-        [("P-CAL, J = 0.2", vec![(J, 0.2)]), ("P-CAL, b_v = 2", vec![(B_V, 2.0)]), ("P-CAL, no line", vec![(V_LINE, 0.0), (V_D, 20e-6)])]
-    {
+    for (label, o) in [
+        ("P-CAL, J = 0.2", vec![(vr("J"), 0.2)]),
+        ("P-CAL, b_v = 2", vec![(vr("b_v"), 2.0)]),
+        ("P-CAL, no line", vec![(V_LINE, 0.0), (vr("V_d"), 20e-6)]),
+    ] {
         let (tg, ls) = identify(&P_CAL, &o);
         show(label, &tg, &ls);
     }

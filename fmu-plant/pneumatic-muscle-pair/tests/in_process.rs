@@ -12,10 +12,7 @@ use pneumatic_muscle_pair::variables::*;
 static A: CountingAllocator = CountingAllocator;
 
 fn nominal(s: &Slave<Plant>) {
-    for &(name, value) in P_NOM.values {
-        let v = pneumatic_muscle_pair::INFO.variable(name).unwrap();
-        assert_eq!(s.set_real(&[v.vr], &[value]), 0);
-    }
+    s.apply(&P_NOM);
 }
 
 /// A command that crosses the useful band and saturates now and then.

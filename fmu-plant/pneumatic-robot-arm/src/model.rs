@@ -6,6 +6,7 @@ use crate::variables::*;
 use fmi2_plant::{Continuous, ContinuousPlant};
 use fmi2_slave::{ModelError, ModelInfo, Values, Vr};
 use ode::{IntegrationError, Limits, Tolerance};
+use parameters::Declared;
 use pneumatic_robot::robot::{self as plant, Driven, Inputs, Robot, RobotParameters, State};
 use std::f64::consts::PI;
 
@@ -238,7 +239,7 @@ mod tests {
 
     #[test]
     fn the_set_h_spec_holds_declared_parameters_at_their_defaults() {
-        for &(name, value) in crate::parameter_sets::H_SPEC.values {
+        for (name, value) in crate::parameter_sets::H_SPEC.values() {
             let v = INFO.variable(name).unwrap_or_else(|| panic!("{name}"));
             assert_eq!(v.start, Some(value), "{name}");
         }

@@ -2,14 +2,8 @@
 //! parameter file (.ssv) by the packager.
 
 use fmi2_slave::ParameterSet;
+use parameters::Declared;
 use pneumatic_robot::RobotParameters;
-use pneumatic_robot_params::with;
-
-const H: RobotParameters = RobotParameters::H_SPEC;
-
-/// Every model parameter of the set: the shared ones and the plant's own.
-static H_SPEC_VALUES: [(&str, f64); 42] =
-    with([("q_max", H.stops.q_max), ("k_stop", H.stops.k_stop), ("c_stop", H.stops.c_stop), ("b_j", H.b_j), ("tau_v", H.tau_v)]);
 
 /// H-SPEC: the defaults, listed so that a master can return to them after
 /// changing the plant (every link, joint, muscle, valve and air value).
@@ -17,7 +11,8 @@ pub const H_SPEC: ParameterSet = ParameterSet {
     name: "H-SPEC",
     description: "Hildebrandt et al. 2005 as docs/hildebrandt2005.md completes it (the FMU's defaults): Festo-class \
                   20 mm muscles of 0.4 m on 0.1 m pulleys, 6 bar supply, links 0.5/0.4 m in a horizontal plane.",
-    values: &H_SPEC_VALUES,
+    physics: || RobotParameters::H_SPEC.values(),
+    more: &[],
 };
 
 pub const SETS: &[ParameterSet] = &[H_SPEC];

@@ -1,16 +1,18 @@
 //! The interface of PneumaticRobotArm: the one declaration from which value
 //! references, modelDescription.xml and the documentation come. Names are a
-//! contract (the spec's symbols); the links' and drives' parameters are
-//! the shared declarations of `pneumatic_robot_params`, the defaults the
-//! set H-SPEC (docs/hildebrandt2005.md gives their sources).
+//! contract (the paper's symbols); the physical parameters are the tables
+//! of `two_link` (links) and `pneumatic_robot` (drives, stops, joints),
+//! their defaults the set H-SPEC (docs/hildebrandt2005.md gives their
+//! sources).
 
-use fmi2_slave::{Unit, Variable, Vr, si};
+use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
+use parameters::Declared;
 use pneumatic_robot::RobotParameters;
-use pneumatic_robot_params::{DRIVE, EMPTY, LINKS, place};
+use pneumatic_robot::drive::Drive;
+use pneumatic_robot::two_link::Links;
 use std::f64::consts::PI;
 
 const DEG: f64 = PI / 180.0;
-const H: RobotParameters = RobotParameters::H_SPEC;
 
 /// The units the variables use.
 pub const UNITS: &[Unit] = &[
@@ -44,19 +46,14 @@ pub const F: [Vr; 4] = [16, 17, 18, 19];
 pub const X_TCP: Vr = 20;
 pub const Y_TCP: Vr = 21;
 pub const TAU: [Vr; 2] = [22, 23];
-/// The first of the shared link parameters, then the drive's.
-pub const FIRST_LINK: usize = 24;
-pub const FIRST_DRIVE: usize = FIRST_LINK + LINKS.len();
-pub const Q_MAX: Vr = (FIRST_DRIVE + DRIVE.len()) as Vr;
-pub const K_STOP: Vr = Q_MAX + 1;
-pub const C_STOP: Vr = Q_MAX + 2;
-pub const B_J: Vr = Q_MAX + 3;
-pub const TAU_V: Vr = Q_MAX + 4;
-pub const Q_START: [Vr; 2] = [Q_MAX + 5, Q_MAX + 6];
-pub const P_MEAN_START: Vr = Q_MAX + 7;
-pub const CLAMP: Vr = Q_MAX + 8;
-pub const ENC_COUNTS: Vr = Q_MAX + 9;
-pub const RTOL: Vr = Q_MAX + 10;
+/// The first physical parameter: the links, the drives, then the plant's own.
+pub const FIRST_PHYSICS: usize = 24;
+const PHYSICS: usize = Links::PARAMETERS.len() + Drive::PARAMETERS.len() + RobotParameters::PARAMETERS.len();
+pub const Q_START: [Vr; 2] = [(FIRST_PHYSICS + PHYSICS) as Vr, (FIRST_PHYSICS + PHYSICS) as Vr + 1];
+pub const P_MEAN_START: Vr = Q_START[1] + 1;
+pub const CLAMP: Vr = Q_START[1] + 2;
+pub const ENC_COUNTS: Vr = Q_START[1] + 3;
+pub const RTOL: Vr = Q_START[1] + 4;
 pub const COUNT: usize = RTOL as usize + 1;
 
 const fn input(vr: Vr, name: &'static str, start: f64, unit: &'static str, text: &'static str) -> Variable {
@@ -74,53 +71,46 @@ const fn par(vr: Vr, name: &'static str, start: f64, unit: &'static str, text: &
 const VALVE: &str = "Valve command of muscle (normalised spool reference): +1 fills it from the supply, -1 vents it, 0 \
                      closes the valve apart from its leakage";
 
-const fn declare() -> [Variable; COUNT] {
-    let mut v = [EMPTY; COUNT];
-    v[0] = input(U[0], "u1", 0.0, "V", VALVE).range(-1.0, 1.0);
-    v[1] = input(U[1], "u2", 0.0, "V", VALVE).range(-1.0, 1.0);
-    v[2] = input(U[2], "u3", 0.0, "V", VALVE).range(-1.0, 1.0);
-    v[3] = input(U[3], "u4", 0.0, "V", VALVE).range(-1.0, 1.0);
-    v[4] = input(TAU_EXT[0], "tau_ext1", 0.0, "N.m", "External torque on joint 1, in the direction of q1").range(-1e3, 1e3);
-    v[5] = input(TAU_EXT[1], "tau_ext2", 0.0, "N.m", "External torque on joint 2, in the direction of q2").range(-1e3, 1e3);
-    v[6] = out(Q[0], "q1", "rad", "Angle of joint 1 from its neutral pose (absolute angle q1_neutral + q1)").display("deg");
-    v[7] = out(Q[1], "q2", "rad", "Angle of joint 2 from its neutral pose (link 2 against link 1: q2_neutral + q2)").display("deg");
-    v[8] = out(DQ[0], "dq1", "rad/s", "Angular velocity of joint 1").display("deg/s");
-    v[9] = out(DQ[1], "dq2", "rad/s", "Angular velocity of joint 2").display("deg/s");
-    v[10] = out(Q_ENC[0], "q1_enc", "rad", "q1 as its incremental encoder reports it: quantised to 2 pi/enc_counts").display("deg");
-    v[11] = out(Q_ENC[1], "q2_enc", "rad", "q2 as its incremental encoder reports it: quantised to 2 pi/enc_counts").display("deg");
-    v[12] = out(P[0], "p1", "Pa", "Gauge pressure in muscle 1 (joint 1, pulls q1 positive)").display("bar").nominal(1e5);
-    v[13] = out(P[1], "p2", "Pa", "Gauge pressure in muscle 2 (joint 1, pulls q1 negative)").display("bar").nominal(1e5);
-    v[14] = out(P[2], "p3", "Pa", "Gauge pressure in muscle 3 (joint 2, pulls q2 positive)").display("bar").nominal(1e5);
-    v[15] = out(P[3], "p4", "Pa", "Gauge pressure in muscle 4 (joint 2, pulls q2 negative)").display("bar").nominal(1e5);
-    v[16] = out(F[0], "F1", "N", "Pulling force of muscle 1");
-    v[17] = out(F[1], "F2", "N", "Pulling force of muscle 2");
-    v[18] = out(F[2], "F3", "N", "Pulling force of muscle 3");
-    v[19] = out(F[3], "F4", "N", "Pulling force of muscle 4");
-    v[20] = out(X_TCP, "x_tcp", "m", "x of the tool centre point (joint 1 at the origin)").display("mm");
-    v[21] = out(Y_TCP, "y_tcp", "m", "y of the tool centre point (gravity, if any, along -y)").display("mm");
-    v[22] = out(TAU[0], "tau1", "N.m", "Torque of muscles 1 and 2 on joint 1, r (F1 - F2): what a torque sensor reads when clamped");
-    v[23] = out(TAU[1], "tau2", "N.m", "Torque of muscles 3 and 4 on joint 2, r (F3 - F4): what a torque sensor reads when clamped");
-    v = place(v, FIRST_LINK, &LINKS);
-    v = place(v, FIRST_DRIVE, &DRIVE);
-    v[Q_MAX as usize] = par(Q_MAX, "q_max", H.stops.q_max, "rad", "Angle of the end stops of both joints, +-q_max", "[H05] +-15 deg")
+pub static VARIABLES: [Variable; COUNT] = Declaration::new()
+    .variables(&[
+        input(U[0], "u1", 0.0, "V", VALVE).range(-1.0, 1.0),
+        input(U[1], "u2", 0.0, "V", VALVE).range(-1.0, 1.0),
+        input(U[2], "u3", 0.0, "V", VALVE).range(-1.0, 1.0),
+        input(U[3], "u4", 0.0, "V", VALVE).range(-1.0, 1.0),
+        input(TAU_EXT[0], "tau_ext1", 0.0, "N.m", "External torque on joint 1, in the direction of q1").range(-1e3, 1e3),
+        input(TAU_EXT[1], "tau_ext2", 0.0, "N.m", "External torque on joint 2, in the direction of q2").range(-1e3, 1e3),
+        out(Q[0], "q1", "rad", "Angle of joint 1 from its neutral pose (absolute angle q1_neutral + q1)").display("deg"),
+        out(Q[1], "q2", "rad", "Angle of joint 2 from its neutral pose (link 2 against link 1: q2_neutral + q2)").display("deg"),
+        out(DQ[0], "dq1", "rad/s", "Angular velocity of joint 1").display("deg/s"),
+        out(DQ[1], "dq2", "rad/s", "Angular velocity of joint 2").display("deg/s"),
+        out(Q_ENC[0], "q1_enc", "rad", "q1 as its incremental encoder reports it: quantised to 2 pi/enc_counts").display("deg"),
+        out(Q_ENC[1], "q2_enc", "rad", "q2 as its incremental encoder reports it: quantised to 2 pi/enc_counts").display("deg"),
+        out(P[0], "p1", "Pa", "Gauge pressure in muscle 1 (joint 1, pulls q1 positive)").display("bar").nominal(1e5),
+        out(P[1], "p2", "Pa", "Gauge pressure in muscle 2 (joint 1, pulls q1 negative)").display("bar").nominal(1e5),
+        out(P[2], "p3", "Pa", "Gauge pressure in muscle 3 (joint 2, pulls q2 positive)").display("bar").nominal(1e5),
+        out(P[3], "p4", "Pa", "Gauge pressure in muscle 4 (joint 2, pulls q2 negative)").display("bar").nominal(1e5),
+        out(F[0], "F1", "N", "Pulling force of muscle 1"),
+        out(F[1], "F2", "N", "Pulling force of muscle 2"),
+        out(F[2], "F3", "N", "Pulling force of muscle 3"),
+        out(F[3], "F4", "N", "Pulling force of muscle 4"),
+        out(X_TCP, "x_tcp", "m", "x of the tool centre point (joint 1 at the origin)").display("mm"),
+        out(Y_TCP, "y_tcp", "m", "y of the tool centre point (gravity, if any, along -y)").display("mm"),
+        out(TAU[0], "tau1", "N.m", "Torque of muscles 1 and 2 on joint 1, r (F1 - F2): what a torque sensor reads when clamped"),
+        out(TAU[1], "tau2", "N.m", "Torque of muscles 3 and 4 on joint 2, r (F3 - F4): what a torque sensor reads when clamped"),
+    ])
+    .parameters(Links::PARAMETERS)
+    .parameters(Drive::PARAMETERS)
+    .variables(&[
+    ])
+    .parameters(RobotParameters::PARAMETERS)
+    .variables(&[
+        par(Q_START[0], "q1_start", 0.0, "rad", "Start angle of joint 1 (at rest; within the stops)", "[ASSUMED]")
         .display("deg")
-        .range(0.1 * DEG, 90.0 * DEG);
-    v[K_STOP as usize] =
-        par(K_STOP, "k_stop", H.stops.k_stop, "N.m/rad", "Stiffness of the end stops (push only)", "[ASSUMED]").range(0.0, 1e6);
-    v[C_STOP as usize] =
-        par(C_STOP, "c_stop", H.stops.c_stop, "N.m.s/rad", "Damping of the end stops, while the joint presses in", "[ASSUMED]")
-            .range(0.0, 1e4);
-    v[B_J as usize] = par(B_J, "b_j", H.b_j, "N.m.s/rad", "Viscous damping of each joint", "[ASSUMED]").range(0.0, 1e3);
-    v[TAU_V as usize] = par(TAU_V, "tau_v", H.tau_v, "s", "Time constant of the spool's position loop (first order)", "[H05] about 100 Hz")
-        .display("ms")
-        .range(1e-4, 1.0);
-    v[Q_START[0] as usize] = par(Q_START[0], "q1_start", 0.0, "rad", "Start angle of joint 1 (at rest; within the stops)", "[ASSUMED]")
+        .range(-90.0 * DEG, 90.0 * DEG),
+        par(Q_START[1], "q2_start", 0.0, "rad", "Start angle of joint 2 (at rest; within the stops)", "[ASSUMED]")
         .display("deg")
-        .range(-90.0 * DEG, 90.0 * DEG);
-    v[Q_START[1] as usize] = par(Q_START[1], "q2_start", 0.0, "rad", "Start angle of joint 2 (at rest; within the stops)", "[ASSUMED]")
-        .display("deg")
-        .range(-90.0 * DEG, 90.0 * DEG);
-    v[P_MEAN_START as usize] = par(
+        .range(-90.0 * DEG, 90.0 * DEG),
+        par(
         P_MEAN_START,
         "p_mean_start",
         3e5,
@@ -129,21 +119,20 @@ const fn declare() -> [Variable; COUNT] {
         "[ASSUMED] 3 bar",
     )
     .display("bar")
-    .range(0.0, 1e6);
-    v[CLAMP as usize] = Variable::boolean(CLAMP, "clamp")
+    .range(0.0, 1e6),
+        Variable::boolean(CLAMP, "clamp")
         .parameter(0.0)
-        .describe("Joints clamped at their start angles (torque-loop experiments): q stays, dq = 0, every muscle starts at p_mean_start, tau1 and tau2 are the torques on the clamp");
-    v[ENC_COUNTS as usize] = Variable::integer(ENC_COUNTS, "enc_counts")
+        .describe("Joints clamped at their start angles (torque-loop experiments): q stays, dq = 0, every muscle starts at p_mean_start, tau1 and tau2 are the torques on the clamp"),
+        Variable::integer(ENC_COUNTS, "enc_counts")
         .parameter(20000.0)
         .range(1.0, 1e9)
         .describe("Encoder resolution in counts per revolution (q_enc = round(q/d) d with d = 2 pi/enc_counts)")
-        .source("[ASSUMED] 5000 lines decoded x4: 0.018 deg");
-    v[RTOL as usize] = Variable::real(RTOL, "rtol")
+        .source("[ASSUMED] 5000 lines decoded x4: 0.018 deg"),
+        Variable::real(RTOL, "rtol")
         .parameter(1e-10)
         .unit("1")
         .range(1e-12, 1e-3)
-        .describe("Relative tolerance of the integrator (absolute: rtol times 1 rad, 1 rad/s, 1 bar, 1); a smaller tolerance from fmi2SetupExperiment wins");
-    v
-}
-
-pub static VARIABLES: [Variable; COUNT] = declare();
+        .source("the accuracy of section 6 at a cost below 5 µs per 1 ms step")
+        .describe("Relative tolerance of the integrator (absolute: rtol times 1 rad, 1 rad/s, 1 bar, 1); a smaller tolerance from fmi2SetupExperiment wins"),
+    ])
+    .done();

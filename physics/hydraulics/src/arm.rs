@@ -3,10 +3,13 @@
 //! V_in = ∫ Q_v dt (the oil delivered through the valve). Right-hand side,
 //! analytic Jacobian, equilibrium and linearisation.
 
-use crate::servovalve::{Flow, Valve};
+use crate::servovalve::{C_V_DISPLAY, C_V_UNIT, Flow, Valve};
 use mckibben::{Kinematics, MuscleArmGeometry};
 use nalgebra::{Matrix4, SMatrix};
+use parameters::{Declared, Meta, Parameter, Violation, field};
 use std::f64::consts::PI;
+
+const DEG: f64 = PI / 180.0;
 
 pub const N: usize = 5;
 pub const THETA: usize = 0;
@@ -60,35 +63,151 @@ impl PlantParameters {
         p_floor: -0.9e5,
     };
 
-    /// The parameters from their names in the plant FMU's interface (`l0`,
-    /// `alpha0`, `beta_e`, ...), SI. The plant FMU reads them from its
-    /// variables, the tuning from a model description and a parameter set.
-    pub fn from_lookup(get: impl Fn(&str) -> Result<f64, String>) -> Result<PlantParameters, String> {
-        Ok(PlantParameters {
-            geometry: MuscleArmGeometry::from_lookup(&get)?,
-            theta_max: get("theta_max")?,
-            m_load: get("m_load")?,
-            m_arm: get("m_arm")?,
-            length: get("L")?,
-            g: get("g")?,
-            b_v: get("b_v")?,
-            tau_c: get("tau_c")?,
-            w_eps: get("w_eps")?,
-            k_stop: get("k_stop")?,
-            c_stop: get("c_stop")?,
-            valve: Valve {
-                p_s: get("p_s")?,
-                p_t: get("p_t")?,
-                c_v: get("c_v")?,
-                tau_v: get("tau_v")?,
-                q_sat: get("q_sat")?,
-                g_l: get("G_L")?,
-                dp_reg: get("dp_reg")?,
-            },
-            beta_e: get("beta_e")?,
-            v_h: get("V_h")?,
-            p_floor: get("p_floor")?,
-        })
+    /// M-STIFF: the paper's own physical assumptions (stiff oil, the
+    /// power unit's flow rating, a light joint friction, no Coulomb
+    /// friction), a what-if case (docs/meller2018.md section 5).
+    pub const M_STIFF: PlantParameters = PlantParameters {
+        beta_e: 1e9,
+        b_v: 0.5,
+        tau_c: 0.0,
+        valve: Valve { q_sat: 15.1 / 6e4, ..PlantParameters::M_CAL.valve },
+        ..PlantParameters::M_CAL
+    };
+}
+
+const M: PlantParameters = PlantParameters::M_CAL;
+
+/// The plant's parameters with the names of the plant FMU's interface,
+/// SI, after the geometry's (a part); the defaults are M-CAL.
+impl Declared for PlantParameters {
+    const DEFAULTS: PlantParameters = M;
+    const PARAMETERS: &'static [Parameter<PlantParameters>] = &[
+        Meta::real("theta_max", "rad")
+            .display("deg")
+            .range(-90.0 * DEG, 90.0 * DEG)
+            .describe("Upper end stop")
+            .source("[ASSUMED] just above Fig. 6's range (+20°)")
+            .of(field!(M, theta_max)),
+        Meta::real("m_load", "kg")
+            .above(0.0, 1e4)
+            .describe("Point load at the arm's end")
+            .source("[M18 p. 4] (10 lb)")
+            .of(field!(M, m_load)),
+        Meta::real("m_arm", "kg")
+            .range(0.0, 1e4)
+            .describe("Mass of the uniform link")
+            .source("[ASSUMED] a uniform link")
+            .of(field!(M, m_arm)),
+        Meta::real("L", "m")
+            .range(1e-3, 100.0)
+            .describe("Arm length")
+            .source("[DERIVED] g (m_load + m_arm/2) L/R = 578 N")
+            .of(field!(M, length)),
+        Meta::real("g", "m/s2")
+            .above(0.0, 100.0)
+            .describe("Gravitational acceleration")
+            .source("[EXT] standard gravity; the gravity torque Mg = 19.652 N m")
+            .of(field!(M, g)),
+        Meta::real("b_v", "N.m.s/rad")
+            .range(0.0, 1e6)
+            .describe("Viscous friction of the joint")
+            .source("[CAL] with β_e: the published PI Bode plot (−3 dB at 3/8 Hz, −11 dB at 1 Hz, −67° at 1/4 Hz)")
+            .of(field!(M, b_v)),
+        Meta::real("tau_c", "N.m")
+            .range(0.0, 1e6)
+            .describe("Coulomb friction torque")
+            .source("[ASSUMED] joint and braid friction, about 2.5 % of the gravity torque; left out of the linearisation for tuning")
+            .of(field!(M, tau_c)),
+        Meta::real("w_eps", "rad/s")
+            .range(1e-6, 1e3)
+            .describe("Regularisation speed of the Coulomb friction, tanh(omega/w_eps)")
+            .source("[ASSUMED] with tau_c")
+            .of(field!(M, w_eps)),
+        Meta::real("k_stop", "N.m/rad").range(0.0, 1e9).describe("Stiffness of the end stops").source("[ASSUMED]").of(field!(M, k_stop)),
+        Meta::real("c_stop", "N.m.s/rad")
+            .range(0.0, 1e7)
+            .describe("Damping of the end stops (while pressing in)")
+            .source("[ASSUMED]")
+            .of(field!(M, c_stop)),
+        Meta::real("p_s", "Pa")
+            .display("bar")
+            .range(1e3, 1e8)
+            .describe("Supply gauge pressure")
+            .source("[M18 p. 5] 110 psi")
+            .of(field!(M, valve.p_s)),
+        Meta::real("p_t", "Pa")
+            .display("bar")
+            .range(-1e5, 1e8)
+            .describe("Tank gauge pressure")
+            .source("[M18 §3.2]")
+            .of(field!(M, valve.p_t)),
+        Meta::real("c_v", C_V_UNIT)
+            .nominal(1e-7)
+            .display(C_V_DISPLAY.0)
+            .range(1e-12, 1e-3)
+            .describe("Valve flow coefficient")
+            .source("[M18 §4.2] 1.34 L/min/(V √bar) (the datasheet would give 1.07)")
+            .of(field!(M, valve.c_v)),
+        Meta::real("tau_v", "s")
+            .display("ms")
+            .range(1e-5, 10.0)
+            .describe("Spool time constant (10 Hz first-order lag)")
+            .source("[M18 p. 12] 10 Hz as a first-order lag")
+            .of(field!(M, valve.tau_v)),
+        Meta::real("q_sat", "m3/s")
+            .display("L/min")
+            .range(1e-9, 1.0)
+            .describe("Inflow limit of valve and pump")
+            .source(
+                "[CAL] target: the PI+FF step's rise time 0.61 s [M18 Table 2]; physically the saturation of valve and pump \
+                 (Fig. 7a shows flow saturation; the step \"is in the highly nonlinear region\"). The upper bound from the data \
+                 sheet is the power unit's 15.1 L/min",
+            )
+            .of(field!(M, valve.q_sat)),
+        Meta::real("beta_e", "Pa")
+            .nominal(1e7)
+            .display("bar")
+            .range(1e4, 1e12)
+            .describe("Effective bulk modulus (oil, air, bladder, hoses)")
+            .source("[CAL] with b_v (section 5)")
+            .of(field!(M, beta_e)),
+        Meta::real("V_h", "m3")
+            .display("ml")
+            .range(1e-9, 1.0)
+            .describe("Hose and manifold volume")
+            .source("[ASSUMED] hoses and manifold")
+            .of(field!(M, v_h)),
+        Meta::real("G_L", "m3/(s.Pa)")
+            .range(0.0, 1e-6)
+            .describe("Null leakage conductance of the valve")
+            .source("[ASSUMED] critically centred, no leakage, as the paper assumes")
+            .of(field!(M, valve.g_l)),
+        Meta::real("dp_reg", "Pa")
+            .display("bar")
+            .range(1.0, 1e6)
+            .describe("Regularisation pressure of the orifice square root")
+            .source("[ASSUMED] regularisation of √Δp")
+            .of(field!(M, valve.dp_reg)),
+        Meta::real("p_floor", "Pa")
+            .display("bar")
+            .range(-1.01325e5, 1e8)
+            .describe("Pressure floor (vapour and air release)")
+            .source("[ASSUMED] below it the oil releases air and vapour")
+            .of(field!(M, p_floor)),
+    ];
+
+    /// The geometry (a part), then the plant's own parameters.
+    fn from_lookup(get: impl Fn(&str) -> Result<f64, String>) -> Result<PlantParameters, String> {
+        Ok(PlantParameters { geometry: MuscleArmGeometry::from_lookup(&get)?, ..parameters::own_from_lookup(&get)? })
+    }
+
+    fn values(&self) -> Vec<(&'static str, f64)> {
+        [self.geometry.values(), parameters::own_values(self)].concat()
+    }
+
+    fn check(&self) -> Result<(), Violation> {
+        self.geometry.check()?;
+        parameters::own_check(self)
     }
 }
 
@@ -326,7 +445,11 @@ impl ode::System<N> for Driven<'_> {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    const DEG: f64 = PI / 180.0;
+
+    #[test]
+    fn the_table_declares_every_field_once() {
+        parameters::testing::check_table::<PlantParameters>(&["geometry"]);
+    }
 
     pub fn m_cal() -> PlantParameters {
         PlantParameters::M_CAL

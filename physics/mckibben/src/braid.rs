@@ -5,6 +5,11 @@
 /// (54.7356°). The initial braid angle must be below it.
 pub const ALPHA_NEUTRAL: f64 = 0.955_316_618_124_509_3;
 
+use parameters::{Declared, Meta, Parameter, field};
+use std::f64::consts::PI;
+
+const DEG: f64 = PI / 180.0;
+
 /// Geometry shared by plant and feedforward. Angles in rad, lengths in m.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MuscleArmGeometry {
@@ -24,20 +29,8 @@ pub struct MuscleArmGeometry {
 
 impl MuscleArmGeometry {
     /// The M-CAL values of Meller 2018 as the project sets them (docs/meller2018.md).
-    pub const M_CAL: MuscleArmGeometry = MuscleArmGeometry {
-        n: 6.0,
-        l0: 0.1778,
-        r0: 6.35e-3,
-        alpha0: 29.7 * (std::f64::consts::PI / 180.0),
-        r: 0.034,
-        theta0: -40.0 * (std::f64::consts::PI / 180.0),
-    };
-
-    /// The geometry from the names the FMUs give these parameters (`N`,
-    /// `l0`, `r0`, `alpha0`, `R`, `theta0`), SI.
-    pub fn from_lookup(get: &impl Fn(&str) -> Result<f64, String>) -> Result<MuscleArmGeometry, String> {
-        Ok(MuscleArmGeometry { n: get("N")?, l0: get("l0")?, r0: get("r0")?, alpha0: get("alpha0")?, r: get("R")?, theta0: get("theta0")? })
-    }
+    pub const M_CAL: MuscleArmGeometry =
+        MuscleArmGeometry { n: 6.0, l0: 0.1778, r0: 6.35e-3, alpha0: 29.7 * DEG, r: 0.034, theta0: -40.0 * DEG };
 
     /// The formulas with the parameter-only factors computed once, for use
     /// at every sample or integration stage.
@@ -52,6 +45,51 @@ impl MuscleArmGeometry {
             a_cub: area0 / (self.l0 * self.l0 * t * t),
         }
     }
+}
+
+/// The geometry's parameters with the names the FMUs give them (the
+/// paper's symbols), SI; the defaults are M-CAL.
+impl Declared for MuscleArmGeometry {
+    const DEFAULTS: MuscleArmGeometry = MuscleArmGeometry::M_CAL;
+    const PARAMETERS: &'static [Parameter<MuscleArmGeometry>] = &[
+        Meta::integer("N").range(1.0, 1000.0).describe("Number of muscles in parallel").source("[M18 p. 5]").of(field!(Self::DEFAULTS, n)),
+        Meta::real("l0", "m")
+            .display("mm")
+            .range(1e-3, 10.0)
+            .describe("Active muscle length at rest")
+            .source("[M18 p. 5] (7 in)")
+            .of(field!(Self::DEFAULTS, l0)),
+        Meta::real("r0", "m")
+            .display("mm")
+            .range(1e-4, 1.0)
+            .describe("Initial muscle radius")
+            .source(
+                "[ASSUMED] half the bladder's outer diameter, 12.7 mm [M18 p. 5]: Fig. 6's delivered volume then reaches about \
+                 90 ml at +20° (inside its 0–100 ml axis) and 9.07 kg can be held over the range at p_s. The inner radius \
+                 4.76 mm fails the 9.07 kg condition unless R ≤ 17 mm, and then gives only 30 ml",
+            )
+            .of(field!(Self::DEFAULTS, r0)),
+        Meta::real("alpha0", "rad")
+            .display("deg")
+            // Both ends are open; the plant and the controller say so with
+            // the neutral angle's exact value.
+            .range(0.0, 54.735_610_317_245_35 * DEG)
+            .describe("Initial braid angle, below the neutral 54.7 deg")
+            .source("[M18 §4.1] fitted to Fig. 6 (Eq. 8)")
+            .of(field!(Self::DEFAULTS, alpha0)),
+        Meta::real("R", "m")
+            .display("mm")
+            .range(1e-3, 10.0)
+            .describe("Moment arm of the muscle attachment")
+            .source("[ASSUMED] 33.5 mm stroke (18.8 %) over −40…+20° and 90 ml delivered, as in Fig. 6")
+            .of(field!(Self::DEFAULTS, r)),
+        Meta::real("theta0", "rad")
+            .display("deg")
+            .range(-90.0 * DEG, 90.0 * DEG)
+            .describe("Angle at rest length of the muscles; lower end stop")
+            .source("[ASSUMED] lower end of Fig. 6: muscles at rest length, arm on its lower stop")
+            .of(field!(Self::DEFAULTS, theta0)),
+    ];
 }
 
 /// Stroke, volume, effective area and flow demand with the geometry folded
@@ -145,13 +183,17 @@ pub fn sin_cos(theta: f64) -> (f64, f64) {
 mod tests {
     #![allow(non_snake_case)]
     use super::*;
-    const DEG: f64 = std::f64::consts::PI / 180.0;
     fn g() -> Kinematics {
         MuscleArmGeometry::M_CAL.kinematics()
     }
 
     fn close(a: f64, b: f64, rel: f64) -> bool {
         (a - b).abs() <= rel * b.abs()
+    }
+
+    #[test]
+    fn the_table_declares_every_field_once() {
+        parameters::testing::check_table::<MuscleArmGeometry>(&[]);
     }
 
     #[test]

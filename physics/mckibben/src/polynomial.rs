@@ -35,6 +35,14 @@ impl ForceModel {
             _ => None,
         }
     }
+
+    /// The code of [`ForceModel::from_parameter`].
+    pub fn code(self) -> f64 {
+        match self {
+            ForceModel::AreaMinusMembrane => 1.0,
+            ForceModel::Proportional => 2.0,
+        }
+    }
 }
 
 /// The muscle's polynomials (SI: m³, m², N) and its force law.
@@ -50,17 +58,6 @@ pub struct PolynomialMuscle {
 }
 
 impl PolynomialMuscle {
-    /// Reads the coefficients by the names of the FMU interfaces (`A0`..`A2`,
-    /// `c0`..`c3`, `f1`..`f5`); `model` is chosen by the caller.
-    pub fn from_lookup(get: impl Fn(&str) -> Result<f64, String>, model: ForceModel) -> Result<PolynomialMuscle, String> {
-        Ok(PolynomialMuscle {
-            a: [get("A0")?, get("A1")?, get("A2")?],
-            c: [get("c0")?, get("c1")?, get("c2")?, get("c3")?],
-            f: [get("f1")?, get("f2")?, get("f3")?, get("f4")?, get("f5")?],
-            model,
-        })
-    }
-
     /// Virtual piston area A(z), m².
     pub fn area(&self, z: f64) -> f64 {
         self.a[0] + z * (self.a[1] + z * self.a[2])

@@ -4,7 +4,9 @@
 //! lines, valve gain, sensor filter and damping, calibrated to the paper's
 //! identification).
 
+use mckibben::ALPHA_NEUTRAL;
 use mckibben::tondu::TonduLopez;
+use parameters::{Declared, Meta, Parameter, field};
 use std::f64::consts::PI;
 
 /// Which valve feeds the muscles.
@@ -23,6 +25,14 @@ impl ValveMode {
             1 => Some(ValveMode::Mpye),
             2 => Some(ValveMode::Regulators),
             _ => None,
+        }
+    }
+
+    /// The code of [`ValveMode::from_parameter`].
+    pub fn code(self) -> f64 {
+        match self {
+            ValveMode::Mpye => 1.0,
+            ValveMode::Regulators => 2.0,
         }
     }
 }
@@ -139,48 +149,191 @@ impl PairParameters {
         tau_f: 0.0826,
         ..PairParameters::P_NOM
     };
+}
 
-    /// The parameters from their names in the plant FMU's interface.
-    pub fn from_lookup(get: impl Fn(&str) -> Result<f64, String>) -> Result<PairParameters, String> {
-        let mode = get("valve")?;
-        Ok(PairParameters {
-            muscle: TonduLopez {
-                r0: get("r0")?,
-                alpha0: get("alpha0")?,
-                k: get("k_tl")?,
-                l_max: get("L_max")?,
-                l_n: get("L_n")?,
-                k_el: get("k_el")?,
-            },
-            v_d: get("V_d")?,
-            l_c: get("l_c")?,
-            r_a: get("r_a")?,
-            j: get("J")?,
-            b_v: get("b_v")?,
-            p_atm: get("p_atm")?,
-            chi: get("chi")?,
-            r_air: get("R_air")?,
-            t_air: get("T_air")?,
-            valve: ValveParameters {
-                p_s: get("p_s")?,
-                c_max: get("C_max")?,
-                b_cr: get("b_cr")?,
-                eps_leak: get("eps_leak")?,
-                tau_v: get("tau_v")?,
-                g_v: get("g_v")?,
-                u_db: get("u_db")?,
-            },
-            line: LineParameters { v_line: get("V_line")?, c_line: get("C_line")?, b_line: get("b_line")? },
-            tau_f: get("tau_f")?,
-            regulator: RegulatorParameters { tau_r: get("tau_r")?, c_reg: get("C_reg")? },
-            mode: ValveMode::from_parameter(mode as i32).ok_or_else(|| format!("valve = {mode} is neither 1 nor 2"))?,
-        })
-    }
+const D: PairParameters = PairParameters::P_CAL;
+
+/// The pair's parameters with the names of the plant FMU's interface, SI;
+/// the defaults are P-CAL. The order is the FMU's: the valve mode and the
+/// elements after it were added later, behind the FMU's own `u_start`.
+impl Declared for PairParameters {
+    const DEFAULTS: PairParameters = D;
+    const PARAMETERS: &'static [Parameter<PairParameters>] = &[
+        Meta::real("r0", "m")
+            .display("mm")
+            .range(1e-3, 0.1)
+            .describe("Braid radius at full extension (internal diameter Dn / 2)")
+            .source("[T20 Table 1] internal diameter 20 mm, taken as the braid radius at L_max")
+            .of(field!(D, muscle.r0)),
+        Meta::real("alpha0", "rad")
+            .display("deg")
+            .range(1e-3, ALPHA_NEUTRAL)
+            .describe("Braid angle at full extension, below the neutral 54.7 deg")
+            .source("[DERIVED] 775 N at ε = 0, 5 bar(g) [T20 Table 1]")
+            .of(field!(D, muscle.alpha0)),
+        Meta::real("k_tl", "1")
+            .range(0.1, 10.0)
+            .describe("Contraction correction k of the Tondu-Lopez law")
+            .source("[DERIVED] no force at L_min = 290 mm, 5 bar(g) [T20 Table 1]")
+            .of(field!(D, muscle.k)),
+        Meta::real("L_max", "m")
+            .display("mm")
+            .range(0.01, 10.0)
+            .describe("Fully extended muscle length (reference of the contraction)")
+            .source("[T20 Table 1]")
+            .of(field!(D, muscle.l_max)),
+        Meta::real("L_n", "m")
+            .display("mm")
+            .range(0.01, 10.0)
+            .describe("Nominal muscle length; the pre-tension spring pulls above it")
+            .source("[T20 Table 1]")
+            .of(field!(D, muscle.l_n)),
+        Meta::real("k_el", "N/m")
+            .range(0.0, 1e6)
+            .describe("Stiffness of the pre-tension spring (bladder stretched beyond L_n)")
+            .source("[ASSUMED] the bladder's pre-tension beyond L_n")
+            .of(field!(D, muscle.k_el)),
+        Meta::real("V_d", "m3")
+            .display("ml")
+            .nominal(1e-5)
+            .range(0.0, 1e-2)
+            .describe("Dead volume of each muscle (end fittings; tubing when there is no line)")
+            .source("[ASSUMED] P-NOM: tubing and fittings of each muscle; P-CAL: the fittings, the tubing being the line")
+            .of(field!(D, v_d)),
+        Meta::real("l_c", "m")
+            .display("mm")
+            .range(0.01, 10.0)
+            .describe("Length of both muscles at phi = 0")
+            .source("[ASSUMED] both muscles half way between L_min and L_max at φ = 0")
+            .of(field!(D, l_c)),
+        Meta::real("r_a", "m")
+            .display("mm")
+            .range(1e-3, 10.0)
+            .describe("Attachment radius of the muscles on the arm")
+            .source("[ASSUMED] ±37° from L_min to L_max")
+            .of(field!(D, r_a)),
+        Meta::real("J", "kg.m2")
+            .range(1e-5, 1e3)
+            .describe("Moment of inertia of the arm about the pivot")
+            .source("[ASSUMED] a stainless pivot arm")
+            .of(field!(D, j)),
+        Meta::real("b_v", "N.m.s/rad")
+            .range(0.0, 1e3)
+            .describe("Viscous damping of joint and muscles")
+            .source("[ASSUMED] 0.5 (joint and muscle damping) in P-NOM; [CAL] in P-CAL")
+            .of(field!(D, b_v)),
+        Meta::real("p_s", "Pa")
+            .display("bar")
+            .nominal(1e5)
+            .range(1e3, 5e5)
+            .describe("Supply gauge pressure (at most the muscles' 0.5 MPa)")
+            .source("[T20 Table 1] the muscles' 0.5 MPa")
+            .of(field!(D, valve.p_s)),
+        Meta::real("p_atm", "Pa")
+            .display("bar")
+            .nominal(1e5)
+            .range(5e4, 1.2e5)
+            .describe("Atmospheric (exhaust) pressure, absolute")
+            .source("[EXT]")
+            .of(field!(D, p_atm)),
+        Meta::real("C_max", "m3/(s.Pa)")
+            .display("L/(s.bar)")
+            .nominal(1e-8)
+            .range(1e-12, 1e-5)
+            .describe("Sonic conductance of a fully open valve edge")
+            .source("[DERIVED] 700 l/min (ANR) at 6 → 5 bar(g) with b = 0.32 [EXT Festo MPYE-5-1/8-HF]")
+            .of(field!(D, valve.c_max)),
+        Meta::real("b_cr", "1")
+            .range(0.0, 0.9)
+            .describe("Critical pressure ratio of the valve edges and regulators")
+            .source("[H05] value at large opening (ISO 6358)")
+            .of(field!(D, valve.b_cr)),
+        Meta::real("eps_leak", "1")
+            .range(1e-6, 1.0)
+            .describe("Leakage conductance of every edge, as a fraction of g_v C_max")
+            .source(
+                "[CAL] the 4.8–5.2 V band [T20 §4]: blocked port 2 at 4.853 / 3.563 / 0.754 bar(g) at 4.8 / 5.0 / 5.2 V, \
+                 about 11 l/min of leakage per port at 5 V",
+            )
+            .of(field!(D, valve.eps_leak)),
+        Meta::real("tau_v", "s")
+            .display("ms")
+            .range(1e-4, 1.0)
+            .describe("Time constant of the spool (first-order, 100 Hz)")
+            .source("[EXT] a first-order spool of 100 Hz, 1/(2π 100 Hz) (Festo MPYE)")
+            .of(field!(D, valve.tau_v)),
+        Meta::real("chi", "1")
+            .range(1.0, 1.4)
+            .describe("Polytropic exponent of the muscles' air")
+            .source("[H05] Hildebrandt et al. 2005")
+            .of(field!(D, chi)),
+        Meta::real("R_air", "J/(kg.K)").range(200.0, 500.0).describe("Specific gas constant of air").source("[EXT]").of(field!(D, r_air)),
+        Meta::real("T_air", "K").range(200.0, 400.0).describe("Air temperature").source("[ASSUMED] 20 °C").of(field!(D, t_air)),
+        Meta::integer("valve")
+            .range(1.0, 2.0)
+            .describe(
+                "Valve: 1 = one 5/3 proportional flow valve (input u), 2 = two proportional pressure regulators (inputs p1_cmd, p2_cmd)",
+            )
+            .of((1.0, |p| p.mode.code(), |p, x| p.mode = ValveMode::from_parameter(x as i32).unwrap_or(ValveMode::Mpye))),
+        Meta::real("g_v", "1")
+            .range(1.0, 100.0)
+            .describe("Null flow gain factor: an edge opens g_v C_max per unit spool travel, up to C_max; leakage scales with it")
+            .source("[CAL] P-CAL (section 4); 1, neutral, in P-NOM")
+            .of(field!(D, valve.g_v)),
+        Meta::real("u_db", "V")
+            .range(0.0, 2.0)
+            .describe("Dead band of the spool either side of 5 V")
+            .source("[ASSUMED] 0, neutral")
+            .of(field!(D, valve.u_db)),
+        Meta::real("V_line", "m3")
+            .display("ml")
+            .nominal(1e-5)
+            .range(0.0, 1e-2)
+            .describe("Volume of the line between valve port and muscle (0: no line)")
+            .source("[CAL] P-CAL: 1 m of 4 mm ID tube (section 4); 0, no line, in P-NOM")
+            .of(field!(D, line.v_line)),
+        Meta::real("C_line", "m3/(s.Pa)")
+            .display("L/(s.bar)")
+            .nominal(1e-8)
+            .range(1e-12, 1e-5)
+            .describe("Sonic conductance of the line")
+            .source("[ASSUMED] 1 m of 4 mm ID tube; unused while V_line = 0")
+            .of(field!(D, line.c_line)),
+        Meta::real("b_line", "1")
+            .range(0.0, 0.9)
+            .describe("Critical pressure ratio of the line")
+            .source("[ASSUMED] unused while V_line = 0")
+            .of(field!(D, line.b_line)),
+        Meta::real("tau_f", "s")
+            .display("ms")
+            .range(0.0, 10.0)
+            .describe("Time constant of each of the angle sensor's two low-pass stages (0: no filter)")
+            .source("[CAL] P-CAL (section 4); 0, no filter, in P-NOM")
+            .of(field!(D, tau_f)),
+        Meta::real("tau_r", "s")
+            .display("ms")
+            .range(1e-4, 10.0)
+            .describe("Time constant of the regulators' pressure response (valve = 2)")
+            .source("[ASSUMED]")
+            .of(field!(D, regulator.tau_r)),
+        Meta::real("C_reg", "m3/(s.Pa)")
+            .display("L/(s.bar)")
+            .nominal(1e-8)
+            .range(1e-12, 1e-5)
+            .describe("Sonic conductance (flow limit) of each regulator (valve = 2)")
+            .source("[ASSUMED] the MPYE's C_max")
+            .of(field!(D, regulator.c_reg)),
+    ];
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_table_declares_every_field_once() {
+        parameters::testing::check_table::<PairParameters>(&[]);
+    }
 
     #[test]
     fn alpha0_and_k_are_the_fit_to_table_1() {

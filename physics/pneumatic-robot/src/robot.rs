@@ -24,8 +24,11 @@
 use crate::drive::Drive;
 use crate::pair::Stops;
 use nalgebra::SMatrix;
+use parameters::{Declared, Meta, Parameter, Violation, field};
 use pneumatics::chamber::pressure_rate;
 use two_link::{Dynamics, Links};
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
 
 pub const N: usize = 12;
 pub const Q: usize = 0;
@@ -51,35 +54,63 @@ impl RobotParameters {
     /// The set H-SPEC of docs/hildebrandt2005.md: the seed's values where it
     /// gives them, a consistent Festo-class placeholder for the rest.
     pub const H_SPEC: RobotParameters = RobotParameters {
-        links: Links {
-            l1: 0.5,
-            l2: 0.4,
-            m1: 2.0,
-            m2: 1.5,
-            lc1: 0.25,
-            lc2: 0.2,
-            i1: 2.0 * 0.5 * 0.5 / 12.0,
-            i2: 1.5 * 0.4 * 0.4 / 12.0,
-            m_p: 0.5,
-            incl: 0.0,
-            q1_neutral: std::f64::consts::FRAC_PI_2,
-            q2_neutral: std::f64::consts::FRAC_PI_2,
-        },
+        links: Links::H_SPEC,
         drive: Drive::H_SPEC,
-        stops: Stops { q_max: 15.0 * (std::f64::consts::PI / 180.0), k_stop: 1e4, c_stop: 50.0 },
+        stops: Stops { q_max: 15.0 * DEG, k_stop: 1e4, c_stop: 50.0 },
         b_j: 0.5,
         tau_v: 1.0 / (2.0 * std::f64::consts::PI * 100.0),
     };
+}
 
-    /// Reads the parameters by the plant interface's names.
-    pub fn from_lookup(get: impl Fn(&str) -> Result<f64, String>) -> Result<RobotParameters, String> {
-        Ok(RobotParameters {
-            links: Links::from_lookup(&get)?,
-            drive: Drive::from_lookup(&get)?,
-            stops: Stops { q_max: get("q_max")?, k_stop: get("k_stop")?, c_stop: get("c_stop")? },
-            b_j: get("b_j")?,
-            tau_v: get("tau_v")?,
-        })
+const H: RobotParameters = RobotParameters::H_SPEC;
+
+/// The plant's parameters: the links and drives (parts, with their own
+/// tables), then the stops and the joints' own, with the names of the
+/// plant FMU's interface.
+impl Declared for RobotParameters {
+    const DEFAULTS: RobotParameters = H;
+    const PARAMETERS: &'static [Parameter<RobotParameters>] = &[
+        Meta::real("q_max", "rad")
+            .display("deg")
+            .range(0.1 * DEG, 90.0 * DEG)
+            .describe("Angle of the end stops of both joints, +-q_max")
+            .source("[H05] \"±15 degree in the mapped adjustment\"")
+            .of(field!(H, stops.q_max)),
+        Meta::real("k_stop", "N.m/rad")
+            .range(0.0, 1e6)
+            .describe("Stiffness of the end stops (push only)")
+            .source("[ASSUMED]")
+            .of(field!(H, stops.k_stop)),
+        Meta::real("c_stop", "N.m.s/rad")
+            .range(0.0, 1e4)
+            .describe("Damping of the end stops, while the joint presses in")
+            .source("[ASSUMED]")
+            .of(field!(H, stops.c_stop)),
+        Meta::real("b_j", "N.m.s/rad")
+            .range(0.0, 1e3)
+            .describe("Viscous damping of each joint")
+            .source("[ASSUMED] joint friction")
+            .of(field!(H, b_j)),
+        Meta::real("tau_v", "s")
+            .display("ms")
+            .range(1e-4, 1.0)
+            .describe("Time constant of the spool's position loop (first order)")
+            .source("[H05] about 100 Hz; first order [ASSUMED]")
+            .of(field!(H, tau_v)),
+    ];
+
+    fn from_lookup(get: impl Fn(&str) -> Result<f64, String>) -> Result<RobotParameters, String> {
+        Ok(RobotParameters { links: Links::from_lookup(&get)?, drive: Drive::from_lookup(&get)?, ..parameters::own_from_lookup(&get)? })
+    }
+
+    fn values(&self) -> Vec<(&'static str, f64)> {
+        [self.links.values(), self.drive.values(), parameters::own_values(self)].concat()
+    }
+
+    fn check(&self) -> Result<(), Violation> {
+        self.links.check()?;
+        self.drive.check()?;
+        parameters::own_check(self)
     }
 }
 
@@ -270,5 +301,13 @@ impl ode::System<N> for Driven<'_> {
             }
         }
         j
+    }
+}
+
+#[cfg(test)]
+mod declaration {
+    #[test]
+    fn the_table_declares_every_field_once() {
+        parameters::testing::check_table::<super::RobotParameters>(&["links", "drive"]);
     }
 }

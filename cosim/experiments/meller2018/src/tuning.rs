@@ -15,6 +15,7 @@ use fmi2_schema::ModelDescription;
 use fmi2_schema::ssv::ParameterValue;
 use hydraulics::{HydraulicArm, PlantParameters};
 use nalgebra::{Complex, Matrix4, Vector4};
+use parameters::Declared;
 use signals::Shape;
 use std::f64::consts::PI;
 

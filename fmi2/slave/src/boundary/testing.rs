@@ -64,7 +64,7 @@ impl<M: Model> Slave<M> {
     /// the selectors), by the names of the model's declaration.
     pub fn apply(&self, set: &crate::ParameterSet) {
         let info = M::info(None).expect("a model with a fixed interface");
-        for &(name, value) in set.values {
+        for (name, value) in set.values() {
             let v = info.variable(name).unwrap_or_else(|| panic!("{}: no variable {name}", set.name));
             let status = match v.kind {
                 crate::variables::Kind::Real => self.set_real(&[v.vr], &[value]),

@@ -5,6 +5,11 @@ use fmi2_slave::{Experiment, Model, Restored, StateReader, StateWriter};
 const EXP: Experiment = Experiment { start_time: 0.0, stop_time: None, tolerance: None };
 const BAR: f64 = 1e5;
 
+/// The value reference of a physical parameter (numbered by its table).
+fn vr(name: &str) -> u32 {
+    crate::INFO.variable(name).map(|v| v.vr).unwrap()
+}
+
 fn values() -> Values {
     Values::at_start(&VARIABLES)
 }
@@ -17,8 +22,8 @@ fn started(v: &mut Values) -> Plant {
 }
 
 fn apply(v: &mut Values, set: &fmi2_slave::ParameterSet) {
-    for &(name, value) in set.values {
-        v.set_real(INFO.variable(name).unwrap().vr, value);
+    for (name, value) in set.values() {
+        v.set_number(INFO.variable(name).unwrap(), value);
     }
 }
 
@@ -92,12 +97,12 @@ fn regulators_follow_their_commands() {
 #[test]
 fn degenerate_parameters_are_refused_by_name() {
     let cases: [(u32, f64, &str); 6] = [
-        (R_A, 0.3, "`r_a` = 0.3"),
-        (L_C, 0.45, "`r_a` = 0.1"),
+        (vr("r_a"), 0.3, "`r_a` = 0.3"),
+        (vr("l_c"), 0.45, "`r_a` = 0.1"),
         (TAU_F, 1e-6, "`tau_f` = 0.000001"),
         (V_LINE, 1e-9, "`V_line` = 0.000000001"),
-        (L_N, 0.5, "`L_n` = 0.5"),
-        (ALPHA0, ALPHA_NEUTRAL, "`alpha0`"),
+        (vr("L_n"), 0.5, "`L_n` = 0.5"),
+        (vr("alpha0"), ALPHA_NEUTRAL, "`alpha0`"),
     ];
     for (vr, x, want) in cases {
         let mut v = values();
@@ -108,7 +113,7 @@ fn degenerate_parameters_are_refused_by_name() {
     }
     let mut v = values();
     v.set_integer(VALVE, VALVE_REGULATORS);
-    v.set_real(P_S, 3e5);
+    v.set_real(vr("p_s"), 3e5);
     v.set_real(P_START, 4e5);
     assert!(matches!(Plant::default().validate(&v), Err(ModelError::Error(m)) if m.contains("`p_start` = 400000")));
 }
