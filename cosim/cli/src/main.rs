@@ -1,14 +1,15 @@
 //! `cosim`: the project's co-simulation master on the command line. The
 //! generic commands (`run`, `bench`, `relay`) work with any FMI 2.0 co-simulation
 //! FMU or SSP system (`relay` with any UDP traffic); each paper's experiments are one subcommand, from its
-//! crate in cosim/experiments (one line each below).
+//! crate in cosim/experiments (one line each in `registry`).
 #![forbid(unsafe_code)]
 
 mod error;
 mod fit;
+mod registry;
 mod sweep;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Subcommand};
 use cosim::system::{Order, Value};
 use cosim::{Fmu, System};
 use error::Error;
@@ -17,7 +18,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
 
-#[derive(Parser)]
+#[derive(clap::Parser)]
 #[command(
     name = "cosim",
     version,
@@ -30,14 +31,6 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Meller et al. 2018: the step and frequency-response suite (default) or the tuning (`cosim meller tune`)
-    Meller(meller2018::cli::Command),
-    /// Takosoglu 2020: identification, Ziegler-Nichols tuning, the black-box and the physical loops, the report (default),
-    /// or the identification alone (`cosim takosoglu identify`)
-    Takosoglu(takosoglu2020::cli::Command),
-    /// Hildebrandt et al. 2005: the torque loop's bandwidth, joint and TCP tracking, the stiffness of the mean-pressure
-    /// choices, the modelling point of a force proportional to the pressure, and the report
-    Hildebrandt(hildebrandt2005::cli::Command),
     /// Co-simulate FMUs (instances step in the order of --fmu) or an SSP system
     Run(RunArgs),
     /// Test-bench emulator: a plant FMU answering its proxy FMU (`<Plant>Proxy.fmu`) over UDP
@@ -343,17 +336,17 @@ fn relay(a: RelayArgs) -> Result<(), Error> {
     Ok(())
 }
 
+/// The generic commands, then one subcommand per paper of the registry.
+fn command_line() -> clap::Command {
+    registry::PAPERS.iter().fold(Cli::command(), |c, p| c.subcommand(p.command()))
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
-    let result = match cli.command {
-        Command::Meller(c) => meller2018::cli::run(c).map_err(Error::from),
-        Command::Takosoglu(c) => takosoglu2020::cli::run(c).map_err(Error::from),
-        Command::Hildebrandt(c) => hildebrandt2005::cli::run(c).map_err(Error::from),
-        Command::Run(a) => run(a),
-        Command::Bench(a) => bench(a),
-        Command::Relay(a) => relay(a),
-        Command::Fit(a) => fit::fit(a),
-        Command::Sweep(a) => sweep::sweep(a),
+    let matches = command_line().get_matches();
+    let paper = matches.subcommand().and_then(|(name, args)| registry::PAPERS.iter().find(|p| p.subcommand() == name).map(|p| (p, args)));
+    let result = match paper {
+        Some((p, args)) => p.run(args).map_err(Error::from),
+        None => Cli::from_arg_matches(&matches).map_err(|e| e.exit()).and_then(generic),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -361,5 +354,15 @@ fn main() -> ExitCode {
             eprintln!("cosim: {e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+fn generic(cli: Cli) -> Result<(), Error> {
+    match cli.command {
+        Command::Run(a) => run(a),
+        Command::Bench(a) => bench(a),
+        Command::Relay(a) => relay(a),
+        Command::Fit(a) => fit::fit(a),
+        Command::Sweep(a) => sweep::sweep(a),
     }
 }

@@ -1,6 +1,6 @@
 //! `cosim sweep`: a grid or a Monte Carlo design over any parameters of a
-//! declared system, evaluated by that system's experiments (the one place
-//! that names systems is `evaluator` below: one line per paper).
+//! declared system, evaluated by that system's experiments (each paper's
+//! evaluator, found through the registry).
 
 use crate::error::Error;
 use cosim::sweep::{self, Design, Distribution, Evaluator, Factor, Kind};
@@ -10,8 +10,8 @@ use std::path::PathBuf;
 #[derive(clap::Args)]
 #[command(allow_negative_numbers = true)]
 pub struct SweepArgs {
-    /// The system whose experiments measure each point: meller2018
-    #[arg(long, value_parser = ["meller2018"])]
+    /// The system whose experiments measure each point (meller2018, takosoglu2020, hildebrandt2005)
+    #[arg(long, value_parser = crate::registry::PAPERS.iter().map(|p| p.key()).collect::<Vec<_>>())]
     system: String,
     /// NAME.VAR=SPEC (repeat): uniform:LOW..HIGH, normal:MEAN,SD, lognormal:MEDIAN,SIGMA (sigma of ln x), or for a grid
     /// LOW..HIGH:N or A,B,C; numbers in SI or a display unit of the parameter (plant.p_s=uniform:6.5bar..8.5bar)
@@ -42,14 +42,16 @@ pub struct SweepArgs {
     /// Folder with the packaged FMUs and parameter files
     #[arg(long, default_value = "dist")]
     dist: PathBuf,
-    /// The plant's parameter set (meller2018: M-CAL or M-STIFF)
-    #[arg(long, default_value = "M-CAL")]
-    set: String,
-    /// The variants (controllers) each point runs, comma-separated (meller2018: pi, piff, pipff)
-    #[arg(long, value_delimiter = ',', default_value = "pi,piff,pipff")]
-    controllers: Vec<String>,
-    /// The experiments each controller runs, comma-separated (meller2018: step, sine1)
-    #[arg(long, value_delimiter = ',', default_value = "step,sine1")]
+    /// The plant's parameter set (default: the declaration's first, e.g. M-CAL, P-CAL, H-SPEC)
+    #[arg(long)]
+    set: Option<String>,
+    /// The declaration's variants (controllers) each point runs, comma-separated (default: all; meller2018: pi,
+    /// piff, pipff)
+    #[arg(long, alias = "controllers", value_delimiter = ',')]
+    variants: Vec<String>,
+    /// The experiments each variant runs, comma-separated (default: all the declaration's; meller2018: step and
+    /// sine1, the suite's Eq. 9 step and 1 Hz sine)
+    #[arg(long, value_delimiter = ',')]
     experiments: Vec<String>,
     /// Print the number of points of the design and exit (for a distributed run that splits it)
     #[arg(long)]
@@ -86,14 +88,10 @@ pub fn sweep(a: SweepArgs) -> Result<(), Error> {
             return Err(Error::Invalid(format!("--out {}: is a folder; give a file such as {}/sweep.csv", out.display(), out.display())));
         }
     }
-    match a.system.as_str() {
-        "meller2018" => {
-            let setup = meller2018::setup(&a.dist, &a.set)?;
-            let ev = meller2018::sweep::MellerSweep::new(&setup, a.controllers.clone(), Vec::new())?.experiments(&a.experiments)?;
-            run(&a, &ev)
-        }
-        other => Err(Error::Invalid(format!("--system {other}: no such system (meller2018)"))),
-    }
+    let paper = crate::registry::by_key(&a.system).ok_or_else(|| Error::Invalid(format!("--system {}: no such system", a.system)))?;
+    let setup = paper.setup(&a.dist, a.set.as_deref())?;
+    let ev = paper.evaluator(&setup, &a.variants, &a.experiments)?;
+    run(&a, ev.as_ref())
 }
 
 fn run(a: &SweepArgs, ev: &dyn Evaluator) -> Result<(), Error> {

@@ -40,6 +40,7 @@ pub mod fit;
 pub mod format;
 pub mod identify;
 pub mod metrics;
+pub mod paper;
 pub mod parallel;
 pub mod plot;
 pub mod progress;
@@ -52,6 +53,7 @@ pub mod stats;
 pub mod sweep;
 pub mod system;
 pub mod table;
+pub mod tracking;
 
 pub use error::{Error, Result};
 pub use fmi2_host::{Fmu, Instance};

@@ -39,6 +39,8 @@ struct File {
     experiments: BTreeMap<String, ExperimentFile>,
     #[serde(default)]
     variants: Vec<VariantFile>,
+    #[serde(default)]
+    tracking: Vec<TrackingSpec>,
     #[serde(default = "default_reference_fmu")]
     reference_fmu: String,
 }
@@ -95,6 +97,19 @@ pub struct SignalSpec {
     pub derivative: Option<String>,
     #[serde(default)]
     pub second_derivative: Option<String>,
+}
+
+/// What the loop must follow: a true-state output against its reference
+/// (a declared signal, or another output). Sweeps measure the error.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TrackingSpec {
+    /// The metric's name in tables (`theta`).
+    pub name: String,
+    /// The true state, `instance.variable` (`plant.theta`, not a sensor).
+    pub output: String,
+    /// A declared signal's name or `instance.variable`.
+    pub reference: String,
 }
 
 #[derive(Debug, Deserialize)]
@@ -193,6 +208,8 @@ pub struct SystemSpec {
     pub signals: Vec<SignalSpec>,
     pub experiments: Vec<ExperimentSpec>,
     pub variants: Vec<VariantSpec>,
+    /// What the closed loop must follow.
+    pub tracking: Vec<TrackingSpec>,
     /// The FMU that produces the signals in the .ssp, for masters without a
     /// signal generator.
     pub reference_fmu: String,
@@ -275,6 +292,7 @@ impl SystemSpec {
             signals: f.signals,
             experiments,
             variants,
+            tracking: f.tracking,
             reference_fmu: f.reference_fmu,
         };
         spec.check().map_err(err)?;
@@ -327,6 +345,20 @@ impl SystemSpec {
             }
             for (p, _) in &e.parameters {
                 known(p)?;
+            }
+        }
+        for (i, t) in self.tracking.iter().enumerate() {
+            if self.tracking[..i].iter().any(|u| u.name == t.name) {
+                return Err(Error::Invalid(format!("tracking name `{}` is used twice", t.name)));
+            }
+            known(&t.output)?;
+            if !self.signals.iter().any(|s| s.name == t.reference) {
+                known(&t.reference).map_err(|_| {
+                    Error::Invalid(format!(
+                        "tracking `{}`: reference `{}` is neither a declared signal nor a component's variable",
+                        t.name, t.reference
+                    ))
+                })?;
             }
         }
         for (i, v) in self.variants.iter().enumerate() {

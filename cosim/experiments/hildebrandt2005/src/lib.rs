@@ -20,6 +20,7 @@
 
 pub mod campaign;
 pub mod cli;
+pub mod entry;
 pub mod html;
 pub mod paper;
 pub mod plots;

@@ -18,6 +18,7 @@
 #![forbid(unsafe_code)]
 
 pub mod cli;
+pub mod entry;
 pub mod html;
 pub mod identify;
 pub mod idreport;

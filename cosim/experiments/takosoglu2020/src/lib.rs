@@ -21,6 +21,7 @@
 pub mod campaign;
 pub mod characteristic;
 pub mod cli;
+pub mod entry;
 pub mod html;
 pub mod identification;
 pub mod loops;
