@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydraulicMuscleArm" guid="{28c2b32f-4fe3-581a-b107-2344a7f2ce69}" description="One-degree-of-freedom arm lifting 4.54 kg with six parallel oil-hydraulic McKibben muscles and one servovalve (Meller et al. 2018); states theta, omega, p_m, x_v" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydraulicMuscleArm" guid="{df179596-bbb2-54cf-a871-b3959f61b2cc}" description="One-degree-of-freedom arm lifting 4.54 kg with six parallel oil-hydraulic McKibben muscles and one servovalve (Meller et al. 2018); states theta, omega, p_m, x_v" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HydraulicMuscleArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -198,6 +198,9 @@
     </ScalarVariable>
     <ScalarVariable name="load" valueReference="41" description="What the valve feeds: 0 = the muscles (the arm), 1 = ports A and B connected, the muscles shut off (the no-load flow test of [M18 4.2]; the arm holds still and q_v is the flow from A to B)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_load" valueReference="42" description="External torque on the joint, positive lifting the arm (a disturbance; 0 by default). Set before initialization ends, the arm starts at rest under it" causality="input" variability="continuous">
+      <Real unit="N.m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMusclePair" guid="{9b445407-798a-56a0-8b18-125495164f56}" description="Pivot arm driven by an antagonistic pair of pneumatic McKibben muscles (PAM-20-330) through one 5/3 proportional flow valve or two pressure regulators (Takosoglu 2020); states phi, omega, p1, p2, s" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMusclePair" guid="{9be5f0e1-800a-5bc5-b6b5-d843f6fd97b5}" description="Pivot arm driven by an antagonistic pair of pneumatic McKibben muscles (PAM-20-330) through one 5/3 proportional flow valve or two pressure regulators (Takosoglu 2020); states phi, omega, p1, p2, s" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PneumaticMusclePair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -59,6 +59,9 @@
     <Unit name="K">
       <BaseUnit K="1"/>
       <DisplayUnit name="degC" factor="1" offset="-273.15"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -205,6 +208,9 @@
     </ScalarVariable>
     <ScalarVariable name="rtol" valueReference="44" description="Relative tolerance of the integrator (absolute: rtol times 1 rad, 1 rad/s, 1 bar, 1); a smaller tolerance from fmi2SetupExperiment wins" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.000000000001" max="0.001" start="0.00000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_load" valueReference="45" description="External torque on the arm, positive towards positive phi (a disturbance; 0 by default). The pair starts at its rest without it: a load set before initialization ends acts from the first step" causality="input" variability="continuous">
+      <Real unit="N.m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -31,7 +31,11 @@ class Arm:
         return vol, area
 
     def holding_pressure(self, theta):
-        return self.Mg / (self.p["R"] * self.geometry(theta)[1])
+        # the muscles' torque p A R cos(theta) balances gravity minus an external load (which lifts)
+        load = self.p.get("tau_load", 0.0)
+        if load == 0.0:
+            return self.Mg / (self.p["R"] * self.geometry(theta)[1])
+        return (self.Mg * math.cos(theta) - load) / (self.p["R"] * self.geometry(theta)[1] * math.cos(theta))
 
     @staticmethod
     def root(dp, delta):
@@ -55,7 +59,7 @@ class Arm:
         else:
             stop = 0.0
         torque = (force * p["R"] * math.cos(theta) - self.Mg * math.cos(theta) - p["b_v"] * omega
-                  - p["tau_c"] * math.tanh(omega / p["w_eps"]) + stop)
+                  - p["tau_c"] * math.tanh(omega / p["w_eps"]) + stop + p.get("tau_load", 0.0))
         q_v = self.flow(xv, pm)
         dp = p["beta_e"] / (vol + p["V_h"]) * (q_v - area * p["R"] * math.cos(theta) * omega)
         if pm <= p["p_floor"] and dp < 0:

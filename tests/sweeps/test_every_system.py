@@ -108,3 +108,48 @@ def test_cosim_fit_recovers_the_robot_s_payload(tmp_path):
           "--relative-step", 0.05, "--out", out)
     fit = rows(out / "fit.csv")[0]
     assert abs(float(fit["value [SI]"]) / 1.2 - 1) < 1e-2, fit
+
+
+ROUND_TRIPS = {
+    # system: (stop time, parameter to fit from elsewhere, its default, the outputs to match, fit options, tolerance)
+    "MuscleArmClosedLoop": (7, "plant.beta_e=10bar..1000bar@150bar", 6e6, ["plant.theta"], [], 2e-3),
+    "PneumaticMusclePair": (5, "plant.J=0.02..0.2@0.12", 0.05, ["plant.phi"], [], 2e-3),
+    # The robot's loop reads encoders: a coarser difference step and 1 %
+    # (see test_cosim_fit_recovers_the_robot_s_payload).
+    "PneumaticRobotArm": (3, "plant.b_j=0.1..5@1.5", 0.5, ["plant.x_tcp", "plant.y_tcp"], ["--relative-step", 0.05], 1e-2),
+}
+
+
+def test_cosim_run_logs_everything_when_told_nothing_and_fit_takes_its_csv(tmp_path):
+    for system, (stop, param, truth, matched, options, tolerance) in ROUND_TRIPS.items():
+        ssp = DIST / f"{system}.ssp"
+        run = tmp_path / f"{system}.csv"
+        done = cosim("run", ssp, "--stop", stop, "--out", run)
+        assert "no --log given: logging every input and output" in done.stderr
+        header = run.read_text().splitlines()[0].split(",")
+        names = [h.split(" [")[0] for h in header]
+        # Every Real input and output of every component, the true states
+        # and the controller's command among them.
+        assert names[0] == "time" and all(m in names for m in matched)
+        command = {"MuscleArmClosedLoop": "controller.u_v", "PneumaticMusclePair": "controller.u", "PneumaticRobotArm": "controller.u1"}
+        assert command[system] in names and len(names) == len(set(names)) > 10
+        out = tmp_path / f"fit-{system}"
+        matches = [a for m in matched for a in ("--match", m)]
+        cosim("fit", "--ssp", ssp, "--csv", run, "--param", param, *matches, *options, "--out", out)
+        fit = rows(out / "fit.csv")[0]
+        assert abs(float(fit["value [SI]"]) / truth - 1) < tolerance, (system, fit)
+
+
+def test_a_recorded_valve_step_of_cosim_run_is_identified_as_it_is(tmp_path):
+    """`cosim takosoglu identify --csv` takes the columns `plant.u` and
+    `plant.phi` of a plain run for `u` and `phi`; its gain agrees with the
+    final rise of the angle over the step, computed here."""
+    run = tmp_path / "step.csv"
+    cosim("run", "--fmu", f"plant={DIST / 'PneumaticMusclePair.fmu'}", "--jump", "plant.u=5,4.9,1", "--stop", 10, "--out", run)
+    done = cosim("takosoglu", "identify", "--csv", run)
+    line = next(l for l in done.stdout.splitlines() if "least squares" in l)
+    k = float(line.split(" k ")[1].split()[0])
+    r = rows(run)
+    phi = np.array([float(x["plant.phi [rad]"]) for x in r])
+    gain = np.degrees(phi[-1] - phi[0]) / (4.9 - 5.0)
+    assert abs(k / gain - 1) < 0.01, (k, gain)

@@ -369,7 +369,8 @@ def rhs(t, y, u, params):
     F1 = force(params, l1, p1)
     F2 = force(params, l2, p2)
     tau = r_a * cphi * (F1 - F2)
-    domega = (tau - params["b_v"] * omega) / params["J"]
+    # an external load torque on the arm, positive towards positive phi (0 unless given)
+    domega = (tau - params["b_v"] * omega + params.get("tau_load", 0.0)) / params["J"]
 
     # pneumatics
     V1, V2 = volume(params, l1), volume(params, l2)
@@ -695,7 +696,8 @@ def rhs_full(t, y, inp, params):
     F1 = force(params, l1, p1)
     F2 = force(params, l2, p2)
     tau = r_a * cphi * (F1 - F2)
-    domega = (tau - params["b_v"] * omega) / params["J"]
+    # an external load torque on the arm, positive towards positive phi (0 unless given)
+    domega = (tau - params["b_v"] * omega + params.get("tau_load", 0.0)) / params["J"]
 
     # muscles (section 2 "Pressure"), fed by the valve / regulators through the line
     V1, V2 = volume(params, l1), volume(params, l2)

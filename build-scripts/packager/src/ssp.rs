@@ -89,12 +89,18 @@ fn channel_parameter(k: usize, base: &str) -> String {
     }
 }
 
-fn connectors(info: &ModelInfo) -> ssd::Connectors {
+/// A component's connectors: its Real outputs, and those of its Real inputs
+/// that something drives. An input nothing drives (a disturbance such as
+/// `tau_load`) is left out, so that every master keeps it at its start
+/// value: fmpy 0.3 would otherwise wire an unconnected input to the previous
+/// connection's source.
+fn connectors(info: &ModelInfo, driven: impl Fn(&str) -> bool) -> ssd::Connectors {
     ssd::Connectors {
         connectors: info
             .variables
             .iter()
-            .filter(|v| v.kind == Kind::Real && matches!(v.causality, Causality::Input | Causality::Output))
+            .filter(|v| v.kind == Kind::Real)
+            .filter(|v| v.causality == Causality::Output || (v.causality == Causality::Input && driven(v.name)))
             .map(|v| Connector::real(v.name, v.causality.name()))
             .collect(),
     }
@@ -242,17 +248,6 @@ pub fn package(spec: &SystemSpec, fmus: &[FmuSpec], dist: &Path) -> Result<Vec<P
             let stem = file.trim_end_matches(".ssv");
             component_files.iter().any(|(_, (f, ..))| f == stem).then(|| bind(&file)).flatten()
         };
-        let mut components = Vec::new();
-        for c in &spec.components {
-            let f = info_of(fmus, &c.fmu)?;
-            components.push(Component {
-                name: c.name.clone(),
-                kind: Some(ssd::FMU_TYPE.into()),
-                source: format!("resources/{}.fmu", c.fmu),
-                connectors: connectors(f.info),
-                bindings: binding(&c.name),
-            });
-        }
         let mut connections: Vec<Connection> = spec
             .connections
             .iter()
@@ -279,6 +274,19 @@ pub fn package(spec: &SystemSpec, fmus: &[FmuSpec], dist: &Path) -> Result<Vec<P
                     connections.push(link(Some(REFERENCE_COMPONENT), &channel, Some(b), bc));
                 }
             }
+        }
+        let mut components = Vec::new();
+        for c in &spec.components {
+            let f = info_of(fmus, &c.fmu)?;
+            let driven =
+                |input: &str| connections.iter().any(|k| k.end_element.as_deref() == Some(c.name.as_str()) && k.end_connector == input);
+            components.push(Component {
+                name: c.name.clone(),
+                kind: Some(ssd::FMU_TYPE.into()),
+                source: format!("resources/{}.fmu", c.fmu),
+                connectors: connectors(f.info, driven),
+                bindings: binding(&c.name),
+            });
         }
         if !with_input && !spec.signals.is_empty() {
             let used: Vec<Connector> = connections

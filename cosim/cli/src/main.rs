@@ -89,7 +89,7 @@ struct RunArgs {
     /// NAME.VAR=FILE.csv: drive an input from a time,value table (SI)
     #[arg(long = "table")]
     tables: Vec<String>,
-    /// NAME.VAR to log (repeat)
+    /// NAME.VAR to log (repeat; default: every Real input and output of every instance)
     #[arg(long = "log")]
     logs: Vec<String>,
     /// Stop time [s], the run starts at 0 (default: the .ssp's default experiment, or 10 s)
@@ -260,7 +260,16 @@ fn run(a: RunArgs) -> Result<(), Error> {
         let text = std::fs::read_to_string(file).map_err(|e| Error::Invalid(format!("{file}: {e}")))?;
         drive(var, Arc::new(Table::from_csv(&text).map_err(|e| Error::Invalid(format!("{file}: {e}")))?))?;
     }
-    for l in &a.logs {
+    // Nothing named: every input and output, said on stderr so that a user
+    // knows.
+    let logs = if a.logs.is_empty() {
+        let all = sys.real_inputs_and_outputs();
+        eprintln!("cosim run: no --log given: logging every input and output ({}): {}", all.len(), all.join(", "));
+        all
+    } else {
+        a.logs.clone()
+    };
+    for l in &logs {
         sys.log(l, l)?;
     }
     let stop = a.stop.or(ssp.as_ref().and_then(|s| s.stop_time())).unwrap_or(10.0);

@@ -92,17 +92,36 @@ impl Recorded {
         Recorded::parse(&text, &path.display().to_string(), key)
     }
 
-    /// The values of column `name`, or an error that lists the columns.
-    pub fn column(&self, name: &str) -> Result<&[f64], Error> {
-        self.columns.iter().find(|(n, _, _)| n == name).map(|(_, _, v)| v.as_slice()).ok_or_else(|| {
-            let have: Vec<&str> = self.columns.iter().map(|(n, _, _)| n.as_str()).collect();
-            Error::Invalid(format!("{}: no column `{name}` (it has `{}`: {})", self.source, self.key.0, have.join(", ")))
-        })
+    /// The column named `name`, or else the one column named
+    /// `instance.name` (as `cosim run` writes them: `plant.u` answers `u`).
+    fn find(&self, name: &str) -> Result<&(String, String, Vec<f64>), Error> {
+        if let Some(c) = self.columns.iter().find(|(n, _, _)| n == name) {
+            return Ok(c);
+        }
+        let suffix = format!(".{name}");
+        let matching: Vec<&(String, String, Vec<f64>)> = self.columns.iter().filter(|(n, _, _)| n.ends_with(&suffix)).collect();
+        match matching.as_slice() {
+            [one] => Ok(one),
+            [] => {
+                let have: Vec<&str> = self.columns.iter().map(|(n, _, _)| n.as_str()).collect();
+                Err(Error::Invalid(format!("{}: no column `{name}` (it has `{}`: {})", self.source, self.key.0, have.join(", "))))
+            }
+            many => {
+                let names: Vec<&str> = many.iter().map(|(n, _, _)| n.as_str()).collect();
+                Err(Error::Invalid(format!("{}: `{name}` could be any of {}: name the column in full", self.source, names.join(", "))))
+            }
+        }
     }
 
-    /// The unit of column `name`.
+    /// The values of column `name` (or of the one `instance.name`), or an
+    /// error that lists the columns.
+    pub fn column(&self, name: &str) -> Result<&[f64], Error> {
+        self.find(name).map(|(_, _, v)| v.as_slice())
+    }
+
+    /// The unit of column `name` (or of the one `instance.name`).
     pub fn unit(&self, name: &str) -> Option<&str> {
-        self.columns.iter().find(|(n, _, _)| n == name).map(|(_, u, _)| u.as_str())
+        self.find(name).ok().map(|(_, u, _)| u.as_str())
     }
 }
 
@@ -132,5 +151,14 @@ mod tests {
         assert_eq!(e("time [s],y [1]\n0,1\n"), "run.csv: needs at least two rows of data, has 1");
         let r = Recorded::parse("time [s],y [1]\n0,1\n1,2\n", "run.csv", KEY).unwrap();
         assert_eq!(r.column("z").unwrap_err().to_string(), "run.csv: no column `z` (it has `time`: y)");
+    }
+
+    #[test]
+    fn a_column_of_cosim_run_answers_its_variable_s_name() {
+        let r = Recorded::parse("time [s],p.u [V],p.phi [rad],c.phi [rad]\n0,1,2,3\n1,4,5,6\n", "run.csv", KEY).unwrap();
+        assert_eq!(r.column("u").unwrap(), &[1.0, 4.0]);
+        assert_eq!(r.unit("u"), Some("V"));
+        assert_eq!(r.column("p.phi").unwrap(), &[2.0, 5.0]);
+        assert_eq!(r.column("phi").unwrap_err().to_string(), "run.csv: `phi` could be any of p.phi, c.phi: name the column in full");
     }
 }

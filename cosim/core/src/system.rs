@@ -364,6 +364,21 @@ impl System {
         Ok(())
     }
 
+    /// Every Real input and output of every instance as
+    /// `instance.variable`, in the order the instances step and each one
+    /// declares them: what `cosim run` logs when it is told nothing (an
+    /// input shows the value it held over the step that ends at the row's
+    /// time).
+    pub fn real_inputs_and_outputs(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for (node, md) in self.nodes.iter().zip(&self.fmus_md) {
+            for v in md.variables().iter().filter(|v| matches!(v.causality.as_str(), "input" | "output") && v.kind() == Type::Real) {
+                out.push(format!("{}.{}", node.name, v.name));
+            }
+        }
+        out
+    }
+
     /// Logs a signal under `label`, in `unit`.
     pub fn log_signal(&mut self, signal: Arc<dyn Signal>, label: &str, unit: &str) {
         self.probes.push(Probe { label: label.to_owned(), unit: unit.to_owned(), source: Source::Signal { signal, order: Order::Value } });

@@ -54,35 +54,47 @@ fn leak(s: String) -> &'static str {
 }
 
 /// The interface of `<Plant>Proxy` for a plant: its Real inputs and outputs
-/// with their attributes, then the proxy's own variables. Fails if the
+/// numbered before its first other variable, with their attributes, then the
+/// proxy's own variables, then the inputs and outputs the plant numbers
+/// later (added after its parameters, such as `tau_load`): value references
+/// are a contract, so a plant's new input never renumbers the proxy's own
+/// variables. Fails if the
 /// plant has an input or output of another type, or a variable with one of
 /// the proxy's own names. Strings are leaked (called once per plant by the
 /// packager).
 pub fn proxy_info(plant: &ModelInfo) -> Result<&'static ModelInfo, String> {
     let mut vars: Vec<Variable> = Vec::new();
-    for v in plant.variables.iter().filter(|v| matches!(v.causality, Causality::Input | Causality::Output)) {
-        if v.kind != Kind::Real {
-            return Err(format!(
-                "{}: `{}` is a {} {}; the bench protocol carries Real values only",
-                plant.model_identifier,
-                v.name,
-                v.kind.name(),
-                v.causality.name()
-            ));
+    let io = |v: &&Variable| matches!(v.causality, Causality::Input | Causality::Output);
+    let first_other = plant.variables.iter().position(|v| !io(&v)).unwrap_or(plant.variables.len());
+    let (leading, later): (Vec<&Variable>, Vec<&Variable>) = plant.variables.iter().filter(io).partition(|v| (v.vr as usize) < first_other);
+    let plant_io = |vars: &mut Vec<Variable>, list: &[&Variable]| -> Result<(), String> {
+        for v in list {
+            if v.kind != Kind::Real {
+                return Err(format!(
+                    "{}: `{}` is a {} {}; the bench protocol carries Real values only",
+                    plant.model_identifier,
+                    v.name,
+                    v.kind.name(),
+                    v.causality.name()
+                ));
+            }
+            if OWN.iter().any(|o| o.name == v.name) {
+                return Err(format!("{}: `{}` is also a variable of the proxy", plant.model_identifier, v.name));
+            }
+            let mut p = **v;
+            p.vr = vars.len() as u32;
+            p.description = leak(format!("{} (from the bench)", v.description));
+            vars.push(p);
         }
-        if OWN.iter().any(|o| o.name == v.name) {
-            return Err(format!("{}: `{}` is also a variable of the proxy", plant.model_identifier, v.name));
-        }
-        let mut p = *v;
-        p.vr = vars.len() as u32;
-        p.description = leak(format!("{} (from the bench)", v.description));
-        vars.push(p);
-    }
+        Ok(())
+    };
+    plant_io(&mut vars, &leading)?;
     for o in OWN {
         let mut p = o;
         p.vr = vars.len() as u32;
         vars.push(p);
     }
+    plant_io(&mut vars, &later)?;
     let mut units: Vec<Unit> = plant.units.to_vec();
     if !units.iter().any(|u| u.name == si::S.name) {
         units.push(si::S);

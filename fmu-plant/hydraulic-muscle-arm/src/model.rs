@@ -107,8 +107,28 @@ impl ContinuousPlant<{ plant::N }> for Arm {
         Ok(())
     }
 
+    /// At rest under the load the input `tau_load` holds when
+    /// initialization ends. (Inputs change during a run, so this is checked
+    /// here and not in `validate`, which also judges restored states.)
     fn start(arm: &HydraulicArm, v: &Values) -> Result<State, ModelError> {
-        Ok(arm.equilibrium(v.real(THETA_START)))
+        let (start, tau_load) = (v.real(THETA_START), v.real(TAU_LOAD));
+        let p_hold = arm.holding_pressure_under(start, tau_load);
+        let p_s = arm.supply();
+        if p_hold.is_nan() || p_hold >= p_s {
+            return Err(ModelError::Error(format!(
+                "input `tau_load` = {tau_load} N.m: the muscles cannot hold the arm at theta_start = {start} rad under it: \
+                 holding pressure {p_hold} Pa is not below p_s = {p_s} Pa"
+            )));
+        }
+        if p_hold < 0.0 {
+            // Muscles only pull: a load that lifts more than gravity pulls
+            // down leaves no state of rest.
+            return Err(ModelError::Error(format!(
+                "input `tau_load` = {tau_load} N.m lifts the arm harder than gravity at theta_start = {start} rad: \
+                 the muscles cannot hold it (they only pull)"
+            )));
+        }
+        Ok(arm.equilibrium_under(start, tau_load))
     }
 
     fn refuse_step(v: &Values, h: f64) -> Result<(), ModelError> {
@@ -132,7 +152,7 @@ impl ContinuousPlant<{ plant::N }> for Arm {
         h_next: &mut f64,
         tolerance: &Tolerance<{ plant::N }>,
     ) -> Result<(), IntegrationError> {
-        let sys = Driven { arm, u: v.real(U_V) };
+        let sys = Driven { arm, u: v.real(U_V), tau_load: v.real(TAU_LOAD) };
         let substeps = ((h / v.real(H_FIXED)) * (1.0 - 1e-12)).ceil().max(1.0) as u32;
         match v.integer(SOLVER) {
             SOLVER_RODAS4 => ode::rodas4(&sys, y, h, h_next, tolerance, Limits::default()),

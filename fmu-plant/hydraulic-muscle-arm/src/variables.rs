@@ -56,7 +56,9 @@ pub const SOLVER: Vr = ENC_COUNTS + 2;
 pub const RTOL: Vr = ENC_COUNTS + 3;
 pub const H_FIXED: Vr = ENC_COUNTS + 4;
 pub const LOAD: Vr = ENC_COUNTS + 5;
-pub const COUNT: usize = LOAD as usize + 1;
+/// Added after the parameters (value references are never renumbered).
+pub const TAU_LOAD: Vr = LOAD + 1;
+pub const COUNT: usize = TAU_LOAD as usize + 1;
 
 /// Values of `load`: what the valve's port A feeds.
 pub const LOAD_MUSCLES: i32 = 0;
@@ -133,4 +135,12 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
         )
         .source("[M18 4.2]"),
     ])
+    .variables(&[Variable::real(TAU_LOAD, "tau_load")
+        .input(0.0)
+        .range(-1e4, 1e4)
+        .unit("N.m")
+        .describe(
+            "External torque on the joint, positive lifting the arm (a disturbance; 0 by default). Set before \
+             initialization ends, the arm starts at rest under it",
+        )])
     .done();

@@ -153,7 +153,7 @@ impl ContinuousPlant<N> for Pair {
         tolerance: &Tolerance<N>,
     ) -> Result<(), IntegrationError> {
         let command = Command { u: v.real(U), p1_cmd: v.real(P1_CMD), p2_cmd: v.real(P2_CMD) };
-        let sys = Driven { pair, setpoint: pair.setpoint(&command) };
+        let sys = Driven { pair, setpoint: pair.setpoint(&command), tau_load: v.real(TAU_LOAD) };
         ode::dopri5(&sys, y, h, h_next, tolerance, LIMITS).map(|_| ())
     }
 

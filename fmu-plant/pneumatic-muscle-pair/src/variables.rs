@@ -30,6 +30,7 @@ pub const UNITS: &[Unit] = &[
     si::S,
     si::J_PER_KG_K,
     si::K,
+    si::N_M,
 ];
 
 pub const U: Vr = 0;
@@ -54,7 +55,9 @@ pub const V_LINE: Vr = VALVE + parameters::position(FROM_VALVE, "V_line") as Vr;
 pub const G_V: Vr = VALVE + parameters::position(FROM_VALVE, "g_v") as Vr;
 pub const P_START: Vr = VALVE + FROM_VALVE.len() as Vr;
 pub const RTOL: Vr = P_START + 1;
-pub const COUNT: usize = RTOL as usize + 1;
+/// Added after the parameters (value references are never renumbered).
+pub const TAU_LOAD: Vr = RTOL + 1;
+pub const COUNT: usize = TAU_LOAD as usize + 1;
 
 /// The pair's table around `u_start`, which the FMU numbered before the
 /// valve mode and the elements added with it.
@@ -127,4 +130,12 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
              from fmi2SetupExperiment wins",
         ),
     ])
+    .variables(&[Variable::real(TAU_LOAD, "tau_load")
+        .input(0.0)
+        .range(-1e4, 1e4)
+        .unit("N.m")
+        .describe(
+            "External torque on the arm, positive towards positive phi (a disturbance; 0 by default). The pair starts \
+             at its rest without it: a load set before initialization ends acts from the first step",
+        )])
     .done();

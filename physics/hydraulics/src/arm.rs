@@ -283,6 +283,11 @@ impl HydraulicArm {
         HydraulicArm { ports, ..self }
     }
 
+    /// The supply gauge pressure p_s.
+    pub fn supply(&self) -> f64 {
+        self.valve.p_s
+    }
+
     pub fn kinematics(&self) -> &Kinematics {
         &self.kin
     }
@@ -290,14 +295,26 @@ impl HydraulicArm {
     /// Pressure that holds the load at rest at θ: F R cos θ = Mg cos θ, so
     /// p = Mg / (R A_eff(x(θ))). Infinite where A_eff ≤ 0.
     pub fn holding_pressure(&self, theta: f64) -> f64 {
+        self.holding_pressure_under(theta, 0.0)
+    }
+
+    /// The holding pressure with an external torque `tau_load` on the
+    /// joint (positive lifts): F R cos θ = Mg cos θ − τ_load.
+    pub fn holding_pressure_under(&self, theta: f64, tau_load: f64) -> f64 {
         let a = self.kin.at(theta).effective_area;
-        if a > 0.0 { self.gravity_moment / (self.r * a) } else { f64::INFINITY }
+        let moment = if tau_load == 0.0 { self.gravity_moment } else { self.gravity_moment - tau_load / theta.cos() };
+        if a > 0.0 { moment / (self.r * a) } else { f64::INFINITY }
     }
 
     /// The state of static equilibrium at θ (docs/meller2018.md): at rest, holding
     /// pressure, spool at the offset that cancels leakage.
     pub fn equilibrium(&self, theta: f64) -> State {
-        let p = self.holding_pressure(theta);
+        self.equilibrium_under(theta, 0.0)
+    }
+
+    /// The equilibrium at θ under the external torque `tau_load`.
+    pub fn equilibrium_under(&self, theta: f64, tau_load: f64) -> State {
+        let p = self.holding_pressure_under(theta, tau_load);
         [theta, 0.0, p, self.valve.null_offset(p), 0.0]
     }
 
@@ -325,12 +342,19 @@ impl HydraulicArm {
 
     /// dy/dt at valve command u.
     pub fn rhs(&self, y: &State, u: f64) -> State {
+        self.rhs_under(y, u, 0.0)
+    }
+
+    /// dy/dt at valve command u with the external torque `tau_load` on the
+    /// joint (positive lifts the arm). The Jacobian does not depend on it.
+    pub fn rhs_under(&self, y: &State, u: f64, tau_load: f64) -> State {
         let (theta, omega, p, x_v) = (y[THETA], y[OMEGA], y[P_M], y[X_V]);
         let m = self.kin.at(theta);
         let force = p.max(0.0) * m.effective_area.max(0.0);
         let (stop, _, _) = self.stop(theta, omega);
-        let torque =
-            force * m.stroke_rate - self.gravity_moment * m.cos - self.b_v * omega - self.tau_c * (omega / self.w_eps).tanh() + stop;
+        let torque = force * m.stroke_rate - self.gravity_moment * m.cos - self.b_v * omega - self.tau_c * (omega / self.w_eps).tanh()
+            + stop
+            + tau_load;
         let (flow, q_v) = match self.ports {
             Ports::Muscles => {
                 let f = self.valve.flow(x_v, p);
@@ -421,16 +445,17 @@ impl HydraulicArm {
     }
 }
 
-/// The arm with the valve command `u` held over one communication step, as
-/// the integrators of `ode` see it.
+/// The arm with the valve command `u` and the external torque `tau_load`
+/// held over one communication step, as the integrators of `ode` see it.
 pub struct Driven<'a> {
     pub arm: &'a HydraulicArm,
     pub u: f64,
+    pub tau_load: f64,
 }
 
 impl ode::System<N> for Driven<'_> {
     fn rhs(&self, y: &State) -> State {
-        self.arm.rhs(y, self.u)
+        self.arm.rhs_under(y, self.u, self.tau_load)
     }
     fn jacobian(&self, y: &State) -> Jacobian {
         self.arm.jacobian(y, self.u)

@@ -186,6 +186,13 @@ impl MusclePair {
 
     /// dy/dt at the setpoint `sp`.
     pub fn rhs(&self, y: &State, sp: &Setpoint) -> State {
+        self.rhs_under(y, sp, 0.0)
+    }
+
+    /// dy/dt at the setpoint `sp` with the external torque `tau_load` on the
+    /// arm (positive turns it towards positive φ). The Jacobian does not
+    /// depend on it.
+    pub fn rhs_under(&self, y: &State, sp: &Setpoint, tau_load: f64) -> State {
         let pt = self.point(y);
         let omega = y[OMEGA];
         let torque = self.r_a * pt.cos * (pt.force[0] - pt.force[1]);
@@ -195,7 +202,7 @@ impl MusclePair {
         let dv2 = -self.law.volume_slope(pt.l[1]) * dl1;
         let mut d = [0.0; N];
         d[PHI] = omega;
-        d[OMEGA] = (torque - self.b_v * omega) * self.inv_j;
+        d[OMEGA] = (torque - self.b_v * omega + tau_load) * self.inv_j;
         d[P1] = chamber::pressure_rate(y[P1], self.volume(pt.l[0]), dv1, pt.m_muscle[0], &self.gas);
         d[P2] = chamber::pressure_rate(y[P2], self.volume(pt.l[1]), dv2, pt.m_muscle[1], &self.gas);
         if let Some(line) = &self.line {
@@ -246,16 +253,17 @@ impl MusclePair {
     }
 }
 
-/// The pair with its command held over one step, for the integrators of
-/// `ode`.
+/// The pair with its command and the external torque held over one step,
+/// for the integrators of `ode`.
 pub struct Driven<'a> {
     pub pair: &'a MusclePair,
     pub setpoint: Setpoint,
+    pub tau_load: f64,
 }
 
 impl ode::System<N> for Driven<'_> {
     fn rhs(&self, y: &State) -> State {
-        self.pair.rhs(y, &self.setpoint)
+        self.pair.rhs_under(y, &self.setpoint, self.tau_load)
     }
     fn jacobian(&self, y: &State) -> SMatrix<f64, N, N> {
         self.pair.jacobian(y, &self.setpoint)

@@ -57,7 +57,8 @@ struct IdentifyArgs {
     /// NAME=VALUE[unit] set on the --fmu before the step (repeat), e.g. bench_port=5005 for the proxy
     #[arg(long = "param", requires = "fmu")]
     params: Vec<String>,
-    /// A recorded step response instead of a run: columns `time [s]`, `u [V]`, `phi [rad]` (or `phi [deg]`)
+    /// A recorded step response instead of a run: columns `time [s]`, `u [V]`, `phi [rad]` (or `phi [deg]`); `plant.u`,
+    /// `plant.phi` as `cosim run` writes them are taken too
     #[arg(long, conflicts_with = "fmu")]
     csv: Option<PathBuf>,
     /// Voltage before the step (V)
