@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydraulicMuscleArm" guid="{df179596-bbb2-54cf-a871-b3959f61b2cc}" description="One-degree-of-freedom arm lifting 4.54 kg with six parallel oil-hydraulic McKibben muscles and one servovalve (Meller et al. 2018); states theta, omega, p_m, x_v" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydraulicMuscleArm" guid="{0ef696ce-7e5b-5774-8855-aa5fb63e5c35}" description="One-degree-of-freedom arm lifting 4.54 kg with six parallel oil-hydraulic McKibben muscles and one servovalve (Meller et al. 2018); states theta, omega, p_m, x_v" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HydraulicMuscleArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -201,6 +201,21 @@
     </ScalarVariable>
     <ScalarVariable name="tau_load" valueReference="42" description="External torque on the joint, positive lifting the arm (a disturbance; 0 by default). Set before initialization ends, the arm starts at rest under it" causality="input" variability="continuous">
       <Real unit="N.m" min="-10000" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_noise" valueReference="43" description="Sensor noise and resolution on the measured outputs theta_enc and p_m (true: on); theta and the other outputs stay the true state" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_seed" valueReference="44" description="Seed of the sensor noise: the noise at a communication point depends only on it, the sensor and the time" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="sd_theta_enc" valueReference="45" description="Standard deviation of the encoder's noise before its counts (an incremental encoder has none: 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sd_p_m" valueReference="46" description="Standard deviation of the pressure sensor's noise" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" max="10000000" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="res_p_m" valueReference="47" description="Resolution of the pressure reading (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" max="10000000" start="244"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMusclePair" guid="{9be5f0e1-800a-5bc5-b6b5-d843f6fd97b5}" description="Pivot arm driven by an antagonistic pair of pneumatic McKibben muscles (PAM-20-330) through one 5/3 proportional flow valve or two pressure regulators (Takosoglu 2020); states phi, omega, p1, p2, s" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMusclePair" guid="{6c1b4546-2480-5cfb-bedc-1cc065efc270}" description="Pivot arm driven by an antagonistic pair of pneumatic McKibben muscles (PAM-20-330) through one 5/3 proportional flow valve or two pressure regulators (Takosoglu 2020); states phi, omega, p1, p2, s" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PneumaticMusclePair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -211,6 +211,18 @@
     </ScalarVariable>
     <ScalarVariable name="tau_load" valueReference="45" description="External torque on the arm, positive towards positive phi (a disturbance; 0 by default). The pair starts at its rest without it: a load set before initialization ends acts from the first step" causality="input" variability="continuous">
       <Real unit="N.m" min="-10000" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_noise" valueReference="46" description="Sensor noise and resolution on the measured outputs (phi_m) (true: on); the true-state outputs stay noise-free" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_seed" valueReference="47" description="Seed of the sensor noise: the noise at a communication point depends only on it, the sensor and the time" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="sd_phi_m" valueReference="48" description="Standard deviation of the angle sensor's noise, after its filter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1" start="0.00035"/>
+    </ScalarVariable>
+    <ScalarVariable name="res_phi_m" valueReference="49" description="Resolution of the angle reading (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1" start="0.00035"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

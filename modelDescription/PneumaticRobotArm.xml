@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticRobotArm" guid="{79d3f2e9-0e24-5734-88d7-ba57229d54b9}" description="Two-axis planar robot driven by four pneumatic muscles in two antagonistic pairs, each muscle with its own 3/3 proportional valve (Hildebrandt et al. 2005); states q, dq, four pressures, four spools" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticRobotArm" guid="{c66fb439-b8e1-560f-b0e0-4d9f79281f37}" description="Two-axis planar robot driven by four pneumatic muscles in two antagonistic pairs, each muscle with its own 3/3 proportional valve (Hildebrandt et al. 2005); states q, dq, four pressures, four spools" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PneumaticRobotArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -292,6 +292,21 @@
     </ScalarVariable>
     <ScalarVariable name="rtol" valueReference="71" description="Relative tolerance of the integrator (absolute: rtol times 1 rad, 1 rad/s, 1 bar, 1); a smaller tolerance from fmi2SetupExperiment wins" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.000000000001" max="0.001" start="0.0000000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_noise" valueReference="72" description="Sensor noise and resolution on the measured outputs (q1_enc, q2_enc, tau1, tau2) (true: on); the true-state outputs stay noise-free" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_seed" valueReference="73" description="Seed of the sensor noise: the noise at a communication point depends only on it, the sensor and the time" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="sd_q_enc" valueReference="74" description="Standard deviation of both encoders' noise before their counts (an incremental encoder has none: 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sd_tau" valueReference="75" description="Standard deviation of both torque sensors' noise" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="res_tau" valueReference="76" description="Resolution of both torque readings (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000" start="0.01"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

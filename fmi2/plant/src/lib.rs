@@ -14,8 +14,11 @@
 //! - the start step of the adaptive solvers, at initialization;
 //! - a failed step leaves the state at the start of the step and returns
 //!   fmi2Discard, so that the master can retry with a shorter step;
-//! - FMU-state snapshots of the integration state, checked on restore.
+//! - FMU-state snapshots of the integration state, checked on restore;
+//! - sensor noise and resolution on the measured outputs ([`sensors`]).
 #![forbid(unsafe_code)]
+
+pub mod sensors;
 
 use fmi2_slave::{Experiment, Integration, Model, ModelError, ModelInfo, Restored, SnapshotError, StateReader, StateWriter, Values};
 use ode::{IntegrationError, Tolerance};
@@ -67,6 +70,9 @@ pub trait ContinuousPlant<const N: usize>: Send + 'static {
     ) -> Result<(), IntegrationError>;
     /// Writes every output from the state.
     fn write_outputs(physics: &Self::Physics, y: &[f64; N], v: &mut Values);
+    /// The measured outputs that take noise and a resolution when the
+    /// plant's `sensor_noise` is on (none by default).
+    const SENSORS: Option<sensors::Sensors> = None;
     /// Why a state lies outside the domain where the model holds, if it
     /// does: a step that ends there is discarded, a snapshot refused.
     fn outside(_physics: &Self::Physics, _y: &[f64; N]) -> Option<String> {
@@ -161,13 +167,21 @@ impl<P: ContinuousPlant<N>, const N: usize> Continuous<P, N> {
         self.tolerance = Tolerance { rtol, atol };
     }
 
-    fn start(&mut self, v: &mut Values) -> Result<(), ModelError> {
+    fn start(&mut self, v: &mut Values, t: f64) -> Result<(), ModelError> {
         self.derive(v);
         let physics = self.physics.as_ref().expect("derived above");
         self.y = P::start(physics, v)?;
         self.h = P::H_START;
-        P::write_outputs(physics, &self.y, v);
+        Self::outputs(physics, &self.y, v, t);
         Ok(())
+    }
+
+    /// The outputs of state `y` at communication point `t`, measured.
+    fn outputs(physics: &P::Physics, y: &[f64; N], v: &mut Values, t: f64) {
+        P::write_outputs(physics, y, v);
+        if let Some(s) = &P::SENSORS {
+            s.measure(v, t);
+        }
     }
 }
 
@@ -184,18 +198,18 @@ impl<P: ContinuousPlant<N>, const N: usize> Model for Continuous<P, N> {
         P::validate(v)
     }
 
-    fn update_initial(&mut self, v: &mut Values, _time: f64) {
+    fn update_initial(&mut self, v: &mut Values, time: f64) {
         // Called only with parameters that passed `validate`, which checks
         // that a start state exists.
-        let _ = self.start(v);
+        let _ = self.start(v, time);
     }
 
     fn initialize(&mut self, v: &mut Values, experiment: &Experiment) -> Result<(), ModelError> {
         self.master_tolerance = experiment.tolerance;
-        self.start(v)
+        self.start(v, experiment.start_time)
     }
 
-    fn do_step(&mut self, v: &mut Values, _t: f64, h: f64) -> Result<(), ModelError> {
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64) -> Result<(), ModelError> {
         let Some(physics) = &self.physics else {
             return Err(ModelError::Error("plant stepped before initialization".into()));
         };
@@ -210,7 +224,7 @@ impl<P: ContinuousPlant<N>, const N: usize> Model for Continuous<P, N> {
                 }
                 self.y = y;
                 self.h = h_next;
-                P::write_outputs(physics, &self.y, v);
+                Self::outputs(physics, &self.y, v, t + h);
                 Ok(())
             }
             Err(e @ (IntegrationError::TooManySteps { .. } | IntegrationError::StepTooSmall { .. })) => {

@@ -3,6 +3,7 @@
 //! `hydraulics`; the integrators are `ode`.
 
 use crate::variables::*;
+use fmi2_plant::sensors::{Resolution, Sensor, Sensors};
 use fmi2_plant::{Continuous, ContinuousPlant};
 use fmi2_slave::{ModelError, ModelInfo, Values};
 use hydraulics::arm::{self as plant, Driven, HydraulicArm, PlantParameters, Ports, State};
@@ -166,4 +167,13 @@ impl ContinuousPlant<{ plant::N }> for Arm {
     fn write_outputs(arm: &HydraulicArm, y: &State, v: &mut Values) {
         write_outputs(arm, y, v);
     }
+
+    const SENSORS: Option<Sensors> = Some(Sensors {
+        on: SENSOR_NOISE,
+        seed: NOISE_SEED,
+        list: &[
+            Sensor { output: THETA_ENC, source: THETA, sd: SD_THETA_ENC, resolution: Resolution::Counts(ENC_COUNTS) },
+            Sensor { output: P_M, source: P_M, sd: SD_P_M, resolution: Resolution::Step(RES_P_M) },
+        ],
+    });
 }

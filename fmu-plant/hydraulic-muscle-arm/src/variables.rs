@@ -58,7 +58,12 @@ pub const H_FIXED: Vr = ENC_COUNTS + 4;
 pub const LOAD: Vr = ENC_COUNTS + 5;
 /// Added after the parameters (value references are never renumbered).
 pub const TAU_LOAD: Vr = LOAD + 1;
-pub const COUNT: usize = TAU_LOAD as usize + 1;
+pub const SENSOR_NOISE: Vr = TAU_LOAD + 1;
+pub const NOISE_SEED: Vr = TAU_LOAD + 2;
+pub const SD_THETA_ENC: Vr = TAU_LOAD + 3;
+pub const SD_P_M: Vr = TAU_LOAD + 4;
+pub const RES_P_M: Vr = TAU_LOAD + 5;
+pub const COUNT: usize = RES_P_M as usize + 1;
 
 /// Values of `load`: what the valve's port A feeds.
 pub const LOAD_MUSCLES: i32 = 0;
@@ -143,4 +148,34 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
             "External torque on the joint, positive lifting the arm (a disturbance; 0 by default). Set before \
              initialization ends, the arm starts at rest under it",
         )])
+    .variables(&[
+        Variable::boolean(SENSOR_NOISE, "sensor_noise").parameter(0.0).describe(
+            "Sensor noise and resolution on the measured outputs theta_enc and p_m (true: on); theta and the other outputs \
+             stay the true state",
+        ),
+        Variable::integer(NOISE_SEED, "noise_seed").parameter(1.0).range(0.0, 2147483647.0).describe(
+            "Seed of the sensor noise: the noise at a communication point depends only on it, the sensor and the time",
+        ),
+        Variable::real(SD_THETA_ENC, "sd_theta_enc")
+            .parameter(0.0)
+            .range(0.0, 1.0)
+            .unit("rad")
+            .display("deg")
+            .describe("Standard deviation of the encoder's noise before its counts (an incremental encoder has none: 0)")
+            .source("[ASSUMED]"),
+        Variable::real(SD_P_M, "sd_p_m")
+            .parameter(1e3)
+            .range(0.0, 1e7)
+            .unit("Pa")
+            .display("bar")
+            .describe("Standard deviation of the pressure sensor's noise")
+            .source("[ASSUMED] 0.1 % of a 10 bar transducer"),
+        Variable::real(RES_P_M, "res_p_m")
+            .parameter(244.0)
+            .range(0.0, 1e7)
+            .unit("Pa")
+            .display("bar")
+            .describe("Resolution of the pressure reading (0: none)")
+            .source("[ASSUMED] 12 bits over 10 bar"),
+    ])
     .done();

@@ -3,6 +3,7 @@
 //! physics is `muscle-pair`; the integrator is `ode`'s Dormand–Prince.
 
 use crate::variables::*;
+use fmi2_plant::sensors::{Resolution, Sensor, Sensors};
 use fmi2_plant::{Continuous, ContinuousPlant};
 use fmi2_slave::{ModelError, ModelInfo, Values};
 use mckibben::ALPHA_NEUTRAL;
@@ -156,6 +157,12 @@ impl ContinuousPlant<N> for Pair {
         let sys = Driven { pair, setpoint: pair.setpoint(&command), tau_load: v.real(TAU_LOAD) };
         ode::dopri5(&sys, y, h, h_next, tolerance, LIMITS).map(|_| ())
     }
+
+    const SENSORS: Option<Sensors> = Some(Sensors {
+        on: SENSOR_NOISE,
+        seed: NOISE_SEED,
+        list: &[Sensor { output: PHI_M, source: PHI_M, sd: SD_PHI_M, resolution: Resolution::Step(RES_PHI_M) }],
+    });
 
     fn write_outputs(pair: &MusclePair, y: &State, v: &mut Values) {
         let o = pair.observe(y);

@@ -57,7 +57,11 @@ pub const P_START: Vr = VALVE + FROM_VALVE.len() as Vr;
 pub const RTOL: Vr = P_START + 1;
 /// Added after the parameters (value references are never renumbered).
 pub const TAU_LOAD: Vr = RTOL + 1;
-pub const COUNT: usize = TAU_LOAD as usize + 1;
+pub const SENSOR_NOISE: Vr = TAU_LOAD + 1;
+pub const NOISE_SEED: Vr = TAU_LOAD + 2;
+pub const SD_PHI_M: Vr = TAU_LOAD + 3;
+pub const RES_PHI_M: Vr = TAU_LOAD + 4;
+pub const COUNT: usize = RES_PHI_M as usize + 1;
 
 /// The pair's table around `u_start`, which the FMU numbered before the
 /// valve mode and the elements added with it.
@@ -138,4 +142,26 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
             "External torque on the arm, positive towards positive phi (a disturbance; 0 by default). The pair starts \
              at its rest without it: a load set before initialization ends acts from the first step",
         )])
+    .variables(&[
+        Variable::boolean(SENSOR_NOISE, "sensor_noise").parameter(0.0).describe(
+            "Sensor noise and resolution on the measured outputs (phi_m) (true: on); the true-state outputs stay noise-free",
+        ),
+        Variable::integer(NOISE_SEED, "noise_seed").parameter(1.0).range(0.0, 2147483647.0).describe(
+            "Seed of the sensor noise: the noise at a communication point depends only on it, the sensor and the time",
+        ),
+        Variable::real(SD_PHI_M, "sd_phi_m")
+            .parameter(3.5e-4)
+            .range(0.0, 1.0)
+            .unit("rad")
+            .display("deg")
+            .describe("Standard deviation of the angle sensor's noise, after its filter")
+            .source("[ASSUMED] 0.02 deg"),
+        Variable::real(RES_PHI_M, "res_phi_m")
+            .parameter(3.5e-4)
+            .range(0.0, 1.0)
+            .unit("rad")
+            .display("deg")
+            .describe("Resolution of the angle reading (0: none)")
+            .source("[ASSUMED] 0.02 deg"),
+    ])
     .done();

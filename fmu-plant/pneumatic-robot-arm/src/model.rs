@@ -3,6 +3,7 @@
 //! `pneumatic_robot`; the integrator is `ode`'s Dormand–Prince 5(4).
 
 use crate::variables::*;
+use fmi2_plant::sensors::{Resolution, Sensor, Sensors};
 use fmi2_plant::{Continuous, ContinuousPlant};
 use fmi2_slave::{ModelError, ModelInfo, Values, Vr};
 use ode::{IntegrationError, Limits, Tolerance};
@@ -195,6 +196,17 @@ impl ContinuousPlant<{ plant::N }> for Arm {
         let limits = Limits { max_steps: MAX_STEPS, ..Limits::default() };
         ode::dopri5(&sys, y, h, h_next, tolerance, limits).map(|_| ())
     }
+
+    const SENSORS: Option<Sensors> = Some(Sensors {
+        on: SENSOR_NOISE,
+        seed: NOISE_SEED,
+        list: &[
+            Sensor { output: Q_ENC[0], source: Q[0], sd: SD_Q_ENC, resolution: Resolution::Counts(ENC_COUNTS) },
+            Sensor { output: Q_ENC[1], source: Q[1], sd: SD_Q_ENC, resolution: Resolution::Counts(ENC_COUNTS) },
+            Sensor { output: TAU[0], source: TAU[0], sd: SD_TAU, resolution: Resolution::Step(RES_TAU) },
+            Sensor { output: TAU[1], source: TAU[1], sd: SD_TAU, resolution: Resolution::Step(RES_TAU) },
+        ],
+    });
 
     fn write_outputs(physics: &Physics, y: &State, v: &mut Values) {
         let robot = &physics.robot;

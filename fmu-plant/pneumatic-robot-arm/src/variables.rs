@@ -54,7 +54,12 @@ pub const P_MEAN_START: Vr = Q_START[1] + 1;
 pub const CLAMP: Vr = Q_START[1] + 2;
 pub const ENC_COUNTS: Vr = Q_START[1] + 3;
 pub const RTOL: Vr = Q_START[1] + 4;
-pub const COUNT: usize = RTOL as usize + 1;
+pub const SENSOR_NOISE: Vr = RTOL + 1;
+pub const NOISE_SEED: Vr = RTOL + 2;
+pub const SD_Q_ENC: Vr = RTOL + 3;
+pub const SD_TAU: Vr = RTOL + 4;
+pub const RES_TAU: Vr = RTOL + 5;
+pub const COUNT: usize = RES_TAU as usize + 1;
 
 const fn input(vr: Vr, name: &'static str, start: f64, unit: &'static str, text: &'static str) -> Variable {
     Variable::real(vr, name).input(start).unit(unit).describe(text)
@@ -134,5 +139,32 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
         .range(1e-12, 1e-3)
         .source("the accuracy of section 6 at a cost below 5 µs per 1 ms step")
         .describe("Relative tolerance of the integrator (absolute: rtol times 1 rad, 1 rad/s, 1 bar, 1); a smaller tolerance from fmi2SetupExperiment wins"),
+    ])
+    .variables(&[
+        Variable::boolean(SENSOR_NOISE, "sensor_noise").parameter(0.0).describe(
+            "Sensor noise and resolution on the measured outputs (q1_enc, q2_enc, tau1, tau2) (true: on); the true-state outputs stay noise-free",
+        ),
+        Variable::integer(NOISE_SEED, "noise_seed").parameter(1.0).range(0.0, 2147483647.0).describe(
+            "Seed of the sensor noise: the noise at a communication point depends only on it, the sensor and the time",
+        ),
+        Variable::real(SD_Q_ENC, "sd_q_enc")
+            .parameter(0.0)
+            .range(0.0, 1.0)
+            .unit("rad")
+            .display("deg")
+            .describe("Standard deviation of both encoders' noise before their counts (an incremental encoder has none: 0)")
+            .source("[ASSUMED]"),
+        Variable::real(SD_TAU, "sd_tau")
+            .parameter(0.05)
+            .range(0.0, 1e3)
+            .unit("N.m")
+            .describe("Standard deviation of both torque sensors' noise")
+            .source("[ASSUMED] 0.05 % of a 100 N m sensor"),
+        Variable::real(RES_TAU, "res_tau")
+            .parameter(0.01)
+            .range(0.0, 1e3)
+            .unit("N.m")
+            .describe("Resolution of both torque readings (0: none)")
+            .source("[ASSUMED]"),
     ])
     .done();
