@@ -205,7 +205,7 @@
     <ScalarVariable name="sensor_noise" valueReference="43" description="Sensor noise and resolution on the measured outputs theta_enc and p_m (true: on); theta and the other outputs stay the true state" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="noise_seed" valueReference="44" description="Seed of the sensor noise: the noise at a communication point depends only on it, the sensor and the time" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="noise_seed" valueReference="44" description="Selects the sensor noise: the noise at a communication point depends only on this number, the sensor and the time" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="sd_theta_enc" valueReference="45" description="Standard deviation of the encoder's noise before its counts (an incremental encoder has none: 0)" causality="parameter" variability="fixed" initial="exact">

@@ -215,7 +215,7 @@
     <ScalarVariable name="sensor_noise" valueReference="46" description="Sensor noise and resolution on the measured outputs (phi_m) (true: on); the true-state outputs stay noise-free" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="noise_seed" valueReference="47" description="Seed of the sensor noise: the noise at a communication point depends only on it, the sensor and the time" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="noise_seed" valueReference="47" description="Selects the sensor noise: the noise at a communication point depends only on this number, the sensor and the time" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="sd_phi_m" valueReference="48" description="Standard deviation of the angle sensor's noise, after its filter" causality="parameter" variability="fixed" initial="exact">

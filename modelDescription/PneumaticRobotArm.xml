@@ -296,7 +296,7 @@
     <ScalarVariable name="sensor_noise" valueReference="72" description="Sensor noise and resolution on the measured outputs (q1_enc, q2_enc, tau1, tau2) (true: on); the true-state outputs stay noise-free" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="noise_seed" valueReference="73" description="Seed of the sensor noise: the noise at a communication point depends only on it, the sensor and the time" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="noise_seed" valueReference="73" description="Selects the sensor noise: the noise at a communication point depends only on this number, the sensor and the time" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="sd_q_enc" valueReference="74" description="Standard deviation of both encoders' noise before their counts (an incremental encoder has none: 0)" causality="parameter" variability="fixed" initial="exact">

@@ -1,8 +1,9 @@
 //! The interface of PneumaticPairController: the one declaration from which
 //! the value references, modelDescription.xml and the documentation come.
 //! The names are a contract (docs/takosoglu2020.md). The default gains are
-//! the Ziegler–Nichols PID of the plant's P-CAL identification (a test
-//! checks them against `cosim::identify`).
+//! the Ziegler–Nichols PID of the plant's P-CAL identification
+//! (cosim/experiments/takosoglu2020/tests/default_gains.rs checks them
+//! against `cosim::identify`).
 
 use fmi2_slave::units::display;
 use fmi2_slave::{Declaration, Unit, Variable, Vr, si};

@@ -154,7 +154,7 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
              stay the true state",
         ),
         Variable::integer(NOISE_SEED, "noise_seed").parameter(1.0).range(0.0, 2147483647.0).describe(
-            "Seed of the sensor noise: the noise at a communication point depends only on it, the sensor and the time",
+            "Selects the sensor noise: the noise at a communication point depends only on this number, the sensor and the time",
         ),
         Variable::real(SD_THETA_ENC, "sd_theta_enc")
             .parameter(0.0)

@@ -147,7 +147,7 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
             "Sensor noise and resolution on the measured outputs (phi_m) (true: on); the true-state outputs stay noise-free",
         ),
         Variable::integer(NOISE_SEED, "noise_seed").parameter(1.0).range(0.0, 2147483647.0).describe(
-            "Seed of the sensor noise: the noise at a communication point depends only on it, the sensor and the time",
+            "Selects the sensor noise: the noise at a communication point depends only on this number, the sensor and the time",
         ),
         Variable::real(SD_PHI_M, "sd_phi_m")
             .parameter(3.5e-4)

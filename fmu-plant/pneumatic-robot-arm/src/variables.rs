@@ -145,7 +145,7 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
             "Sensor noise and resolution on the measured outputs (q1_enc, q2_enc, tau1, tau2) (true: on); the true-state outputs stay noise-free",
         ),
         Variable::integer(NOISE_SEED, "noise_seed").parameter(1.0).range(0.0, 2147483647.0).describe(
-            "Seed of the sensor noise: the noise at a communication point depends only on it, the sensor and the time",
+            "Selects the sensor noise: the noise at a communication point depends only on this number, the sensor and the time",
         ),
         Variable::real(SD_Q_ENC, "sd_q_enc")
             .parameter(0.0)

@@ -1,6 +1,7 @@
 //! The controller's default gains are the Ziegler–Nichols PID of the plant's
 //! P-CAL identification (cosim::identify on the plant's model crate), and
-//! with them the closed loop settles.
+//! with them the closed loop settles: a test of the system, with the
+//! system's experiments (it drives the two model crates in process).
 #![forbid(unsafe_code)]
 
 use cosim::identify::{self, ControllerKind, Fopdt, TangentOptions, ZnForm};
