@@ -6,6 +6,7 @@
 use crate::Error;
 use crate::system::{Order, System, Trace, Value};
 use fmi2_host::Fmu;
+use fmi2_schema::model_description::{ModelDescription, ScalarVariable};
 use fmi2_schema::ssv::{ParameterSet, ParameterValue};
 use signals::{Shape, Signal};
 use std::path::{Path, PathBuf};
@@ -84,6 +85,34 @@ impl Setup {
             .position(|c| c.name == component)
             .ok_or_else(|| system_spec::Error::NoComponent { component: component.to_owned() })?;
         Ok(&self.fmus[i])
+    }
+
+    /// The variable `instance.variable` of the system with its component's
+    /// model description, or an error that names what is wrong: not a path,
+    /// no such component, no such variable (with a suggestion).
+    pub fn variable(&self, path: &str) -> Result<(&ModelDescription, &ScalarVariable), Error> {
+        let (inst, var) = path.split_once('.').ok_or_else(|| Error::Invalid(format!("`{path}` must be instance.variable (plant.b_v)")))?;
+        let md = &self
+            .fmu(inst)
+            .map_err(|_| {
+                let names: Vec<&str> = self.spec.components.iter().map(|c| c.name.as_str()).collect();
+                Error::Invalid(format!("`{path}`: the system has no component `{inst}` ({})", names.join(", ")))
+            })?
+            .md;
+        let v = md
+            .variable(var)
+            .ok_or_else(|| Error::Invalid(format!("`{path}`: {inst} has no variable `{var}`{}", crate::system::did_you_mean(md, var))))?;
+        Ok((md, v))
+    }
+
+    /// [`Setup::variable`], refused unless it is a parameter: what a sweep
+    /// or a fit may set.
+    pub fn parameter(&self, path: &str) -> Result<(&ModelDescription, &ScalarVariable), Error> {
+        let (md, v) = self.variable(path)?;
+        if v.causality != "parameter" {
+            return Err(Error::Invalid(format!("`{path}` is a {} {}, not a parameter", v.variability, v.causality)));
+        }
+        Ok((md, v))
     }
 
     /// The parameter set chosen for a component: (name, values).

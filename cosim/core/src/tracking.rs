@@ -10,7 +10,6 @@ use crate::Error;
 use crate::metrics;
 use crate::setup::Setup;
 use crate::sweep::Evaluator;
-use fmi2_schema::model_description::{ModelDescription, ScalarVariable};
 
 pub struct Tracking<'a> {
     pub setup: &'a Setup,
@@ -48,16 +47,7 @@ impl<'a> Tracking<'a> {
     }
 
     fn unit_of(&self, path: &str) -> String {
-        self.variable(path).ok().and_then(|(_, v)| v.unit().map(str::to_owned)).unwrap_or_default()
-    }
-
-    fn variable(&self, path: &str) -> Result<(&ModelDescription, &ScalarVariable), Error> {
-        let (inst, var) = path.split_once('.').ok_or_else(|| Error::Invalid(format!("`{path}` must be instance.variable (plant.b_v)")))?;
-        let md = &self.setup.fmu(inst)?.md;
-        let v = md
-            .variable(var)
-            .ok_or_else(|| Error::Invalid(format!("`{path}`: {inst} has no variable `{var}`{}", crate::system::did_you_mean(md, var))))?;
-        Ok((md, v))
+        self.setup.variable(path).ok().and_then(|(_, v)| v.unit().map(str::to_owned)).unwrap_or_default()
     }
 }
 
@@ -115,16 +105,12 @@ impl Evaluator for Tracking<'_> {
     }
 
     fn parameter_unit(&self, path: &str) -> Result<String, Error> {
-        let (_, v) = self.variable(path)?;
-        if v.causality != "parameter" {
-            return Err(Error::Invalid(format!("`{path}` is a {} {}, not a parameter", v.variability, v.causality)));
-        }
+        let (_, v) = self.setup.parameter(path)?;
         Ok(v.unit().unwrap_or("").to_owned())
     }
 
     fn to_si(&self, path: &str, value: f64, unit: &str) -> Result<f64, Error> {
-        self.parameter_unit(path)?;
-        let (md, v) = self.variable(path)?;
+        let (md, v) = self.setup.parameter(path)?;
         md.to_si(v, value, unit).map_err(Error::Invalid)
     }
 }

@@ -70,26 +70,6 @@ impl<'a> MellerSweep<'a> {
         let (step, sine) = (self.step, self.sine);
         METRICS.iter().enumerate().filter(move |(k, _)| if *k < STEP_METRICS { step } else { sine }).map(|(_, m)| m)
     }
-
-    fn variable(
-        &self,
-        path: &str,
-    ) -> Result<(&fmi2_schema::model_description::ModelDescription, &fmi2_schema::model_description::ScalarVariable), Error> {
-        let (inst, var) =
-            path.split_once('.').ok_or_else(|| Error::Invalid(format!("`{path}` must be instance.variable (plant.beta_e)")))?;
-        let md = &self
-            .setup
-            .fmu(inst)
-            .map_err(|_| Error::Invalid(format!("`{path}`: the system has no component `{inst}` (plant, controller, reference)")))?
-            .md;
-        let v = md
-            .variable(var)
-            .ok_or_else(|| Error::Invalid(format!("`{path}`: {inst} has no variable `{var}`{}", cosim::system::did_you_mean(md, var))))?;
-        if v.causality != "parameter" {
-            return Err(Error::Invalid(format!("`{path}` is a {} {}, not a parameter", v.variability, v.causality)));
-        }
-        Ok((md, v))
-    }
 }
 
 impl Evaluator for MellerSweep<'_> {
@@ -134,12 +114,12 @@ impl Evaluator for MellerSweep<'_> {
     }
 
     fn parameter_unit(&self, path: &str) -> Result<String, cosim::Error> {
-        let (_, v) = self.variable(path)?;
+        let (_, v) = self.setup.parameter(path)?;
         Ok(v.unit().unwrap_or("").to_owned())
     }
 
     fn to_si(&self, path: &str, value: f64, unit: &str) -> Result<f64, cosim::Error> {
-        let (md, v) = self.variable(path)?;
+        let (md, v) = self.setup.parameter(path)?;
         md.to_si(v, value, unit).map_err(cosim::Error::Invalid)
     }
 }
