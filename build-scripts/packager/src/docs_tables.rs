@@ -9,7 +9,7 @@
 //! <!-- end of generated parameters -->
 //! ```
 
-use crate::documentation::display_value;
+use crate::documentation::{display_value, range_text};
 use crate::registry::FmuSpec;
 use fmi2_slave::variables::Causality;
 
@@ -46,12 +46,7 @@ pub fn parameter_table(spec: &FmuSpec) -> String {
             let differs = x.filter(|&x| Some(x) != v.start).map(shown).unwrap_or_default();
             out.push_str(&format!(" {} |", cell(&differs)));
         }
-        let range = match (v.min, v.max) {
-            (Some(a), Some(b)) => format!("{} … {}", shown(a), shown(b)),
-            (Some(a), None) => format!("≥ {}", shown(a)),
-            (None, Some(b)) => format!("≤ {}", shown(b)),
-            (None, None) => String::new(),
-        };
+        let range = range_text(info, v, "≥", "≤");
         out.push_str(&format!(" {} | {} | {} |\n", cell(&range), cell(v.description), cell(v.source)));
     }
     out

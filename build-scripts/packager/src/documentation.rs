@@ -50,6 +50,17 @@ pub fn display_value(info: &ModelInfo, v: &Variable, x: f64) -> String {
     }
 }
 
+/// A variable's declared range in its display unit: "a … b", or one bound
+/// after `at_least` / `at_most` (the page's signs), or "" without bounds.
+pub(crate) fn range_text(info: &ModelInfo, v: &Variable, at_least: &str, at_most: &str) -> String {
+    match (v.min, v.max) {
+        (Some(a), Some(b)) => format!("{} … {}", display_value(info, v, a), display_value(info, v, b)),
+        (Some(a), None) => format!("{at_least} {}", display_value(info, v, a)),
+        (None, Some(b)) => format!("{at_most} {}", display_value(info, v, b)),
+        (None, None) => String::new(),
+    }
+}
+
 fn tables(info: &ModelInfo) -> (String, String) {
     let mut rows_io = String::new();
     let mut rows_par = String::new();
@@ -57,12 +68,7 @@ fn tables(info: &ModelInfo) -> (String, String) {
         let unit = v.unit.unwrap_or("");
         let display = v.display_unit.unwrap_or("");
         let start = v.start.map(|s| display_value(info, v, s)).or(v.start_text.map(|s| format!("\"{s}\""))).unwrap_or_default();
-        let range = match (v.min, v.max) {
-            (Some(a), Some(b)) => format!("{} … {}", display_value(info, v, a), display_value(info, v, b)),
-            (Some(a), None) => format!("&ge; {}", display_value(info, v, a)),
-            (None, Some(b)) => format!("&le; {}", display_value(info, v, b)),
-            (None, None) => String::new(),
-        };
+        let range = range_text(info, v, "&ge;", "&le;");
         match v.causality {
             Causality::Parameter | Causality::CalculatedParameter => {
                 let si = v.start.filter(|_| v.display_unit.is_some()).map(|s| format!("{} {unit}", short(s))).unwrap_or_default();
