@@ -12,7 +12,7 @@
 //! stream (written here rather than taken from `rand`): a stream's next
 //! number depends on how many were drawn before.
 
-use fmi2_slave::{Values, Vr};
+use fmi2_slave::{Values, Variable, Vr};
 
 /// How a measurement is rounded.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -70,6 +70,20 @@ impl Sensors {
             v.set_real(s.output, x);
         }
     }
+}
+
+/// The Boolean parameter `sensor_noise` at `vr` (off by default); `text`
+/// says which outputs it affects.
+pub const fn switch(vr: Vr, text: &'static str) -> Variable {
+    Variable::boolean(vr, "sensor_noise").parameter(0.0).describe(text)
+}
+
+/// The Integer parameter `noise_seed` at `vr`, alike on every plant.
+pub const fn seed(vr: Vr) -> Variable {
+    Variable::integer(vr, "noise_seed")
+        .parameter(1.0)
+        .range(0.0, 2147483647.0)
+        .describe("Selects the sensor noise: the noise at a communication point depends only on this number, the sensor and the time")
 }
 
 /// SplitMix64's finaliser: a bijective mix of 64 bits.

@@ -1,6 +1,7 @@
 //! The controller's model parameters of the set H-SPEC (docs/hildebrandt2005.md),
 //! the same values as the plant's set of that name, shipped as .ssv.
 
+use crate::variables::STOP_ANGLE;
 use fmi2_slave::ParameterSet;
 use parameters::Declared;
 use pneumatic_robot::RobotParameters;
@@ -12,7 +13,7 @@ pub const H_SPEC: ParameterSet = ParameterSet {
                   muscles, valves and air as in PneumaticRobotArm.",
     physics: || {
         let h = RobotParameters::H_SPEC;
-        [h.links.values(), h.drive.values(), vec![("q_max", h.stops.q_max)]].concat()
+        [h.links.values(), h.drive.values(), vec![(STOP_ANGLE.meta.name, (STOP_ANGLE.get)(&h))]].concat()
     },
     more: &[],
 };

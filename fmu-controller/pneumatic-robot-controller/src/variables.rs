@@ -5,7 +5,7 @@
 
 use fmi2_slave::units::display;
 use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
-use parameters::{Declared, find};
+use parameters::{Declared, Parameter, find};
 use pneumatic_robot::RobotParameters;
 use pneumatic_robot::drive::Drive;
 use pneumatic_robot::two_link::Links;
@@ -68,6 +68,9 @@ pub const TAU_DP: Vr = 41;
 /// The first of the plant's model parameters: the links, then the drives.
 pub const FIRST_LINK: usize = 42;
 pub const COUNT: usize = FIRST_LINK + Links::PARAMETERS.len() + Drive::PARAMETERS.len();
+
+/// The one parameter of the plant's own table the controller declares.
+pub const STOP_ANGLE: Parameter<RobotParameters> = find(RobotParameters::PARAMETERS, "q_max");
 
 /// `freeze_at` that never comes.
 pub const NEVER: f64 = 1e9;
@@ -193,7 +196,7 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
         "From the first sample at or after this time the pressure references (and tau_d, p_mean) are held and only \
              the pressure loops run: the position loop is opened, for the static-stiffness experiment (1e9 s: never)",
     ),
-        Variable::declared(Q_MAX, &find(RobotParameters::PARAMETERS, "q_max")).describe(
+        Variable::declared(Q_MAX, &STOP_ANGLE).describe(
             "The plant's stop angle: the muscle model is evaluated at measured angles within +-2 q_max, where the plant checks it",
         ),
         Variable::real(TAU_DP, "tau_dp")

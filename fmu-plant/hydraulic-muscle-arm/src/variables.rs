@@ -5,6 +5,7 @@
 //! (see docs/meller2018.md for their sources); the FMU adds its inputs,
 //! outputs and the parameters of its integration and sensors.
 
+use fmi2_plant::sensors;
 use fmi2_slave::units::display;
 use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 use hydraulics::PlantParameters;
@@ -149,13 +150,12 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
              initialization ends, the arm starts at rest under it",
         )])
     .variables(&[
-        Variable::boolean(SENSOR_NOISE, "sensor_noise").parameter(0.0).describe(
+        sensors::switch(
+            SENSOR_NOISE,
             "Sensor noise and resolution on the measured outputs theta_enc and p_m (true: on); theta and the other outputs \
              stay the true state",
         ),
-        Variable::integer(NOISE_SEED, "noise_seed").parameter(1.0).range(0.0, 2147483647.0).describe(
-            "Selects the sensor noise: the noise at a communication point depends only on this number, the sensor and the time",
-        ),
+        sensors::seed(NOISE_SEED),
         Variable::real(SD_THETA_ENC, "sd_theta_enc")
             .parameter(0.0)
             .range(0.0, 1.0)

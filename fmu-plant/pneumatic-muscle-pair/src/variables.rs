@@ -4,6 +4,7 @@
 //! their defaults the set P-CAL (see docs/takosoglu2020.md for their
 //! sources); the FMU adds its inputs, outputs, start and tolerance.
 
+use fmi2_plant::sensors;
 use fmi2_slave::units::display;
 use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 use muscle_pair::PairParameters;
@@ -143,12 +144,11 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
              at its rest without it: a load set before initialization ends acts from the first step",
         )])
     .variables(&[
-        Variable::boolean(SENSOR_NOISE, "sensor_noise").parameter(0.0).describe(
+        sensors::switch(
+            SENSOR_NOISE,
             "Sensor noise and resolution on the measured outputs (phi_m) (true: on); the true-state outputs stay noise-free",
         ),
-        Variable::integer(NOISE_SEED, "noise_seed").parameter(1.0).range(0.0, 2147483647.0).describe(
-            "Selects the sensor noise: the noise at a communication point depends only on this number, the sensor and the time",
-        ),
+        sensors::seed(NOISE_SEED),
         Variable::real(SD_PHI_M, "sd_phi_m")
             .parameter(3.5e-4)
             .range(0.0, 1.0)

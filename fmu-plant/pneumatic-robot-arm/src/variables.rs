@@ -5,6 +5,7 @@
 //! their defaults the set H-SPEC (docs/hildebrandt2005.md gives their
 //! sources).
 
+use fmi2_plant::sensors;
 use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 use parameters::Declared;
 use pneumatic_robot::RobotParameters;
@@ -141,12 +142,11 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
         .describe("Relative tolerance of the integrator (absolute: rtol times 1 rad, 1 rad/s, 1 bar, 1); a smaller tolerance from fmi2SetupExperiment wins"),
     ])
     .variables(&[
-        Variable::boolean(SENSOR_NOISE, "sensor_noise").parameter(0.0).describe(
+        sensors::switch(
+            SENSOR_NOISE,
             "Sensor noise and resolution on the measured outputs (q1_enc, q2_enc, tau1, tau2) (true: on); the true-state outputs stay noise-free",
         ),
-        Variable::integer(NOISE_SEED, "noise_seed").parameter(1.0).range(0.0, 2147483647.0).describe(
-            "Selects the sensor noise: the noise at a communication point depends only on this number, the sensor and the time",
-        ),
+        sensors::seed(NOISE_SEED),
         Variable::real(SD_Q_ENC, "sd_q_enc")
             .parameter(0.0)
             .range(0.0, 1.0)
