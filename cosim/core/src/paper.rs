@@ -11,6 +11,12 @@ use crate::tracking::Tracking;
 use std::path::Path;
 use system_spec::SystemSpec;
 
+/// A subcommand's arguments from what the command line gave it, for
+/// [`Paper::run`].
+pub fn arguments<A: clap::FromArgMatches>(args: &clap::ArgMatches) -> Result<A, Error> {
+    A::from_arg_matches(args).map_err(|e| Error::Invalid(e.to_string()))
+}
+
 pub trait Paper: Sync {
     /// The system's key: the file stem of its declaration (`meller2018`),
     /// as `cosim sweep --system` takes it.

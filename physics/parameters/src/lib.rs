@@ -157,6 +157,7 @@ pub const fn position<P>(table: &[Parameter<P>], name: &str) -> usize {
     panic!("no parameter of that name in the table")
 }
 
+/// `a == b`, by hand because `==` on strings cannot be called in a const.
 const fn same(a: &str, b: &str) -> bool {
     let (a, b) = (a.as_bytes(), b.as_bytes());
     if a.len() != b.len() {

@@ -3,7 +3,7 @@
 //! error (the true tool centre point against the path's).
 
 use crate::Error;
-use clap::{Args, FromArgMatches};
+use clap::Args;
 use cosim::paper::Paper;
 
 pub struct Hildebrandt;
@@ -25,7 +25,7 @@ impl Paper for Hildebrandt {
     }
 
     fn run(&self, args: &clap::ArgMatches) -> Result<(), Error> {
-        crate::cli::run(crate::cli::Command::from_arg_matches(args).map_err(|e| Error::Invalid(e.to_string()))?)
+        crate::cli::run(cosim::paper::arguments(args)?)
     }
 
     fn declaration(&self) -> system_spec::SystemSpec {

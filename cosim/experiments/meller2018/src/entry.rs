@@ -2,7 +2,7 @@
 
 use crate::Error;
 use crate::sweep::MellerSweep;
-use clap::{Args, FromArgMatches};
+use clap::Args;
 use cosim::Setup;
 use cosim::paper::Paper;
 use cosim::sweep::Evaluator;
@@ -26,7 +26,7 @@ impl Paper for Meller {
     }
 
     fn run(&self, args: &clap::ArgMatches) -> Result<(), Error> {
-        crate::cli::run(crate::cli::Command::from_arg_matches(args).map_err(|e| Error::Invalid(e.to_string()))?)
+        crate::cli::run(cosim::paper::arguments(args)?)
     }
 
     fn declaration(&self) -> system_spec::SystemSpec {

@@ -2,7 +2,7 @@
 //! sweep measures the declaration's tracking error (the arm's true angle).
 
 use crate::Error;
-use clap::{Args, FromArgMatches};
+use clap::Args;
 use cosim::paper::Paper;
 
 pub struct Takosoglu;
@@ -24,7 +24,7 @@ impl Paper for Takosoglu {
     }
 
     fn run(&self, args: &clap::ArgMatches) -> Result<(), Error> {
-        crate::cli::run(crate::cli::Command::from_arg_matches(args).map_err(|e| Error::Invalid(e.to_string()))?)
+        crate::cli::run(cosim::paper::arguments(args)?)
     }
 
     fn declaration(&self) -> system_spec::SystemSpec {
