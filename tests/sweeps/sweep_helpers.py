@@ -1,5 +1,6 @@
 """Helpers of the sweep and identification tests: the cosim binary run in
 the repository's root, and a small sweep of the real system."""
+import csv
 import subprocess
 import sys
 
@@ -25,3 +26,19 @@ def cosim(*args, check=True, timeout=600):
     if check and done.returncode != 0:
         raise AssertionError(f"cosim {' '.join(map(str, args))} failed: {done.stderr}")
     return done
+
+
+def rows(path):
+    """The rows of a CSV file the commands write, as dicts by header."""
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def one_line_error(*args):
+    """The one line a refused cosim command prints on stderr (and nothing
+    on stdout)."""
+    done = cosim(*args, check=False, timeout=60)
+    assert done.returncode != 0 and done.stdout == "", done.stdout
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1, done.stderr
+    return lines[0]

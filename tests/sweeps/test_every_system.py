@@ -6,18 +6,11 @@ A sweep point's tracking error is checked against an independent path: the
 same closed loop run from the packaged .ssp with `cosim run`, its log read
 here and the error's RMS and largest magnitude computed with numpy. A fit
 must recover a parameter that a recorded run of the .ssp was made with."""
-import csv
-
 import numpy as np
 
-from sweep_helpers import ROOT, cosim
+from sweep_helpers import ROOT, cosim, one_line_error, rows
 
 DIST = ROOT / "dist"
-
-
-def rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
 
 
 def sweep_table(*args):
@@ -78,11 +71,10 @@ def test_the_robot_s_sweep_measures_the_true_tcp_s_error_as_a_plain_run_does(tmp
 
 
 def test_a_sweep_names_what_a_system_lacks():
-    done = cosim("sweep", "--system", "takosoglu2020", "--variants", "nope", "--param", "plant.b_v=1,2", "--grid", check=False)
-    assert done.returncode != 0
-    assert done.stderr.strip().startswith("cosim: --variants nope: "), done.stderr
-    done = cosim("sweep", "--system", "hildebrandt2005", "--param", "plant.nope=1,2", "--grid", check=False)
-    assert "hildebrandt" not in done.stderr and "plant has no variable `nope`" in done.stderr, done.stderr
+    line = one_line_error("sweep", "--system", "takosoglu2020", "--variants", "nope", "--param", "plant.b_v=1,2", "--grid")
+    assert line.startswith("cosim: --variants nope: "), line
+    line = one_line_error("sweep", "--system", "hildebrandt2005", "--param", "plant.nope=1,2", "--grid")
+    assert "hildebrandt" not in line and "plant has no variable `nope`" in line, line
 
 
 def test_cosim_fit_recovers_the_pair_s_inertia(tmp_path):

@@ -2,12 +2,11 @@
 found against the FMU's own parameters (read from its modelDescription.xml
 with fmpy), the files and units written, and bad tables refused with one
 line that says what is wrong."""
-import csv
 import math
 
 from fmpy import read_model_description
 
-from sweep_helpers import ROOT, cosim
+from sweep_helpers import ROOT, cosim, one_line_error, rows
 
 PLANT = ROOT / "dist" / "HydraulicMuscleArm.fmu"
 # L/min/(V sqrt(bar)) per m3/(s V sqrt(Pa)): 6e4 * sqrt(1e5)
@@ -17,11 +16,6 @@ CV_DISPLAY = 6e4 * math.sqrt(1e5)
 def start(name):
     md = read_model_description(str(PLANT))
     return float(next(v for v in md.modelVariables if v.name == name).start)
-
-
-def rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
 
 
 def test_identify_recovers_the_fmu_s_alpha0_and_c_v(tmp_path):
@@ -55,14 +49,6 @@ def test_identify_recovers_the_fmu_s_alpha0_and_c_v(tmp_path):
         assert abs(float(v["volume [ml]"]) - (volume(t) - volume(first)) * 1e6) < 1e-6
     for f in ("alpha0.svg", "cv.svg", "report.html", "cv_no_load_flow.csv"):
         assert (out / f).stat().st_size > 1000
-
-
-def one_line_error(*args):
-    done = cosim(*args, check=False, timeout=60)
-    assert done.returncode != 0
-    lines = done.stderr.strip().splitlines()
-    assert len(lines) == 1, done.stderr
-    return lines[0]
 
 
 def test_user_tables_are_read_and_bad_ones_refused(tmp_path):

@@ -7,7 +7,7 @@ import signal
 import subprocess
 import time
 
-from sweep_helpers import COSIM, ROOT, SMALL, cosim
+from sweep_helpers import COSIM, ROOT, SMALL, cosim, one_line_error
 
 
 def test_one_and_two_threads_and_chunks_give_the_same_bytes():
@@ -62,12 +62,7 @@ def test_an_interrupted_sweep_resumes_where_it_stopped(tmp_path):
 
 
 def error_of(*args):
-    done = cosim("sweep", *args, check=False, timeout=60)
-    assert done.returncode != 0, done.stdout
-    lines = done.stderr.strip().splitlines()
-    assert len(lines) == 1, done.stderr
-    assert done.stdout == ""
-    return lines[0]
+    return one_line_error("sweep", *args)
 
 
 def test_bad_arguments_are_refused_with_one_line():
