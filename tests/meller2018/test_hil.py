@@ -44,12 +44,18 @@ def test_closed_loop_over_udp_equals_in_process(controller, plant, proxy):
     assert step_metrics(T1, Y1) == pytest.approx(step_metrics(T0, Y0), rel=1e-9)
 
 
-def drop_run(proxy, **params):
+def drop_run(proxy, timeout, **params):
     """1000 steps against a bench that drops every 100th reply datagram:
-    (lost_packets, stale_replies, steps whose theta did not change)."""
+    (lost_packets, stale_replies, steps whose theta did not change).
+
+    The timeout is far above any scheduling stall of a loaded machine (tens
+    of milliseconds; a 20 ms timeout once lost a step in CI), so only the
+    dropped datagrams decide the counts. It costs time only where a reply is
+    dropped: the whole timeout without retransmission, a third of it with
+    the default two."""
     bench = Bench(PLANT_FMU, "--drop-every", "100")
     try:
-        fmu = PointedProxy(proxy, bench.port, timeout=0.02, **params).slave("p")
+        fmu = PointedProxy(proxy, bench.port, timeout=timeout, **params).slave("p")
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()
         fmu.exitInitializationMode()
@@ -72,13 +78,12 @@ def drop_run(proxy, **params):
 def test_lost_replies_are_held_counted_and_logged(controller, proxy):
     # Without retransmission: the first request (initialization) is reply 1;
     # every 100th reply is dropped, and its step is lost.
-    lost, stale, held = drop_run(proxy, retries=0)
+    lost, stale, held = drop_run(proxy, 0.25, retries=0)
     assert lost == 10 and stale == 0
     assert held >= lost
     # With the default two retransmissions the bench sends the dropped reply
-    # again: no step is lost. (A reply slower than a third of the timeout, on
-    # a loaded machine, comes twice: the second is counted as stale.)
-    lost, stale, held = drop_run(proxy)
+    # again, a third of the timeout later: no step is lost.
+    lost, stale, held = drop_run(proxy, 0.6)
     assert lost == 0
 
 

@@ -559,14 +559,17 @@ mod tests {
     fn a_lost_datagram_is_sent_again_within_the_step() {
         // The bench hears only every second copy of a request.
         let (port, b) = bench(|k, q| if k % 2 == 0 { vec![] } else { vec![(true, reply(q.session, q.seq, f64::from(q.seq)))] });
-        let (mut p, mut v, l) = proxy(port, 0.06, 2, 3);
+        // A timeout far above a loaded machine's scheduling stalls, so that
+        // only the scripted losses count.
+        let (mut p, mut v, l) = proxy(port, 0.24, 2, 3);
         p.initialize(&mut v, &START).expect("initialized");
         for k in 0..3 {
             let start = Instant::now();
             assert_eq!(p.do_step(&mut v, f64::from(k) * 1e-3, 1e-3), Ok(()));
-            // The second send came a third of the timeout after the first.
+            // The second send came a third of the timeout after the first (the
+            // proxy waits for its instant; no upper bound: that is the scheduler's).
             let took = start.elapsed();
-            assert!(took >= Duration::from_millis(19) && took < Duration::from_millis(60), "{took:?}");
+            assert!(took >= Duration::from_millis(79), "{took:?}");
             assert_eq!(v.real(1), f64::from(k + 2));
         }
         assert_eq!((v.integer(l.lost_packets), v.integer(l.stale_replies)), (0, 0));
@@ -595,7 +598,9 @@ mod tests {
             }
             other => panic!("{other:?}"),
         }
-        assert!(start.elapsed() < Duration::from_millis(150), "{:?}", start.elapsed());
+        // Three steps of 20 ms: it never hangs (the bound leaves room for a
+        // loaded machine's stalls).
+        assert!(start.elapsed() < Duration::from_secs(2), "{:?}", start.elapsed());
         assert_eq!(v.integer(l.lost_packets), 3);
         // Two sends per step (one retransmission), then silence.
         assert_eq!(b.join().expect("the bench").len(), 1 + 3 * 2);
