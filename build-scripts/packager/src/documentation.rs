@@ -46,6 +46,7 @@ pub fn display_value(info: &ModelInfo, v: &Variable, x: f64) -> String {
             None => format!("{} {}", short(x), u.name),
         },
         (Kind::Real, _, Some(u)) if u.name != "1" => format!("{} {}", short(x), u.name),
+        (Kind::Boolean, _, _) => (if x != 0.0 { "true" } else { "false" }).to_owned(),
         _ => short(x),
     }
 }

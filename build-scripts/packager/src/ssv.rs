@@ -26,6 +26,8 @@ fn typed(info: &ModelInfo, name: &str, value: &Value, set: &str) -> Result<(Para
         (Kind::Real, Value::Number(x)) => (ParameterValue::Real(*x), v.unit),
         (Kind::Integer, Value::Number(x)) if x.fract() == 0.0 && x.abs() <= i32::MAX as f64 => (ParameterValue::Integer(*x as i32), None),
         (Kind::Boolean, Value::Boolean(b)) => (ParameterValue::Boolean(*b), None),
+        // A declared set holds a Boolean as 0 or 1 (parameters::flag!).
+        (Kind::Boolean, Value::Number(x)) if *x == 0.0 || *x == 1.0 => (ParameterValue::Boolean(*x == 1.0), None),
         (Kind::String, Value::Text(t)) => (ParameterValue::String(t.clone()), None),
         _ => return Err(bad()),
     })
@@ -45,6 +47,14 @@ impl Collected {
     pub fn add(&mut self, info: &ModelInfo, values: &[(String, Value)], prefix: &str, set: &str) -> Result<(), Error> {
         for (n, value) in values {
             let (v, unit) = typed(info, n, value, set)?;
+            // A Boolean at its start value false is left out: fmpy (0.3)
+            // reads every ssv:Boolean as true (it compares the text with 0.0),
+            // so writing `false` would switch the parameter on there. Any
+            // master that starts from the FMU's defaults gets the same set.
+            let start_false = info.variable(n).is_some_and(|d| d.start == Some(0.0));
+            if v == ParameterValue::Boolean(false) && start_false {
+                continue;
+            }
             // SSP requires a BaseUnit for every Unit, with integer
             // exponents; a unit with none (c_v's m3/(s.V.Pa0.5) has a half
             // power) is left out, and its parameters are written without a

@@ -10,7 +10,7 @@
 //!   one communication step to the next, the master's tolerance);
 //! - the tolerance: the plant's `rtol`, lowered to the master's tolerance
 //!   when fmi2SetupExperiment gives one, and `atol` = the state nominals ×
-//!   rtol;
+//!   rtol (infinite for the states a configuration holds constant);
 //! - the start step of the adaptive solvers, at initialization;
 //! - a failed step leaves the state at the start of the step and returns
 //!   fmi2Discard, so that the master can retry with a shorter step;
@@ -73,6 +73,12 @@ pub trait ContinuousPlant<const N: usize>: Send + 'static {
     /// The measured outputs that take noise and a resolution when the
     /// plant's `sensor_noise` is on (none by default).
     const SENSORS: Option<sensors::Sensors> = None;
+    /// The states this configuration holds constant (an element switched
+    /// off): they are left out of the solvers' error norm, so that the
+    /// plant steps exactly as it would without them. None by default.
+    fn idle(_physics: &Self::Physics) -> [bool; N] {
+        [false; N]
+    }
     /// Why a state lies outside the domain where the model holds, if it
     /// does: a step that ends there is discarded, a snapshot refused.
     fn outside(_physics: &Self::Physics, _y: &[f64; N]) -> Option<String> {
@@ -161,8 +167,9 @@ impl<P: ContinuousPlant<N>, const N: usize> Continuous<P, N> {
         self.physics = Some(P::derive(v));
         let rtol = self.master_tolerance.map_or(P::rtol(v), |t| t.min(P::rtol(v)));
         let mut atol = P::NOMINAL;
-        for a in &mut atol {
-            *a *= rtol;
+        let idle = P::idle(self.physics.as_ref().expect("derived above"));
+        for (a, idle) in atol.iter_mut().zip(idle) {
+            *a = if idle { f64::INFINITY } else { *a * rtol };
         }
         self.tolerance = Tolerance { rtol, atol };
     }

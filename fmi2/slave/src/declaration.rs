@@ -75,8 +75,12 @@ impl Variable {
         let mut v = match m.kind {
             parameters::Kind::Real => Variable::real(vr, m.name),
             parameters::Kind::Integer => Variable::integer(vr, m.name),
+            parameters::Kind::Boolean => Variable::boolean(vr, m.name),
         };
         v = v.parameter(start).describe(m.description).source(m.source);
+        if matches!(v.kind, Kind::Boolean) {
+            return v; // FMI gives a Boolean no range, unit or nominal
+        }
         if m.min.is_finite() {
             v = v.min(m.min);
         }

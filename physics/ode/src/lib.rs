@@ -37,6 +37,9 @@ pub trait System<const N: usize> {
 }
 
 /// Error tolerances: component i is controlled to `atol[i] + rtol·|y_i|`.
+/// An infinite `atol[i]` leaves component i out of the error norm (a state
+/// that a configuration holds constant), so that a model with such a state
+/// steps exactly as the model without it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tolerance<const N: usize> {
     pub rtol: f64,
@@ -44,15 +47,19 @@ pub struct Tolerance<const N: usize> {
 }
 
 impl<const N: usize> Tolerance<N> {
-    /// Hairer's RMS norm of `err` scaled by the tolerance at y and y_new.
+    /// Hairer's RMS norm of `err` scaled by the tolerance at y and y_new,
+    /// over the components with a finite `atol`.
     fn norm(&self, err: &[f64; N], y: &[f64; N], y_new: &[f64; N]) -> f64 {
-        let mut sum = 0.0;
+        let (mut sum, mut count) = (0.0, 0u32);
         for i in 0..N {
-            let sc = self.atol[i] + self.rtol * y[i].abs().max(y_new[i].abs());
-            let e = err[i] / sc;
-            sum += e * e;
+            if self.atol[i].is_finite() {
+                let sc = self.atol[i] + self.rtol * y[i].abs().max(y_new[i].abs());
+                let e = err[i] / sc;
+                sum += e * e;
+                count += 1;
+            }
         }
-        (sum / N as f64).sqrt()
+        if count == 0 { 0.0 } else { (sum / f64::from(count)).sqrt() }
     }
 }
 

@@ -115,3 +115,34 @@ fn fixed_rodas_is_stable_on_the_stiff_system_at_large_steps() {
     rodas4_fixed(&Stiff, &mut y, 1.0, 10).unwrap();
     assert!((y[0] - stiff_exact(1.0)[0]).abs() < 1e-4 && y[1].abs() < 1e-6, "{y:?}");
 }
+
+/// The oscillator with a third state that stays constant.
+struct WithIdle;
+impl System<3> for WithIdle {
+    fn rhs(&self, y: &[f64; 3]) -> [f64; 3] {
+        [y[1], -y[0], 0.0]
+    }
+    fn jacobian(&self, _: &[f64; 3]) -> SMatrix<f64, 3, 3> {
+        SMatrix::<f64, 3, 3>::new(0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    }
+}
+
+#[test]
+fn a_state_with_infinite_atol_leaves_the_steps_exactly_as_without_it() {
+    type Three = fn(&WithIdle, &mut [f64; 3], f64, &mut f64, &Tolerance<3>, Limits) -> Result<Stats, IntegrationError>;
+    let three: [Three; 2] = [dopri5, rodas4];
+    for (two, three) in ADAPTIVE.into_iter().zip(three) {
+        let (mut y2, mut h2) = ([1.0, 0.0], 1e-3);
+        let s2 = two(&Oscillator, &mut y2, 10.0, &mut h2, &TOL, Limits::default()).unwrap();
+        let tol3 = Tolerance { rtol: TOL.rtol, atol: [1e-12, 1e-12, f64::INFINITY] };
+        let (mut y3, mut h3) = ([1.0, 0.0, 0.0], 1e-3);
+        let s3 = three(&WithIdle, &mut y3, 10.0, &mut h3, &tol3, Limits::default()).unwrap();
+        assert_eq!((s2, h2.to_bits(), y2[0].to_bits(), y2[1].to_bits()), (s3, h3.to_bits(), y3[0].to_bits(), y3[1].to_bits()));
+        assert_eq!(y3[2], 0.0);
+        // With a finite atol the third state counts: the norm is over three.
+        let (mut y4, mut h4) = ([1.0, 0.0, 0.0], 1e-3);
+        let tol4 = Tolerance { rtol: TOL.rtol, atol: [1e-12; 3] };
+        three(&WithIdle, &mut y4, 10.0, &mut h4, &tol4, Limits::default()).unwrap();
+        assert_ne!(h4.to_bits(), h2.to_bits());
+    }
+}

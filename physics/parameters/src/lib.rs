@@ -62,6 +62,15 @@ macro_rules! field {
     };
 }
 
+/// `flag!(DEFAULTS, path.to.field)`: the [`Field`] of a `bool` field (a
+/// [`Meta::boolean`]), as 0 or 1.
+#[macro_export]
+macro_rules! flag {
+    ($defaults:expr, $($path:tt)+) => {
+        ($defaults.$($path)+ as u8 as f64, |p| f64::from(u8::from(p.$($path)+)), |p, x| p.$($path)+ = x != 0.0)
+    };
+}
+
 /// A parameter outside its declared range.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Violation {

@@ -6,6 +6,8 @@ pub enum Kind {
     Real,
     /// Integral values only (a count, or the code of an alternative).
     Integer,
+    /// A switch: 0 (false) or 1 (true).
+    Boolean,
 }
 
 /// A parameter's declaration: everything but its value and field. A
@@ -53,6 +55,12 @@ impl Meta {
     /// An Integer (no unit).
     pub const fn integer(name: &'static str) -> Meta {
         Meta { kind: Kind::Integer, unit: None, ..Meta::real(name, "") }
+    }
+
+    /// A Boolean (no unit), held as 0 or 1; its field is a `bool` (see
+    /// [`crate::flag!`]).
+    pub const fn boolean(name: &'static str) -> Meta {
+        Meta { kind: Kind::Boolean, unit: None, ..Meta::real(name, "") }.range(0.0, 1.0)
     }
 
     pub const fn display(mut self, unit: &'static str) -> Meta {
@@ -105,6 +113,8 @@ impl Meta {
             Some(format!("must be <= {}", self.max))
         } else if self.kind == Kind::Integer && x.fract() != 0.0 {
             Some("must be an integer".to_owned())
+        } else if self.kind == Kind::Boolean && x != 0.0 && x != 1.0 {
+            Some("must be false (0) or true (1)".to_owned())
         } else {
             None
         }

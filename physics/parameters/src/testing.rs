@@ -65,9 +65,12 @@ pub fn check_table<P: Declared + Debug + PartialEq>(derived: &[&str]) {
 /// A value no default has: 7001.25, 7002.25, ... (integral for Integers).
 /// An Integer with a short range (the code of an alternative, which its
 /// field may hold as an enum) takes the end of its range that is not its
-/// start instead.
+/// start instead; a Boolean its other value.
 fn marker(i: usize, par: &Parameter<impl Sized>) -> f64 {
     let m = &par.meta;
+    if m.kind == Kind::Boolean {
+        return 1.0 - par.start;
+    }
     if m.kind == Kind::Integer && m.max - m.min < 100.0 {
         return if par.start == m.min { m.max } else { m.min };
     }

@@ -60,14 +60,15 @@ impl<M: Model> Slave<M> {
         // SAFETY: live instance, arrays of equal length.
         unsafe { set_values::<M, i32>(self.c, Call::SetBoolean, vr.as_ptr(), vr.len(), v.as_ptr(), Instance::set_boolean) }
     }
-    /// Sets every value of a named parameter set (Reals, and Integers for
-    /// the selectors), by the names of the model's declaration.
+    /// Sets every value of a named parameter set (Reals, Booleans, and
+    /// Integers for the selectors), by the names of the model's declaration.
     pub fn apply(&self, set: &crate::ParameterSet) {
         let info = M::info(None).expect("a model with a fixed interface");
         for (name, value) in set.values() {
             let v = info.variable(name).unwrap_or_else(|| panic!("{}: no variable {name}", set.name));
             let status = match v.kind {
                 crate::variables::Kind::Real => self.set_real(&[v.vr], &[value]),
+                crate::variables::Kind::Boolean => self.set_boolean(&[v.vr], &[value != 0.0]),
                 _ => self.set_integer(&[v.vr], &[value as i32]),
             };
             assert_eq!(status, fmi2OK, "{}: {name} = {value}: {:?}", set.name, self.log());
