@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydraulicMuscleArm" guid="{0ef696ce-7e5b-5774-8855-aa5fb63e5c35}" description="One-degree-of-freedom arm lifting 4.54 kg with six parallel oil-hydraulic McKibben muscles and one servovalve (Meller et al. 2018); states theta, omega, p_m, x_v" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydraulicMuscleArm" guid="{20cde34c-b606-5344-a790-f098c9ab7be8}" description="One-degree-of-freedom arm lifting 4.54 kg with six parallel oil-hydraulic McKibben muscles and one servovalve (Meller et al. 2018); states theta, omega, p_m, x_v" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HydraulicMuscleArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -61,6 +61,10 @@
     <Unit name="1">
       <BaseUnit/>
       <DisplayUnit name="%" factor="100"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+      <DisplayUnit name="cm2" factor="10000"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -216,6 +220,18 @@
     </ScalarVariable>
     <ScalarVariable name="res_p_m" valueReference="47" description="Resolution of the pressure reading (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="0" max="10000000" start="244"/>
+    </ScalarVariable>
+    <ScalarVariable name="hysteresis" valueReference="48" description="Friction and hysteresis of the muscles (a Dahl element per joint); false: the ideal muscle" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_h0" valueReference="49" description="Coulomb friction level of one muscle at zero gauge pressure (Dahl element)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" max="100000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_h" valueReference="50" description="Growth of one muscle's friction level with its gauge pressure, F_c = F_h0 + a_h p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" min="0" max="1" start="0.000015"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta_h" valueReference="51" description="Presliding travel of the friction: after a reversal the friction crosses over within a few delta_h of contraction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1" start="0.0005"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticRobotArm" guid="{c66fb439-b8e1-560f-b0e0-4d9f79281f37}" description="Two-axis planar robot driven by four pneumatic muscles in two antagonistic pairs, each muscle with its own 3/3 proportional valve (Hildebrandt et al. 2005); states q, dq, four pressures, four spools" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticRobotArm" guid="{9cde8323-4dcd-5a22-ab79-fbcdd5ca2086}" description="Two-axis planar robot driven by four pneumatic muscles in two antagonistic pairs, each muscle with its own 3/3 proportional valve (Hildebrandt et al. 2005); states q, dq, four pressures, four spools" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PneumaticRobotArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -307,6 +307,18 @@
     </ScalarVariable>
     <ScalarVariable name="res_tau" valueReference="76" description="Resolution of both torque readings (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="1000" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="hysteresis" valueReference="77" description="Friction and hysteresis of the muscles (a Dahl element per joint); false: the ideal muscle" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_h0" valueReference="78" description="Coulomb friction level of one muscle at zero gauge pressure (Dahl element)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" max="100000" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_h" valueReference="79" description="Growth of one muscle's friction level with its gauge pressure, F_c = F_h0 + a_h p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" min="0" max="1" start="0.00003"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta_h" valueReference="80" description="Presliding travel of the friction: after a reversal the friction crosses over within a few delta_h of contraction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

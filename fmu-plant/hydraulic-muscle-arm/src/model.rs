@@ -12,8 +12,9 @@ use ode::{IntegrationError, Limits, Tolerance};
 use parameters::Declared;
 use std::f64::consts::PI;
 
-/// Scales of the states for the absolute tolerance: θ, ω, p_m, x_v, V_in.
-const NOMINAL: State = [1.0, 1.0, 1e5, 1.0, 1e-4];
+/// Scales of the states for the absolute tolerance: θ, ω, p_m, x_v, V_in,
+/// F_h.
+const NOMINAL: State = [1.0, 1.0, 1e5, 1.0, 1e-4, 10.0];
 /// The most substeps a fixed-step solver takes in one doStep, so that every
 /// call returns in bounded time (1e5 RODAS substeps take about 0.2 s).
 const MAX_FIXED_SUBSTEPS: f64 = 1e5;
@@ -61,7 +62,7 @@ impl ContinuousPlant<{ plant::N }> for Arm {
     const INFO: &'static ModelInfo = &INFO;
     const NOMINAL: State = NOMINAL;
     const H_START: f64 = H_START;
-    const STATE_NAMES: [&'static str; plant::N] = ["theta", "omega", "p_m", "x_v", "V_in"];
+    const STATE_NAMES: [&'static str; plant::N] = ["theta", "omega", "p_m", "x_v", "V_in", "F_h"];
     const ADVICE: &'static str = "; try a shorter communication step or another solver";
 
     fn rtol(v: &Values) -> f64 {
@@ -130,6 +131,14 @@ impl ContinuousPlant<{ plant::N }> for Arm {
             )));
         }
         Ok(arm.equilibrium_under(start, tau_load))
+    }
+
+    /// Without friction F_h stays zero (the ideal muscle, stepped exactly as
+    /// before the friction existed).
+    fn idle(arm: &HydraulicArm) -> [bool; plant::N] {
+        let mut idle = [false; plant::N];
+        idle[plant::F_H] = !arm.has_friction();
+        idle
     }
 
     fn refuse_step(v: &Values, h: f64) -> Result<(), ModelError> {

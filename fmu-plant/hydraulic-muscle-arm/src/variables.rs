@@ -11,7 +11,7 @@ use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 use hydraulics::PlantParameters;
 use hydraulics::servovalve::{C_V_DISPLAY, C_V_UNIT as C_V_UNIT_NAME};
 use mckibben::MuscleArmGeometry;
-use parameters::Declared;
+use parameters::{Declared, Parameter};
 use std::f64::consts::PI;
 
 const DEG: f64 = PI / 180.0;
@@ -28,6 +28,7 @@ pub const UNITS: &[Unit] = &[
     si::M3,
     si::N,
     si::M,
+    si::M2,
     si::KG,
     si::M_PER_S2,
     si::N_M_S_PER_RAD,
@@ -51,7 +52,11 @@ pub const F_M: Vr = 8;
 pub const V_IN: Vr = 9;
 /// The first physical parameter: the geometry, then the plant's own.
 pub const FIRST_PHYSICS: Vr = 10;
-pub const ENC_COUNTS: Vr = FIRST_PHYSICS + (MuscleArmGeometry::PARAMETERS.len() + PlantParameters::PARAMETERS.len()) as Vr;
+/// The plant's parameters declared before the FMU's own, and those added
+/// after them (the friction; value references are never renumbered).
+const PHYSICS: (&[Parameter<PlantParameters>], &[Parameter<PlantParameters>]) =
+    parameters::split(PlantParameters::PARAMETERS, "hysteresis");
+pub const ENC_COUNTS: Vr = FIRST_PHYSICS + (MuscleArmGeometry::PARAMETERS.len() + PHYSICS.0.len()) as Vr;
 pub const THETA_START: Vr = ENC_COUNTS + 1;
 pub const SOLVER: Vr = ENC_COUNTS + 2;
 pub const RTOL: Vr = ENC_COUNTS + 3;
@@ -64,7 +69,8 @@ pub const NOISE_SEED: Vr = TAU_LOAD + 2;
 pub const SD_THETA_ENC: Vr = TAU_LOAD + 3;
 pub const SD_P_M: Vr = TAU_LOAD + 4;
 pub const RES_P_M: Vr = TAU_LOAD + 5;
-pub const COUNT: usize = RES_P_M as usize + 1;
+pub const HYSTERESIS: Vr = RES_P_M + 1;
+pub const COUNT: usize = HYSTERESIS as usize + PHYSICS.1.len();
 
 /// Values of `load`: what the valve's port A feeds.
 pub const LOAD_MUSCLES: i32 = 0;
@@ -101,7 +107,7 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
         .nominal(1e-4),
     ])
     .parameters(MuscleArmGeometry::PARAMETERS)
-    .parameters(PlantParameters::PARAMETERS)
+    .parameters(PHYSICS.0)
     .variables(&[
     Variable::integer(ENC_COUNTS, "enc_counts")
         .parameter(10000.0)
@@ -178,4 +184,5 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
             .describe("Resolution of the pressure reading (0: none)")
             .source("[ASSUMED] 12 bits over 10 bar"),
     ])
+    .parameters(PHYSICS.1)
     .done();

@@ -13,8 +13,9 @@ use ode::{IntegrationError, Limits, Tolerance};
 use parameters::Declared;
 
 /// Scales of the states for the absolute tolerance: φ, ω, p1, p2, s, the
-/// line pressures, the two filter stages, the regulator pressures.
-const NOMINAL: State = [1.0, 1.0, 1e5, 1e5, 1.0, 1e5, 1e5, 1.0, 1.0, 1e5, 1e5];
+/// line pressures, the two filter stages, the regulator pressures, the
+/// friction.
+const NOMINAL: State = [1.0, 1.0, 1e5, 1e5, 1.0, 1e5, 1e5, 1.0, 1.0, 1e5, 1e5, 10.0];
 const NAMES: [&str; N] = [
     "phi",
     "omega",
@@ -27,6 +28,7 @@ const NAMES: [&str; N] = [
     "phi_m",
     "regulator pressure 1",
     "regulator pressure 2",
+    "friction H",
 ];
 /// First step proposal of the integrator.
 const H_START: f64 = 1e-4;
@@ -94,6 +96,14 @@ impl ContinuousPlant<N> for Pair {
     const H_START: f64 = H_START;
     const STATE_NAMES: [&'static str; N] = NAMES;
     const ADVICE: &'static str = "; try a shorter communication step, a larger rtol or less stiff parameters";
+
+    /// Without friction H stays zero (the ideal muscles, stepped exactly as
+    /// before the friction existed).
+    fn idle(pair: &MusclePair) -> [bool; N] {
+        let mut idle = [false; N];
+        idle[pair::H] = !pair.has_friction();
+        idle
+    }
 
     fn rtol(v: &Values) -> f64 {
         v.real(RTOL)

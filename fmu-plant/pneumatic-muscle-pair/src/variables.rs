@@ -23,6 +23,7 @@ pub const UNITS: &[Unit] = &[
     si::N,
     si::KG_PER_S,
     si::M,
+    si::M2,
     si::N_PER_M,
     si::M3,
     si::KG_M2,
@@ -62,12 +63,15 @@ pub const SENSOR_NOISE: Vr = TAU_LOAD + 1;
 pub const NOISE_SEED: Vr = TAU_LOAD + 2;
 pub const SD_PHI_M: Vr = TAU_LOAD + 3;
 pub const RES_PHI_M: Vr = TAU_LOAD + 4;
-pub const COUNT: usize = RES_PHI_M as usize + 1;
+pub const HYSTERESIS: Vr = RES_PHI_M + 1;
+pub const COUNT: usize = HYSTERESIS as usize + FRICTION.len();
 
 /// The pair's table around `u_start`, which the FMU numbered before the
-/// valve mode and the elements added with it.
+/// valve mode and the elements added with it, and the friction, added
+/// after the FMU's own parameters.
 const BEFORE_VALVE: &[Parameter<PairParameters>] = split(PairParameters::PARAMETERS, "valve").0;
-const FROM_VALVE: &[Parameter<PairParameters>] = split(PairParameters::PARAMETERS, "valve").1;
+const FROM_VALVE: &[Parameter<PairParameters>] = split(split(PairParameters::PARAMETERS, "valve").1, "hysteresis").0;
+const FRICTION: &[Parameter<PairParameters>] = split(PairParameters::PARAMETERS, "hysteresis").1;
 
 /// Values of `valve`.
 pub const VALVE_MPYE: i32 = 1;
@@ -164,4 +168,5 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
             .describe("Resolution of the angle reading (0: none)")
             .source("[ASSUMED] 0.02 deg"),
     ])
+    .parameters(FRICTION)
     .done();

@@ -12,7 +12,7 @@ use pneumatic_robot::robot::{self as plant, Driven, Inputs, Robot, RobotParamete
 use std::f64::consts::PI;
 
 /// Scales of the states for the absolute tolerance: q, q̇, p (1 bar), s.
-const NOMINAL: State = [1.0, 1.0, 1.0, 1.0, 1e5, 1e5, 1e5, 1e5, 1.0, 1.0, 1.0, 1.0];
+const NOMINAL: State = [1.0, 1.0, 1.0, 1.0, 1e5, 1e5, 1e5, 1e5, 1.0, 1.0, 1.0, 1.0, 10.0, 10.0];
 /// First step proposal.
 const H_START: f64 = 1e-4;
 /// Steps of the integrator per doStep at most (about 30 ms of work; a
@@ -158,8 +158,19 @@ impl ContinuousPlant<{ plant::N }> for Arm {
     const INFO: &'static ModelInfo = &INFO;
     const NOMINAL: State = NOMINAL;
     const H_START: f64 = H_START;
-    const STATE_NAMES: [&'static str; plant::N] = ["q1", "q2", "dq1", "dq2", "p1", "p2", "p3", "p4", "s1", "s2", "s3", "s4"];
+    const STATE_NAMES: [&'static str; plant::N] =
+        ["q1", "q2", "dq1", "dq2", "p1", "p2", "p3", "p4", "s1", "s2", "s3", "s4", "friction H1", "friction H2"];
     const ADVICE: &'static str = " (the limit is 20000 steps per doStep); try a shorter communication step or a larger rtol";
+
+    /// Without friction H1 and H2 stay zero (the ideal muscles, stepped
+    /// exactly as before the friction existed).
+    fn idle(physics: &Physics) -> [bool; plant::N] {
+        let mut idle = [false; plant::N];
+        let off = !physics.robot.parameters.friction.on;
+        idle[plant::FRICTION] = off;
+        idle[plant::FRICTION + 1] = off;
+        idle
+    }
 
     fn rtol(v: &Values) -> f64 {
         v.real(RTOL)

@@ -7,7 +7,7 @@
 
 use fmi2_plant::sensors;
 use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
-use parameters::Declared;
+use parameters::{Declared, Parameter};
 use pneumatic_robot::RobotParameters;
 use pneumatic_robot::drive::Drive;
 use pneumatic_robot::two_link::Links;
@@ -49,7 +49,10 @@ pub const Y_TCP: Vr = 21;
 pub const TAU: [Vr; 2] = [22, 23];
 /// The first physical parameter: the links, the drives, then the plant's own.
 pub const FIRST_PHYSICS: usize = 24;
-const PHYSICS: usize = Links::PARAMETERS.len() + Drive::PARAMETERS.len() + RobotParameters::PARAMETERS.len();
+const PHYSICS: usize = Links::PARAMETERS.len() + Drive::PARAMETERS.len() + OWN.0.len();
+/// The plant's own parameters before the FMU's, and the friction, added
+/// after them (value references are never renumbered).
+const OWN: (&[Parameter<RobotParameters>], &[Parameter<RobotParameters>]) = parameters::split(RobotParameters::PARAMETERS, "hysteresis");
 pub const Q_START: [Vr; 2] = [(FIRST_PHYSICS + PHYSICS) as Vr, (FIRST_PHYSICS + PHYSICS) as Vr + 1];
 pub const P_MEAN_START: Vr = Q_START[1] + 1;
 pub const CLAMP: Vr = Q_START[1] + 2;
@@ -60,7 +63,8 @@ pub const NOISE_SEED: Vr = RTOL + 2;
 pub const SD_Q_ENC: Vr = RTOL + 3;
 pub const SD_TAU: Vr = RTOL + 4;
 pub const RES_TAU: Vr = RTOL + 5;
-pub const COUNT: usize = RES_TAU as usize + 1;
+pub const HYSTERESIS: Vr = RES_TAU + 1;
+pub const COUNT: usize = HYSTERESIS as usize + OWN.1.len();
 
 const fn input(vr: Vr, name: &'static str, start: f64, unit: &'static str, text: &'static str) -> Variable {
     Variable::real(vr, name).input(start).unit(unit).describe(text)
@@ -108,7 +112,7 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
     .parameters(Drive::PARAMETERS)
     .variables(&[
     ])
-    .parameters(RobotParameters::PARAMETERS)
+    .parameters(OWN.0)
     .variables(&[
         par(Q_START[0], "q1_start", 0.0, "rad", "Start angle of joint 1 (at rest; within the stops)", "[ASSUMED]")
         .display("deg")
@@ -167,4 +171,5 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
             .describe("Resolution of both torque readings (0: none)")
             .source("[ASSUMED]"),
     ])
+    .parameters(OWN.1)
     .done();

@@ -1,22 +1,26 @@
 //! The hydraulic McKibben arm of Meller et al. 2018 as an ODE
-//! (docs/meller2018.md): states θ, ω, p_m, x_v and, for bookkeeping,
-//! V_in = ∫ Q_v dt (the oil delivered through the valve). Right-hand side,
-//! analytic Jacobian, equilibrium and linearisation.
+//! (docs/meller2018.md): states θ, ω, p_m, x_v, for bookkeeping V_in = ∫
+//! Q_v dt (the oil delivered through the valve), and F_h, the muscles'
+//! friction force (`mckibben::hysteresis`; constant zero with the friction
+//! off). Right-hand side, analytic Jacobian, equilibrium and linearisation.
 
 use crate::servovalve::{C_V_DISPLAY, C_V_UNIT, Flow, Valve};
+use mckibben::hysteresis::{self, Friction};
 use mckibben::{Kinematics, MuscleArmGeometry};
 use nalgebra::{Matrix4, SMatrix};
-use parameters::{Declared, Meta, Parameter, Violation, field};
+use parameters::{Declared, Meta, Parameter, Violation, field, flag};
 use std::f64::consts::PI;
 
 const DEG: f64 = PI / 180.0;
 
-pub const N: usize = 5;
+pub const N: usize = 6;
 pub const THETA: usize = 0;
 pub const OMEGA: usize = 1;
 pub const P_M: usize = 2;
 pub const X_V: usize = 3;
 pub const V_IN: usize = 4;
+/// Friction force of all the muscles, N, positive while they contract.
+pub const F_H: usize = 5;
 
 pub type State = [f64; N];
 pub type Jacobian = SMatrix<f64, N, N>;
@@ -40,6 +44,8 @@ pub struct PlantParameters {
     pub beta_e: f64,
     pub v_h: f64,
     pub p_floor: f64,
+    /// The muscles' friction and hysteresis (per muscle).
+    pub friction: Friction,
 }
 
 impl PlantParameters {
@@ -61,6 +67,7 @@ impl PlantParameters {
         beta_e: 6e6,
         v_h: 30e-6,
         p_floor: -0.9e5,
+        friction: Friction { on: false, f_h0: 1.0, a_h: 1.5e-5, delta_h: 5e-4 },
     };
 
     /// M-STIFF: the paper's own physical assumptions (stiff oil, the
@@ -194,6 +201,13 @@ impl Declared for PlantParameters {
             .describe("Pressure floor (vapour and air release)")
             .source("[ASSUMED] below it the oil releases air and vapour")
             .of(field!(M, p_floor)),
+        // Added after the FMU's other parameters (their value references are kept).
+        hysteresis::HYSTERESIS.source("[ASSUMED] docs/muscle-hysteresis.md").of(flag!(M, friction.on)),
+        hysteresis::F_H0.source("[ASSUMED] docs/muscle-hysteresis.md").of(field!(M, friction.f_h0)),
+        hysteresis::A_H
+            .source("[ASSUMED] about 3 % of the muscles' pressure force (docs/muscle-hysteresis.md)")
+            .of(field!(M, friction.a_h)),
+        hysteresis::DELTA_H.source("[ASSUMED] docs/muscle-hysteresis.md").of(field!(M, friction.delta_h)),
     ];
 
     /// The geometry (a part), then the plant's own parameters.
@@ -243,6 +257,9 @@ pub struct HydraulicArm {
     beta_e: f64,
     v_h: f64,
     p_floor: f64,
+    /// The friction element of one muscle, and the number of muscles.
+    friction: Friction,
+    muscles: f64,
     /// What the valve feeds.
     pub ports: Ports,
 }
@@ -274,6 +291,8 @@ impl HydraulicArm {
             beta_e: p.beta_e,
             v_h: p.v_h,
             p_floor: p.p_floor,
+            friction: p.friction,
+            muscles: p.geometry.n,
             ports: Ports::Muscles,
         }
     }
@@ -281,6 +300,17 @@ impl HydraulicArm {
     /// The same plant with the valve's ports feeding `ports`.
     pub fn with_ports(self, ports: Ports) -> HydraulicArm {
         HydraulicArm { ports, ..self }
+    }
+
+    /// Whether the muscles have friction (the state F_h moves).
+    pub fn has_friction(&self) -> bool {
+        self.friction.on
+    }
+
+    /// The friction's rate at state `y` (all the muscles, one pressure).
+    fn friction_rate(&self, y: &State, stroke_rate: f64) -> hysteresis::Rate {
+        let level = self.muscles * self.friction.level(y[P_M]);
+        self.friction.rate(y[F_H], stroke_rate * y[OMEGA], level)
     }
 
     /// The supply gauge pressure p_s.
@@ -315,7 +345,7 @@ impl HydraulicArm {
     /// The equilibrium at θ under the external torque `tau_load`.
     pub fn equilibrium_under(&self, theta: f64, tau_load: f64) -> State {
         let p = self.holding_pressure_under(theta, tau_load);
-        [theta, 0.0, p, self.valve.null_offset(p), 0.0]
+        [theta, 0.0, p, self.valve.null_offset(p), 0.0, 0.0]
     }
 
     /// End-stop torque and its derivatives by θ and ω.
@@ -352,7 +382,11 @@ impl HydraulicArm {
         let m = self.kin.at(theta);
         let force = p.max(0.0) * m.effective_area.max(0.0);
         let (stop, _, _) = self.stop(theta, omega);
-        let torque = force * m.stroke_rate - self.gravity_moment * m.cos - self.b_v * omega - self.tau_c * (omega / self.w_eps).tanh()
+        // The friction takes F_h off the muscles' pull.
+        let torque = (force - y[F_H]) * m.stroke_rate
+            - self.gravity_moment * m.cos
+            - self.b_v * omega
+            - self.tau_c * (omega / self.w_eps).tanh()
             + stop
             + tau_load;
         let (flow, q_v) = match self.ports {
@@ -368,7 +402,8 @@ impl HydraulicArm {
         if p <= self.p_floor && p_dot < 0.0 {
             p_dot = 0.0;
         }
-        [omega, torque / self.inertia, p_dot, self.valve.spool_rate(u, x_v), q_v]
+        let f_h_dot = self.friction_rate(y, m.stroke_rate).value;
+        [omega, torque / self.inertia, p_dot, self.valve.spool_rate(u, x_v), q_v, f_h_dot]
     }
 
     /// ∂(dy/dt)/∂y at valve command u.
@@ -381,13 +416,21 @@ impl HydraulicArm {
         let pp = p.max(0.0);
         let (ap, dap) = if m.effective_area > 0.0 { (m.effective_area, m.effective_area_rate) } else { (0.0, 0.0) };
         let (_, dstop_dtheta, dstop_domega) = self.stop(theta, omega);
-        let d_torque_dtheta = pp * (dap * m.stroke_rate - ap * self.r * m.sin) + self.gravity_moment * m.sin + dstop_dtheta;
+        // d(stroke rate)/dθ = −R sin θ
+        let d_torque_dtheta =
+            pp * (dap * m.stroke_rate - ap * self.r * m.sin) + y[F_H] * self.r * m.sin + self.gravity_moment * m.sin + dstop_dtheta;
         let th = (omega / self.w_eps).tanh();
         let d_torque_domega = -self.b_v - self.tau_c * (1.0 - th * th) / self.w_eps + dstop_domega;
         let d_torque_dp = if p > 0.0 { ap * m.stroke_rate } else { 0.0 };
         j[(OMEGA, THETA)] = d_torque_dtheta / self.inertia;
         j[(OMEGA, OMEGA)] = d_torque_domega / self.inertia;
         j[(OMEGA, P_M)] = d_torque_dp / self.inertia;
+        j[(OMEGA, F_H)] = -m.stroke_rate / self.inertia;
+        let fr = self.friction_rate(y, m.stroke_rate);
+        j[(F_H, THETA)] = fr.d_speed * -self.r * m.sin * omega;
+        j[(F_H, OMEGA)] = fr.d_speed * m.stroke_rate;
+        j[(F_H, P_M)] = fr.d_level * self.muscles * self.friction.level_slope(p);
+        j[(F_H, F_H)] = fr.d_force;
 
         let (flow, dqv_dxv) = match self.ports {
             Ports::Muscles => {
@@ -513,17 +556,21 @@ pub(crate) mod tests {
 
     #[test]
     fn jacobian_matches_finite_differences() {
-        let params = PlantParameters { valve: Valve { g_l: 1e-13, ..m_cal().valve }, ..m_cal() };
+        let params = PlantParameters {
+            valve: Valve { g_l: 1e-13, ..m_cal().valve },
+            friction: Friction { on: true, ..m_cal().friction },
+            ..m_cal()
+        };
         let a = HydraulicArm::new(&params);
         let states: [State; 4] = [
-            [-0.2, 0.3, 2.1e5, 0.4, 0.0],
-            [0.1, -0.05, 3.2e5, -0.7, 1e-5],
-            [-0.72, -0.2, 1.0e5, 0.1, 0.0], // below the lower stop
-            [0.45, 0.4, 7.0e5, 2.0, 0.0],   // above the upper stop
+            [-0.2, 0.3, 2.1e5, 0.4, 0.0, 5.0],
+            [0.1, -0.05, 3.2e5, -0.7, 1e-5, -12.0],
+            [-0.72, -0.2, 1.0e5, 0.1, 0.0, 0.0], // below the lower stop
+            [0.45, 0.4, 7.0e5, 2.0, 0.0, 30.0],  // above the upper stop
         ];
         for y in states {
             let j = a.jacobian(&y, 0.5);
-            let scale = [1e-6, 1e-6, 1e-1, 1e-6, 1e-9];
+            let scale = [1e-6, 1e-6, 1e-1, 1e-6, 1e-9, 1e-4];
             for k in 0..N {
                 let (mut yp, mut ym) = (y, y);
                 yp[k] += scale[k];
@@ -589,12 +636,12 @@ pub(crate) mod tests {
         let a = HydraulicArm::new(&m_cal());
         // Valve closed, arm rising: the muscles' volume grows and the pressure
         // would fall further, but it is at the floor.
-        let y = [-0.2, 1.0, -0.9e5, 0.0, 0.0];
+        let y = [-0.2, 1.0, -0.9e5, 0.0, 0.0, 0.0];
         assert_eq!(a.rhs(&y, 0.0)[P_M], 0.0);
-        assert!(a.rhs(&[-0.2, 1.0, -0.8e5, 0.0, 0.0], 0.0)[P_M] < 0.0);
+        assert!(a.rhs(&[-0.2, 1.0, -0.8e5, 0.0, 0.0, 0.0], 0.0)[P_M] < 0.0);
         // Below the tank pressure with the tank edge open, oil flows back in.
-        assert!(a.rhs(&[-0.2, 0.0, -0.9e5, -10.0, 0.0], -10.0)[P_M] > 0.0);
-        let mut z = [-0.2, 0.0, -1.0e5, 0.0, 0.0];
+        assert!(a.rhs(&[-0.2, 0.0, -0.9e5, -10.0, 0.0, 0.0], -10.0)[P_M] > 0.0);
+        let mut z = [-0.2, 0.0, -1.0e5, 0.0, 0.0, 0.0];
         a.project(&mut z);
         assert_eq!(z[P_M], -0.9e5);
     }

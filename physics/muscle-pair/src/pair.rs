@@ -1,15 +1,17 @@
 //! The pair as an ODE dy/dt = f(y, command) (docs/takosoglu2020.md §2):
 //! arm, two muscles, the valve (or the two regulators), the lines and the
-//! angle sensor's filter. One state layout for every configuration; an
-//! element that is switched off keeps its states constant.
+//! angle sensor's filter, the muscles' friction. One state layout for every
+//! configuration; an element that is switched off keeps its states
+//! constant.
 
 use crate::parameters::{PairParameters, ValveMode};
 use crate::valve::{Mpye, spool_command};
+use mckibben::hysteresis::Friction;
 use mckibben::tondu::Tondu;
 use nalgebra::SMatrix;
 use pneumatics::{Gas, chamber, iso6358};
 
-pub const N: usize = 11;
+pub const N: usize = 12;
 /// Arm angle φ (rad), positive when muscle 1 contracts.
 pub const PHI: usize = 0;
 pub const OMEGA: usize = 1;
@@ -27,6 +29,9 @@ pub const F2: usize = 8;
 /// Regulated (absolute) pressures of the two regulators (valve mode 2).
 pub const PR1: usize = 9;
 pub const PR2: usize = 10;
+/// Friction of the pair, N: muscle 1's friction force less muscle 2's, in
+/// muscle 1's pull (`mckibben::hysteresis`, lumped; zero with it off).
+pub const H: usize = 11;
 
 pub type State = [f64; N];
 
@@ -78,6 +83,7 @@ pub struct MusclePair {
     c_reg: f64,
     b_cr: f64,
     pub mode: ValveMode,
+    friction: Friction,
 }
 
 /// The quantities at one state that the FMU reports besides the states.
@@ -124,6 +130,7 @@ impl MusclePair {
             c_reg: p.regulator.c_reg,
             b_cr: p.valve.b_cr,
             mode: p.mode,
+            friction: p.friction,
         }
     }
 
@@ -135,6 +142,11 @@ impl MusclePair {
             p1_set: self.p_atm + c.p1_cmd.clamp(0.0, self.p_s),
             p2_set: self.p_atm + c.p2_cmd.clamp(0.0, self.p_s),
         }
+    }
+
+    /// Whether the muscles have friction (the state H moves).
+    pub fn has_friction(&self) -> bool {
+        self.friction.on
     }
 
     /// Muscle lengths at φ: l1 = l_c − r_a sin φ, l2 = l_c + r_a sin φ.
@@ -195,7 +207,8 @@ impl MusclePair {
     pub fn rhs_under(&self, y: &State, sp: &Setpoint, tau_load: f64) -> State {
         let pt = self.point(y);
         let omega = y[OMEGA];
-        let torque = self.r_a * pt.cos * (pt.force[0] - pt.force[1]);
+        // The friction takes H off muscle 1's pull (and adds to muscle 2's).
+        let torque = self.r_a * pt.cos * (pt.force[0] - pt.force[1] - y[H]);
         // dl1/dt = −r_a cos φ ω, dl2/dt = −dl1/dt.
         let dl1 = -self.r_a * pt.cos * omega;
         let dv1 = self.law.volume_slope(pt.l[0]) * dl1;
@@ -214,6 +227,9 @@ impl MusclePair {
             d[F1] = (y[PHI] - y[F1]) * self.filter_rate;
             d[F2] = (y[F1] - y[F2]) * self.filter_rate;
         }
+        // Muscle 1 contracts at −dl1/dt; the level is both muscles'.
+        let level = self.friction.level(y[P1] - self.p_atm) + self.friction.level(y[P2] - self.p_atm);
+        d[H] = self.friction.rate(y[H], -dl1, level).value;
         match self.mode {
             ValveMode::Mpye => d[S] = (sp.s_cmd - y[S]) * self.inv_tau_v,
             ValveMode::Regulators => {

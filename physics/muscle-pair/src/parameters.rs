@@ -5,8 +5,9 @@
 //! identification).
 
 use mckibben::ALPHA_NEUTRAL;
+use mckibben::hysteresis::{self, Friction};
 use mckibben::tondu::TonduLopez;
-use parameters::{Declared, Meta, Parameter, field};
+use parameters::{Declared, Meta, Parameter, field, flag};
 use std::f64::consts::PI;
 
 /// Which valve feeds the muscles.
@@ -103,6 +104,8 @@ pub struct PairParameters {
     pub tau_f: f64,
     pub regulator: RegulatorParameters,
     pub mode: ValveMode,
+    /// The muscles' friction and hysteresis (per muscle).
+    pub friction: Friction,
 }
 
 /// PAM-20-330 fitted by [`TonduLopez::fit`] to Table 1 of the paper (775 N
@@ -138,6 +141,7 @@ impl PairParameters {
         tau_f: 0.0,
         regulator: RegulatorParameters { tau_r: 0.02, c_reg: 2.72e-8 },
         mode: ValveMode::Mpye,
+        friction: Friction { on: false, f_h0: 2.0, a_h: 3e-5, delta_h: 1e-3 },
     };
 
     /// P-CAL: P-NOM with the rig's lines, valve gain, sensor filter and
@@ -323,6 +327,13 @@ impl Declared for PairParameters {
             .describe("Sonic conductance (flow limit) of each regulator (valve = 2)")
             .source("[ASSUMED] the MPYE's C_max")
             .of(field!(D, regulator.c_reg)),
+        // Added after the FMU's other parameters (their value references are kept).
+        hysteresis::HYSTERESIS.source("[ASSUMED] docs/muscle-hysteresis.md").of(flag!(D, friction.on)),
+        hysteresis::F_H0.source("[ASSUMED] docs/muscle-hysteresis.md").of(field!(D, friction.f_h0)),
+        hysteresis::A_H
+            .source("[ASSUMED] about 3 % of the muscle's pressure force (docs/muscle-hysteresis.md)")
+            .of(field!(D, friction.a_h)),
+        hysteresis::DELTA_H.source("[ASSUMED] docs/muscle-hysteresis.md").of(field!(D, friction.delta_h)),
     ];
 }
 

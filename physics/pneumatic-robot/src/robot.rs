@@ -1,17 +1,20 @@
 //! The plant: the two-link arm (`two_link`) driven by two antagonistic
-//! pairs, four muscles with their own valves, as one ODE of 12 states
+//! pairs, four muscles with their own valves, as one ODE of 14 states
 //!
 //! ```text
-//! y = [q1, q2, q̇1, q̇2, p1, p2, p3, p4, s1, s2, s3, s4]
+//! y = [q1, q2, q̇1, q̇2, p1, p2, p3, p4, s1, s2, s3, s4, H1, H2]
 //! ```
 //!
 //! q relative to the neutral pose, p absolute muscle pressures, s the
-//! normalised spool positions. Muscles 1 and 2 are joint 1's pair (1 pulls
-//! q1 positive), 3 and 4 joint 2's.
+//! normalised spool positions, H the friction of each joint's pair
+//! (`mckibben::hysteresis`, lumped: muscle a's friction force less muscle
+//! b's, N; zero with the friction off). Muscles 1 and 2 are joint 1's pair
+//! (1 pulls q1 positive), 3 and 4 joint 2's.
 //!
 //! ```text
 //! M(q) q̈ + C(q, q̇) q̇ + G(q) = τ_m + τ_stop − b_j q̇ + τ_ext
-//! τ_m,j = r (F_a − F_b),  F = F_m(z, p − p_atm)
+//! τ_m,j = r (F_a − F_b − H_j),  F = F_m(z, p − p_atm)
+//! Ḣ_j = Dahl element at contraction speed r q̇_j, level F_c(p_a) + F_c(p_b)
 //! ṗ_i = χ/V_i (R T ṁ_i − p_i V̇_i)         (Eq. 1)
 //! ṁ_i = valve flow at s_i                  (Eq. 2, 3)
 //! τ_v ṡ_i = clamp(u_i, −1, 1) − s_i        (spool position loop, first order)
@@ -24,17 +27,20 @@
 use crate::drive::Drive;
 use crate::pair::Stops;
 use nalgebra::SMatrix;
-use parameters::{Declared, Meta, Parameter, Violation, field};
+use mckibben::hysteresis::{self, Friction};
+use parameters::{Declared, Meta, Parameter, Violation, field, flag};
 use pneumatics::chamber::pressure_rate;
 use two_link::{Dynamics, Links};
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
-pub const N: usize = 12;
+pub const N: usize = 14;
 pub const Q: usize = 0;
 pub const DQ: usize = 2;
 pub const P: usize = 4;
 pub const S: usize = 8;
+/// The friction of joint 1's pair, then joint 2's.
+pub const FRICTION: usize = 12;
 
 pub type State = [f64; N];
 
@@ -48,6 +54,8 @@ pub struct RobotParameters {
     pub b_j: f64,
     /// Time constant of the spool's position loop, s.
     pub tau_v: f64,
+    /// The muscles' friction and hysteresis (per muscle).
+    pub friction: Friction,
 }
 
 impl RobotParameters {
@@ -59,6 +67,7 @@ impl RobotParameters {
         stops: Stops { q_max: 15.0 * DEG, k_stop: 1e4, c_stop: 50.0 },
         b_j: 0.5,
         tau_v: 1.0 / (2.0 * std::f64::consts::PI * 100.0),
+        friction: Friction { on: false, f_h0: 2.0, a_h: 3e-5, delta_h: 1e-3 },
     };
 }
 
@@ -97,6 +106,13 @@ impl Declared for RobotParameters {
             .describe("Time constant of the spool's position loop (first order)")
             .source("[H05] about 100 Hz; first order [ASSUMED]")
             .of(field!(H, tau_v)),
+        // Added after the FMU's other parameters (their value references are kept).
+        hysteresis::HYSTERESIS.source("[ASSUMED] docs/muscle-hysteresis.md").of(flag!(H, friction.on)),
+        hysteresis::F_H0.source("[ASSUMED] docs/muscle-hysteresis.md").of(field!(H, friction.f_h0)),
+        hysteresis::A_H
+            .source("[ASSUMED] about 3 % of the muscle's pressure force (docs/muscle-hysteresis.md)")
+            .of(field!(H, friction.a_h)),
+        hysteresis::DELTA_H.source("[ASSUMED] docs/muscle-hysteresis.md").of(field!(H, friction.delta_h)),
     ];
 
     fn from_lookup(get: impl Fn(&str) -> Result<f64, String>) -> Result<RobotParameters, String> {
@@ -181,8 +197,12 @@ impl Robot {
             let dq = [y[DQ], y[DQ + 1]];
             let mut tau = [0.0; 2];
             for j in 0..2 {
-                tau[j] =
-                    d.pair.torque(m.force[2 * j], m.force[2 * j + 1]) + par.stops.torque(q[j], dq[j]) - par.b_j * dq[j] + inputs.tau_ext[j];
+                // The friction H_j takes off muscle a's pull.
+                tau[j] = d.pair.torque(m.force[2 * j] - y[FRICTION + j], m.force[2 * j + 1]) + par.stops.torque(q[j], dq[j]) - par.b_j * dq[j]
+                    + inputs.tau_ext[j];
+                // Muscle a contracts at l_n dz_a/dt = r q̇.
+                let level = par.friction.level(y[P + 2 * j] - d.p_atm()) + par.friction.level(y[P + 2 * j + 1] - d.p_atm());
+                dy[FRICTION + j] = par.friction.rate(y[FRICTION + j], d.pair.l_n * m.dz[2 * j], level).value;
             }
             let ddq = self.dynamics.acceleration(q, dq, tau);
             dy[Q] = dq[0];
