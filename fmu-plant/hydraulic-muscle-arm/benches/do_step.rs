@@ -1,6 +1,6 @@
 //! Cost of the plant's 1 ms doStep through the C ABI, at the accuracy of
 //! the tests (default rtol), for both parameter sets and the fixed-step
-//! modes. Each iteration sets u_v (a 1 Hz sine with pulses, so the valve
+//! modes, and M-CAL with the muscles' friction on. Each iteration sets u_v (a 1 Hz sine with pulses, so the valve
 //! keeps moving), steps 1 ms and reads theta and p_m.
 //! Run: bash build-scripts/bench.sh
 #![forbid(unsafe_code)]
@@ -14,13 +14,14 @@ use std::sync::Arc;
 fn bench(c: &mut Criterion) {
     let api = Arc::new(Api::load(&release_library("hydraulic_muscle_arm")).unwrap());
     let guid = fmi2_slave::guid::guid(&hydraulic_muscle_arm::INFO);
-    let cases: [(&str, bool, i32, f64); 4] = [
-        ("M-CAL, Dormand-Prince adaptive", false, SOLVER_DOPRI5, 0.0),
-        ("M-STIFF, RODAS adaptive", true, SOLVER_RODAS4, 0.0),
-        ("M-CAL, RK4 fixed 0.25 ms", false, SOLVER_RK4_FIXED, 2.5e-4),
-        ("M-STIFF, RODAS fixed 0.1 ms", true, SOLVER_RODAS4_FIXED, 1e-4),
+    let cases: [(&str, bool, i32, f64, bool); 5] = [
+        ("M-CAL, Dormand-Prince adaptive", false, SOLVER_DOPRI5, 0.0, false),
+        ("M-CAL, hysteresis on, Dormand-Prince adaptive", false, SOLVER_DOPRI5, 0.0, true),
+        ("M-STIFF, RODAS adaptive", true, SOLVER_RODAS4, 0.0, false),
+        ("M-CAL, RK4 fixed 0.25 ms", false, SOLVER_RK4_FIXED, 2.5e-4, false),
+        ("M-STIFF, RODAS fixed 0.1 ms", true, SOLVER_RODAS4_FIXED, 1e-4, false),
     ];
-    for (label, stiff, solver, h_fixed) in cases {
+    for (label, stiff, solver, h_fixed, friction) in cases {
         let mut fmu = Instance::new(Arc::clone(&api), "bench", &guid, "", false).unwrap();
         if stiff {
             for (name, value) in hydraulic_muscle_arm::parameter_sets::M_STIFF.values() {
@@ -34,6 +35,7 @@ fn bench(c: &mut Criterion) {
             fmu.set_real(&[H_FIXED], &[h_fixed]).unwrap();
         }
         fmu.set_integer(&[SOLVER], &[solver]).unwrap();
+        fmu.set_boolean(&[HYSTERESIS], &[friction]).unwrap();
         fmu.setup_experiment(0.0, None).unwrap();
         fmu.enter_initialization_mode().unwrap();
         fmu.exit_initialization_mode().unwrap();

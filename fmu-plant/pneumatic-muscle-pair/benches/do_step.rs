@@ -16,9 +16,12 @@ use std::sync::Arc;
 fn bench(c: &mut Criterion) {
     let api = Arc::new(Api::load(&release_library("pneumatic_muscle_pair")).unwrap());
     let guid = fmi2_slave::guid::guid(&pneumatic_muscle_pair::INFO);
-    for (label, set, valve) in
-        [("P-CAL", &P_CAL, VALVE_MPYE), ("P-NOM", &P_NOM, VALVE_MPYE), ("P-CAL, regulators", &P_CAL, VALVE_REGULATORS)]
-    {
+    for (label, set, valve, friction) in [
+        ("P-CAL", &P_CAL, VALVE_MPYE, false),
+        ("P-CAL, hysteresis on", &P_CAL, VALVE_MPYE, true),
+        ("P-NOM", &P_NOM, VALVE_MPYE, false),
+        ("P-CAL, regulators", &P_CAL, VALVE_REGULATORS, false),
+    ] {
         let mut fmu = Instance::new(Arc::clone(&api), "bench", &guid, "", false).unwrap();
         for (name, value) in set.values() {
             let v = pneumatic_muscle_pair::INFO.variable(name).unwrap();
@@ -27,6 +30,7 @@ fn bench(c: &mut Criterion) {
             }
         }
         fmu.set_integer(&[VALVE], &[valve]).unwrap();
+        fmu.set_boolean(&[HYSTERESIS], &[friction]).unwrap();
         fmu.setup_experiment(0.0, None).unwrap();
         fmu.enter_initialization_mode().unwrap();
         fmu.exit_initialization_mode().unwrap();

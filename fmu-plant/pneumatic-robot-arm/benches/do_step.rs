@@ -14,16 +14,21 @@ use std::sync::Arc;
 fn bench(c: &mut Criterion) {
     let api = Arc::new(Api::load(&release_library("pneumatic_robot_arm")).unwrap());
     let guid = fmi2_slave::guid::guid(&pneumatic_robot_arm::INFO);
-    for clamped in [false, true] {
+    for (clamped, friction) in [(false, false), (false, true), (true, false)] {
         let mut fmu = Instance::new(Arc::clone(&api), "bench", &guid, "", false).unwrap();
         fmu.set_boolean(&[CLAMP], &[clamped]).unwrap();
+        fmu.set_boolean(&[HYSTERESIS], &[friction]).unwrap();
         fmu.setup_experiment(0.0, None).unwrap();
         fmu.enter_initialization_mode().unwrap();
         fmu.exit_initialization_mode().unwrap();
         let mut k = 0u64;
         let mut out = [0.0; 6];
         let outputs = [Q[0], Q[1], P[0], P[1], P[2], P[3]];
-        let label = if clamped { "joints clamped" } else { "free" };
+        let label = match (clamped, friction) {
+            (true, _) => "joints clamped",
+            (false, true) => "free, hysteresis on",
+            (false, false) => "free",
+        };
         c.bench_function(&format!("plant ({label}): set u1..u4 + doStep 1 ms + get 6"), |b| {
             b.iter(|| {
                 let t = k as f64 * 1e-3;
