@@ -23,6 +23,19 @@ Conventions (all SI units, angles in rad):
 * The force law uses the GAUGE pressure (spec 5.3; the seed's absolute
   pressure is equivalent after moving p_atm*A(z) into the membrane term).
 
+The muscles' friction (docs/muscle-hysteresis.md, written from that page
+only): with the parameter ``hysteresis`` true (false, 0 or absent: off) the
+state gets two more entries, STATE_NAMES_HYST = STATE_NAMES + [H1, H2], one
+Dahl element per joint (N), the difference F_h,a - F_h,b of its pair::
+
+      dH_j/dt = ((F_c(p_a) + F_c(p_b)) v_j - |v_j| H_j) / delta_h,   v_j = r dq_j
+      F_c(p)  = F_h0 + a_h max(p, 0)          (p gauge)
+      tau_j  -= r H_j
+
+starting at 0 (start_state).  The muscle forces F1..F4 stay the ideal ones.
+Off, the state keeps its 12 entries and every operation is the one it was
+before.
+
 Only numpy/scipy are used.  Scalar helpers (leading underscore) are written
 with the math module because the integrator evaluates the right-hand side
 very often; the public helpers accept scalars or numpy arrays.
@@ -93,6 +106,11 @@ DEFAULTS = {
     "q1_start": 0.0,      # rad
     "q2_start": 0.0,      # rad
     "p_mean_start": 3.0e5,  # Pa GAUGE, mean pressure of each pair at start
+    # the muscles' friction (docs/muscle-hysteresis.md; the FMU's defaults), off
+    "hysteresis": False,  # a Dahl element per joint (True) or the ideal muscles
+    "F_h0": 2.0,          # N, Coulomb level of one muscle at zero gauge pressure
+    "a_h": 0.3e-4,        # m^2, growth of one muscle's level with its gauge pressure
+    "delta_h": 1.0e-3,    # m, presliding travel
 }
 
 # ISO 6358 reference conditions (ANR) and laminar limit (spec section 6)
@@ -108,6 +126,26 @@ ATOL = np.array([1e-12, 1e-12, 1e-10, 1e-10,
                  1e-6, 1e-6, 1e-6, 1e-6,
                  1e-12, 1e-12, 1e-12, 1e-12])
 RTOL = 1e-10
+
+# with the friction on: the two joints' Dahl states (N) appended
+STATE_NAMES_HYST = STATE_NAMES + ["H1", "H2"]
+ATOL_HYST = np.concatenate([ATOL, [1e-9, 1e-9]])
+
+
+def has_hysteresis(params):
+    """True if the muscles' friction is on (``hysteresis``; false, 0 or absent: off)."""
+    return bool(params.get("hysteresis", False))
+
+
+def _friction(params, name):
+    return params.get(name, DEFAULTS[name])
+
+
+def friction_level(params, p_a, p_b):
+    """Level (N) of one joint's Dahl element, F_c(p_a) + F_c(p_b) at the GAUGE
+    pressures of its two muscles, F_c(p) = F_h0 + a_h max(p, 0)."""
+    f0, a = _friction(params, "F_h0"), _friction(params, "a_h")
+    return (f0 + a * max(p_a, 0.0)) + (f0 + a * max(p_b, 0.0))
 
 
 def make_params(**overrides):
@@ -454,7 +492,8 @@ def _clamp1(u):
 
 
 def rhs(t, y, u, tau_ext, params):
-    """dy/dt for the 12 states [q1 q2 dq1 dq2 p1..p4 (abs) s1..s4].
+    """dy/dt for the 12 states [q1 q2 dq1 dq2 p1..p4 (abs) s1..s4]
+    (14 with the friction on: H1, H2 appended).
 
     u: 4 valve commands (clamped to [-1, 1]); tau_ext: 2 external joint
     torques (N m) that add to the joint torques.
@@ -477,6 +516,16 @@ def rhs(t, y, u, tau_ext, params):
             + float(tau_ext[0]))
     tau2 = (r * (F[2] - F[3]) - par["b_j"] * dq2 + _stop_torque(par, q2, dq2)
             + float(tau_ext[1]))
+    hyst = has_hysteresis(par)
+    if hyst:
+        # one Dahl element per joint, driven by muscle a's contraction speed r dq
+        H1, H2 = float(y[12]), float(y[13])
+        tau1 -= r * H1
+        tau2 -= r * H2
+        dh = _friction(par, "delta_h")
+        v1, v2 = r * dq1, r * dq2
+        dH1 = (friction_level(par, p[0] - patm, p[1] - patm) * v1 - abs(v1) * H1) / dh
+        dH2 = (friction_level(par, p[2] - patm, p[3] - patm) * v2 - abs(v2) * H2) / dh
 
     # M(q) q'' = tau - C(q, q') q' - G(q), solved in closed form (2x2)
     m11, m12, m22 = _mass_entries(par, q2)
@@ -501,6 +550,9 @@ def rhs(t, y, u, tau_ext, params):
     tv = par["tau_v"]
     ds = [(_clamp1(float(u[i])) - s[i]) / tv for i in range(4)]
 
+    if hyst:
+        return np.array([dq1, dq2, ddq1, ddq2, dp[0], dp[1], dp[2], dp[3],
+                         ds[0], ds[1], ds[2], ds[3], dH1, dH2])
     return np.array([dq1, dq2, ddq1, ddq2, dp[0], dp[1], dp[2], dp[3],
                      ds[0], ds[1], ds[2], ds[3]])
 
@@ -530,16 +582,18 @@ def pair_pressures(params, q_j, tau_j, p_mean):
 
 def start_state(params):
     """Initial state: at rest at (q1_start, q2_start), spools at 0, each pair's
-    pressures holding the gravity torque G_j(q_start) with mean p_mean_start."""
+    pressures holding the gravity torque G_j(q_start) with mean p_mean_start
+    (and, with the friction on, H1 = H2 = 0: no friction stored)."""
     q = (params["q1_start"], params["q2_start"])
     G = gravity(params, q)
     pm = params["p_mean_start"]
     p1, p2 = pair_pressures(params, q[0], G[0], pm)
     p3, p4 = pair_pressures(params, q[1], G[1], pm)
     pa = params["p_atm"]
-    return np.array([q[0], q[1], 0.0, 0.0,
-                     p1 + pa, p2 + pa, p3 + pa, p4 + pa,
-                     0.0, 0.0, 0.0, 0.0])
+    y = [q[0], q[1], 0.0, 0.0, p1 + pa, p2 + pa, p3 + pa, p4 + pa, 0.0, 0.0, 0.0, 0.0]
+    if has_hysteresis(params):
+        y += [0.0, 0.0]
+    return np.array(y)
 
 
 # ---------------------------------------------------------------------------
@@ -547,20 +601,23 @@ def start_state(params):
 # ---------------------------------------------------------------------------
 
 def run(params, u_of_t, hold, t_end, tau_ext=(0.0, 0.0), y0=None,
-        method="LSODA", rtol=RTOL, atol=ATOL):
+        method="LSODA", rtol=RTOL, atol=None):
     """Simulate with zero-order-hold inputs.
 
     u_of_t(t) -> 4 valve commands, evaluated at the start of each hold
     interval and kept constant within it.  tau_ext is a constant pair or a
     callable t -> pair (also held).  Each interval is integrated separately.
-    Returns (t, Y): t the n+1 sample times k*hold, Y the (n+1, 12) states.
+    Returns (t, Y): t the n+1 sample times k*hold, Y the (n+1, 12) states
+    ((n+1, 14) with the friction on; atol None: ATOL or ATOL_HYST).
     """
     n = int(round(t_end / hold))
     if abs(n * hold - t_end) > 1e-9 * max(1.0, abs(t_end)):
         raise ValueError("t_end must be a multiple of hold")
     y = start_state(params) if y0 is None else np.array(y0, dtype=float)
+    if atol is None:
+        atol = ATOL_HYST if has_hysteresis(params) else ATOL
     ts = np.arange(n + 1) * hold
-    Y = np.empty((n + 1, 12))
+    Y = np.empty((n + 1, len(y)))
     Y[0] = y
     for k in range(n):
         t0, t1 = ts[k], ts[k + 1]
@@ -581,7 +638,8 @@ def run(params, u_of_t, hold, t_end, tau_ext=(0.0, 0.0), y0=None,
 
 def outputs(params, y):
     """Output dict for one state (1-D) or many states ((N, 12) array):
-    q1, q2, dq1, dq2, p1..p4 (GAUGE, Pa), F1..F4 (N), x_tcp, y_tcp (m)."""
+    q1, q2, dq1, dq2, p1..p4 (GAUGE, Pa), F1..F4 (N), x_tcp, y_tcp (m);
+    for states with the friction ((N, 14)) also H1, H2 (N)."""
     Y = np.atleast_2d(np.asarray(y, dtype=float))
     k = params["r"] / params["l_n"]
     z0, pa = params["z0"], params["p_atm"]
@@ -593,6 +651,8 @@ def outputs(params, y):
         out[f"F{i + 1}"] = muscle_force(params, z[:, i], Y[:, 4 + i] - pa)
     x, yy = tcp(params, (Y[:, 0], Y[:, 1]))
     out["x_tcp"], out["y_tcp"] = x, yy
+    if Y.shape[1] == len(STATE_NAMES_HYST):
+        out["H1"], out["H2"] = Y[:, 12], Y[:, 13]
     if np.ndim(y) == 1:
         out = {key: float(v[0]) for key, v in out.items()}
     return out

@@ -18,8 +18,13 @@ def parameter_set(name, from_fmu=None):
         root = ET.parse(DIST / f"HydraulicMuscleArm.{name}.ssv").getroot()
     values = {}
     for p in root.find("ssv:Parameters", SSV).findall("ssv:Parameter", SSV):
-        real, integer = p.find("ssv:Real", SSV), p.find("ssv:Integer", SSV)
-        values[p.get("name")] = float(real.get("value")) if real is not None else int(integer.get("value"))
+        real, integer, boolean = p.find("ssv:Real", SSV), p.find("ssv:Integer", SSV), p.find("ssv:Boolean", SSV)
+        if real is not None:
+            values[p.get("name")] = float(real.get("value"))
+        elif integer is not None:
+            values[p.get("name")] = int(integer.get("value"))
+        else:
+            values[p.get("name")] = boolean.get("value") in ("true", "1")
     return values
 
 
@@ -28,6 +33,8 @@ def apply(fmu, vr, md, values):
     for name, value in values.items():
         if types[name] == "Integer":
             fmu.setInteger([vr[name]], [int(value)])
+        elif types[name] == "Boolean":
+            fmu.setBoolean([vr[name]], [bool(value)])
         else:
             fmu.setReal([vr[name]], [float(value)])
 

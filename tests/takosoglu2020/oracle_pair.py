@@ -53,6 +53,20 @@ valve = 2) keeps its states constant and is not handed to the integrator, so wit
 element neutral the full model integrates exactly the 5-state system with the same
 floating-point operations: it reproduces `run` bit for bit (a self-check).
 
+The muscles' friction (docs/muscle-hysteresis.md, written from that page only)
+-------------------------------------------------------------------------------
+With `hysteresis` true (false, 0 or absent: off) the full state gets a twelfth entry,
+STATE_NAMES_HYST = STATE_NAMES_FULL + ("H",): H = F_h,1 - F_h,2 [N], the difference of the
+two muscles' Dahl friction forces, lumped into one element ("Lumping" and "Where it enters
+each plant" on that page):
+    dH/dt  = ((F_c(p1 - p_atm) + F_c(p2 - p_atm)) v - |v| H) / delta_h,   v = r_a cos(phi) omega
+    F_c(p) = F_h0 + a_h max(p, 0)         (p gauge; F_h0 [N], a_h [m^2], delta_h [m])
+    J domega/dt = r_a cos(phi) (F1 - F2) - r_a cos(phi) H - b_v omega + tau_load
+H starts at 0 when initialization ends (start_state). The ideal forces F1, F2 are unchanged
+(the friction is taken off the pair's pull, not off each force). Off, the state keeps its 11
+entries and every operation is the one it was before. The 5-state functions (rhs,
+steady_state, run) have no friction and refuse it.
+
 Readings chosen where the docs leave something open:
   * valve = 1: the regulator states take no part; the docs' Start does not set them. Here
     p_Ri = p_i (unobservable).
@@ -168,6 +182,11 @@ P_NOM = {
     "tau_r": 0.020,          # s, first-order pressure response of each regulator
     "C_reg": 2.72e-8,        # m^3/(s Pa), regulator restriction (the MPYE's C_max)
     "p_start": 2.5e5,        # Pa GAUGE, pressure the pair rests at in valve mode 2
+    # the muscles' friction (docs/muscle-hysteresis.md; the FMU's defaults), off
+    "hysteresis": False,     # the Dahl element of the pair on (True) or the ideal muscles
+    "F_h0": 2.0,             # N, Coulomb level of one muscle at zero gauge pressure
+    "a_h": 0.3e-4,           # m^2, growth of one muscle's level with its gauge pressure
+    "delta_h": 1e-3,         # m, presliding travel
 }
 
 # --------------------------------------------------------------------------------------
@@ -439,10 +458,10 @@ def balance_angle(params, p1, p2):
 
 
 def _require_five_states(params, what):
-    """The 5-state functions (rhs, steady_state, run) know no line, filter or regulators."""
-    if has_line(params) or has_filter(params) or valve_mode(params) != 1:
-        raise ValueError(f"{what}: the 5-state model has no line, sensor filter or regulators "
-                         "(V_line > 0, tau_f > 0 or valve = 2); use start_state / simulate / run_full")
+    """The 5-state functions (rhs, steady_state, run) know no line, filter, regulators or friction."""
+    if has_line(params) or has_filter(params) or valve_mode(params) != 1 or has_hysteresis(params):
+        raise ValueError(f"{what}: the 5-state model has no line, sensor filter, regulators or friction "
+                         "(V_line > 0, tau_f > 0, valve = 2 or hysteresis); use start_state / simulate / run_full")
 
 
 def steady_state(params, u=None):
@@ -548,6 +567,9 @@ def outputs(params, y):
 # ======================================================================================
 STATE_NAMES_FULL = ("phi", "omega", "p1", "p2", "s", "pL1", "pL2", "phi1", "phim", "pR1", "pR2")
 IDX = {name: i for i, name in enumerate(STATE_NAMES_FULL)}
+# with the friction on (docs/muscle-hysteresis.md): H, the pair's Dahl state, appended
+STATE_NAMES_HYST = STATE_NAMES_FULL + ("H",)
+IDX_H = len(STATE_NAMES_FULL)
 OUTPUT_NAMES = ("phi", "phi_m", "omega", "p1", "p2", "s", "F1", "F2", "mdot1", "mdot2")
 
 
@@ -566,12 +588,35 @@ def has_filter(params):
     return params.get("tau_f", 0.0) > 0.0
 
 
+def has_hysteresis(params):
+    """True if the muscles' friction is on (parameter `hysteresis`; false, 0 or absent: off)."""
+    return bool(params.get("hysteresis", False))
+
+
+def n_states(params):
+    """Length of the full state: 11 (STATE_NAMES_FULL), 12 with the friction (STATE_NAMES_HYST)."""
+    return len(STATE_NAMES_HYST) if has_hysteresis(params) else len(STATE_NAMES_FULL)
+
+
+def _friction(params, name):
+    return params.get(name, P_NOM[name])
+
+
+def friction_level(params, p1, p2):
+    """Level of the pair's Dahl element [N]: F_c(p1 - p_atm) + F_c(p2 - p_atm) at ABSOLUTE
+    p1, p2, with F_c(p) = F_h0 + a_h max(p, 0) (docs/muscle-hysteresis.md)."""
+    f0, a = _friction(params, "F_h0"), _friction(params, "a_h")
+    pa = params["p_atm"]
+    return (f0 + a * max(p1 - pa, 0.0)) + (f0 + a * max(p2 - pa, 0.0))
+
+
 def active_states(params):
     """Indices (into STATE_NAMES_FULL) of the states that evolve for this parameter set.
 
     A switched-off element keeps its states constant and takes no part (docs section 2),
     so only these are handed to the integrator: with every element neutral (P-NOM) they
-    are exactly [phi, omega, p1, p2, s], the 5-state model.
+    are exactly [phi, omega, p1, p2, s], the 5-state model. With the friction on, the
+    pair's Dahl state IDX_H (STATE_NAMES_HYST) is appended.
     """
     idx = [0, 1, 2, 3]
     if valve_mode(params) == 1:
@@ -582,6 +627,8 @@ def active_states(params):
         idx += [7, 8]
     if valve_mode(params) == 2:
         idx += [9, 10]
+    if has_hysteresis(params):
+        idx.append(IDX_H)
     return idx
 
 
@@ -619,6 +666,12 @@ def validate(params):
             bad("tau_r", "must be > 0")
         if not params["C_reg"] > 0.0:
             bad("C_reg", "must be > 0")
+    if has_hysteresis(params):
+        if not _friction(params, "delta_h") > 0.0:
+            bad("delta_h", "must be > 0 with the friction on")
+        for name in ("F_h0", "a_h"):
+            if not _friction(params, name) >= 0.0:
+                bad(name, "must be >= 0")
 
 
 def _inputs(params, v):
@@ -710,6 +763,11 @@ def rhs_full(t, y, inp, params):
     dp2 = chi / V2 * (RT * m2 - p2 * dV2)
 
     d = [omega, domega, dp1, dp2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    if has_hysteresis(params):                                              # muscle-hysteresis.md
+        H = y[IDX_H]
+        v = r_a * cphi * omega                  # contraction speed of muscle 1
+        d[1] = (tau - r_a * cphi * H - params["b_v"] * omega + params.get("tau_load", 0.0)) / params["J"]
+        d.append((friction_level(params, p1, p2) * v - abs(v) * H) / _friction(params, "delta_h"))
     if valve_mode(params) == 1:
         d[4] = (spool_command(u) - s) / params["tau_v"]                    # section 2 "Valve"
     else:
@@ -781,12 +839,18 @@ def start_state(params, u=None, p_start=None):
         return force(params, l1, p1) - force(params, l2, p2)
 
     phi = _bisect_to_last_bit(g, -0.5 * math.pi, 0.5 * math.pi, name, value)
+    if has_hysteresis(params):          # the friction starts at zero: nothing stored
+        return np.array([phi, 0.0, p1, p2, s, p1, p2, phi, phi, pr1, pr2, 0.0])
     return np.array([phi, 0.0, p1, p2, s, p1, p2, phi, phi, pr1, pr2])
 
 
 def default_atol_full(params=None):
-    """Absolute tolerances for STATE_NAMES_FULL: 1e-12 rad, rad/s, 1; 1e-6 Pa."""
-    return np.array([1e-12, 1e-12, 1e-6, 1e-6, 1e-12, 1e-6, 1e-6, 1e-12, 1e-12, 1e-6, 1e-6])
+    """Absolute tolerances for STATE_NAMES_FULL: 1e-12 rad, rad/s, 1; 1e-6 Pa (and 1e-9 N for
+    the friction state H when `params` has it on)."""
+    atol = [1e-12, 1e-12, 1e-6, 1e-6, 1e-12, 1e-6, 1e-6, 1e-12, 1e-12, 1e-6, 1e-6]
+    if params is not None and has_hysteresis(params):
+        atol.append(1e-9)
+    return np.array(atol)
 
 
 def simulate(params, inputs, t_points, y0=None, *, method="LSODA", rtol=1e-10, atol=None,
@@ -803,7 +867,8 @@ def simulate(params, inputs, t_points, y0=None, *, method="LSODA", rtol=1e-10, a
       merge=False restarts solve_ivp in every interval, exactly like `run`.
     Only the active states (active_states) are integrated; the others stay constant.
 
-    Returns (t, Y): t = t_points as an array, Y of shape (len(t), 11), row k at t_k.
+    Returns (t, Y): t = t_points as an array, Y of shape (len(t), 11), row k at t_k
+    (12 columns with the friction on, STATE_NAMES_HYST).
     """
     validate(params)
     t = np.asarray(t_points, dtype=float)
@@ -813,11 +878,13 @@ def simulate(params, inputs, t_points, y0=None, *, method="LSODA", rtol=1e-10, a
     if y0 is None:
         y0 = start_state(params)
     y = np.array(y0, dtype=float)
-    if y.shape != (11,):
-        raise ValueError("y0 must be a full state of 11 entries (STATE_NAMES_FULL)")
+    ns = n_states(params)
+    if y.shape != (ns,):
+        raise ValueError(f"y0 must be a full state of {ns} entries "
+                         f"({'STATE_NAMES_HYST' if ns == 12 else 'STATE_NAMES_FULL'})")
     if atol is None:
         atol = default_atol_full(params)
-    atol = np.broadcast_to(np.asarray(atol, dtype=float), (11,))
+    atol = np.broadcast_to(np.asarray(atol, dtype=float), (ns,))
     idx = active_states(params)
     atol_a = atol[idx]
     if callable(inputs):
@@ -827,7 +894,7 @@ def simulate(params, inputs, t_points, y0=None, *, method="LSODA", rtol=1e-10, a
             raise ValueError("one input value per interval expected")
         inp = [_inputs(params, v) for v in inputs]
 
-    Y = np.empty((n + 1, 11))
+    Y = np.empty((n + 1, ns))
     Y[0] = y
     k = 0
     while k < n:
@@ -877,7 +944,8 @@ def outputs_full(params, y):
     (0 with valve = 2), F1, F2 [N], mdot1, mdot2 [kg/s] (net flows INTO THE MUSCLES, i.e.
     through the line with one). Extra, not FMU outputs: pL1, pL2, pR1, pR2 [Pa gauge] (the
     line and regulator pressures, constant when the element is off) and mdot_v1, mdot_v2
-    (the valve's / regulators' net flows into the ports).
+    (the valve's / regulators' net flows into the ports); with the friction on also H [N],
+    the pair's Dahl state (F1, F2 stay the ideal muscle forces).
     """
     y = [float(v) for v in y]
     phi, omega, p1, p2 = y[0], y[1], y[2], y[3]
@@ -901,7 +969,7 @@ def outputs_full(params, y):
         "pR2": y[10] - pa,
         "mdot_v1": mv1,
         "mdot_v2": mv2,
-    }
+    } | ({"H": y[IDX_H]} if has_hysteresis(params) else {})
 
 
 def record(params, Y):

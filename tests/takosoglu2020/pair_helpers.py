@@ -16,8 +16,13 @@ def parameter_set(name):
     root = ET.parse(DIST / f"PneumaticMusclePair.{name}.ssv").getroot()
     values = {}
     for p in root.find("ssv:Parameters", SSV).findall("ssv:Parameter", SSV):
-        real, integer = p.find("ssv:Real", SSV), p.find("ssv:Integer", SSV)
-        values[p.get("name")] = float(real.get("value")) if real is not None else int(integer.get("value"))
+        real, integer, boolean = p.find("ssv:Real", SSV), p.find("ssv:Integer", SSV), p.find("ssv:Boolean", SSV)
+        if real is not None:
+            values[p.get("name")] = float(real.get("value"))
+        elif integer is not None:
+            values[p.get("name")] = int(integer.get("value"))
+        else:
+            values[p.get("name")] = boolean.get("value") in ("true", "1")
     return values
 
 
@@ -29,6 +34,8 @@ def start(pkg, values=None, name="pair"):
     for k, v in (values or {}).items():
         if types[k] == "Integer":
             fmu.setInteger([pkg.vr[k]], [int(v)])
+        elif types[k] == "Boolean":
+            fmu.setBoolean([pkg.vr[k]], [bool(v)])
         else:
             fmu.setReal([pkg.vr[k]], [float(v)])
     fmu.enterInitializationMode()
