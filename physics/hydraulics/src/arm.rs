@@ -383,12 +383,10 @@ impl HydraulicArm {
         let force = p.max(0.0) * m.effective_area.max(0.0);
         let (stop, _, _) = self.stop(theta, omega);
         // The friction takes F_h off the muscles' pull.
-        let torque = (force - y[F_H]) * m.stroke_rate
-            - self.gravity_moment * m.cos
-            - self.b_v * omega
-            - self.tau_c * (omega / self.w_eps).tanh()
-            + stop
-            + tau_load;
+        let torque =
+            (force - y[F_H]) * m.stroke_rate - self.gravity_moment * m.cos - self.b_v * omega - self.tau_c * (omega / self.w_eps).tanh()
+                + stop
+                + tau_load;
         let (flow, q_v) = match self.ports {
             Ports::Muscles => {
                 let f = self.valve.flow(x_v, p);

@@ -77,12 +77,7 @@ impl Friction {
             return Rate { value: 0.0, d_force: 0.0, d_speed: 0.0, d_level: 0.0 };
         }
         let k = 1.0 / self.delta_h;
-        Rate {
-            value: (level * v - v.abs() * force) * k,
-            d_force: -v.abs() * k,
-            d_speed: (level - v.signum() * force) * k,
-            d_level: v * k,
-        }
+        Rate { value: (level * v - v.abs() * force) * k, d_force: -v.abs() * k, d_speed: (level - v.signum() * force) * k, d_level: v * k }
     }
 }
 

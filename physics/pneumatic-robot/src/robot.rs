@@ -26,8 +26,8 @@
 
 use crate::drive::Drive;
 use crate::pair::Stops;
-use nalgebra::SMatrix;
 use mckibben::hysteresis::{self, Friction};
+use nalgebra::SMatrix;
 use parameters::{Declared, Meta, Parameter, Violation, field, flag};
 use pneumatics::chamber::pressure_rate;
 use two_link::{Dynamics, Links};
@@ -198,7 +198,8 @@ impl Robot {
             let mut tau = [0.0; 2];
             for j in 0..2 {
                 // The friction H_j takes off muscle a's pull.
-                tau[j] = d.pair.torque(m.force[2 * j] - y[FRICTION + j], m.force[2 * j + 1]) + par.stops.torque(q[j], dq[j]) - par.b_j * dq[j]
+                tau[j] = d.pair.torque(m.force[2 * j] - y[FRICTION + j], m.force[2 * j + 1]) + par.stops.torque(q[j], dq[j])
+                    - par.b_j * dq[j]
                     + inputs.tau_ext[j];
                 // Muscle a contracts at l_n dz_a/dt = r q̇.
                 let level = par.friction.level(y[P + 2 * j] - d.p_atm()) + par.friction.level(y[P + 2 * j + 1] - d.p_atm());
