@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydraulicMuscleArm" guid="{20cde34c-b606-5344-a790-f098c9ab7be8}" description="One-degree-of-freedom arm lifting 4.54 kg with six parallel oil-hydraulic McKibben muscles and one servovalve (Meller et al. 2018); states theta, omega, p_m, x_v" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydraulicMuscleArm" guid="{cbe67be7-e178-5d7c-8d9c-f1cbcde9e168}" description="One-degree-of-freedom arm lifting 4.54 kg with six parallel oil-hydraulic McKibben muscles and one servovalve (Meller et al. 2018); states theta, omega, p_m, x_v" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HydraulicMuscleArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -232,6 +232,12 @@
     </ScalarVariable>
     <ScalarVariable name="delta_h" valueReference="51" description="Presliding travel of the friction: after a reversal the friction crosses over within a few delta_h of contraction" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="1" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_supply" valueReference="52" description="Supply gauge pressure while use_p_supply is true (a supply disturbance); its start is the default of p_s. Ignored while use_p_supply is false" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" min="1000" max="100000000" nominal="100000" start="760000"/>
+    </ScalarVariable>
+    <ScalarVariable name="use_p_supply" valueReference="53" description="true: the supply is the input p_supply, at every step and at initialization; false (default): the parameter p_s" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

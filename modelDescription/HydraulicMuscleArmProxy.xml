@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydraulicMuscleArmProxy" guid="{df3cbeb8-1813-590e-8108-a41feaa458f7}" description="The HydraulicMuscleArm interface answered by a test bench over UDP (hardware in the loop)" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydraulicMuscleArmProxy" guid="{da2ddf2a-52ea-5fe3-904d-c0216171dacd}" description="The HydraulicMuscleArm interface answered by a test bench over UDP (hardware in the loop)" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HydraulicMuscleArmProxy" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -108,6 +108,9 @@
     </ScalarVariable>
     <ScalarVariable name="tau_load" valueReference="20" description="External torque on the joint, positive lifting the arm (a disturbance; 0 by default). Set before initialization ends, the arm starts at rest under it (from the bench)" causality="input" variability="continuous">
       <Real unit="N.m" min="-10000" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_supply" valueReference="21" description="Supply gauge pressure while use_p_supply is true (a supply disturbance); its start is the default of p_s. Ignored while use_p_supply is false (from the bench)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" min="1000" max="100000000" nominal="100000" start="760000"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

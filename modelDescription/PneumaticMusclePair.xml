@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMusclePair" guid="{2c342b5f-394b-5f77-b15c-88f67eaee9d2}" description="Pivot arm driven by an antagonistic pair of pneumatic McKibben muscles (PAM-20-330) through one 5/3 proportional flow valve or two pressure regulators (Takosoglu 2020); states phi, omega, p1, p2, s" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMusclePair" guid="{0d2b7e1e-c7a2-570d-85e3-09e0750d4699}" description="Pivot arm driven by an antagonistic pair of pneumatic McKibben muscles (PAM-20-330) through one 5/3 proportional flow valve or two pressure regulators (Takosoglu 2020); states phi, omega, p1, p2, s" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PneumaticMusclePair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -239,6 +239,12 @@
     </ScalarVariable>
     <ScalarVariable name="delta_h" valueReference="53" description="Presliding travel of the friction: after a reversal the friction crosses over within a few delta_h of contraction" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_supply" valueReference="54" description="Supply gauge pressure while use_p_supply is true (a supply disturbance); its start is the default of p_s. Ignored while use_p_supply is false" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" min="1000" max="500000" nominal="100000" start="500000"/>
+    </ScalarVariable>
+    <ScalarVariable name="use_p_supply" valueReference="55" description="true: the supply is the input p_supply, at every step and at initialization; false (default): the parameter p_s" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

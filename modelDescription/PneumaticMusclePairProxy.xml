@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMusclePairProxy" guid="{36163343-43ff-5a0a-8748-ebfd8f3d8630}" description="The PneumaticMusclePair interface answered by a test bench over UDP (hardware in the loop)" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMusclePairProxy" guid="{7b8f6595-8959-5526-bcbf-bb4549af4fe0}" description="The PneumaticMusclePair interface answered by a test bench over UDP (hardware in the loop)" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PneumaticMusclePairProxy" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -117,6 +117,9 @@
     </ScalarVariable>
     <ScalarVariable name="tau_load" valueReference="23" description="External torque on the arm, positive towards positive phi (a disturbance; 0 by default). The pair starts at its rest without it: a load set before initialization ends acts from the first step (from the bench)" causality="input" variability="continuous">
       <Real unit="N.m" min="-10000" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_supply" valueReference="24" description="Supply gauge pressure while use_p_supply is true (a supply disturbance); its start is the default of p_s. Ignored while use_p_supply is false (from the bench)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" min="1000" max="500000" nominal="100000" start="500000"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

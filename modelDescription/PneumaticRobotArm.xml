@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticRobotArm" guid="{9cde8323-4dcd-5a22-ab79-fbcdd5ca2086}" description="Two-axis planar robot driven by four pneumatic muscles in two antagonistic pairs, each muscle with its own 3/3 proportional valve (Hildebrandt et al. 2005); states q, dq, four pressures, four spools" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticRobotArm" guid="{2e20c322-ee3e-567d-8d8d-2e5b69140b72}" description="Two-axis planar robot driven by four pneumatic muscles in two antagonistic pairs, each muscle with its own 3/3 proportional valve (Hildebrandt et al. 2005); states q, dq, four pressures, four spools" author="McKibben muscle FMUs" version="0.2.0" copyright="Copyright (c) 2026 the McKibben muscle FMUs authors" license="MIT OR Apache-2.0 (the texts: documentation/licenses/ of this FMU)" generationTool="fmi2-slave 0.2.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PneumaticRobotArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -319,6 +319,12 @@
     </ScalarVariable>
     <ScalarVariable name="delta_h" valueReference="80" description="Presliding travel of the friction: after a reversal the friction crosses over within a few delta_h of contraction" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_supply" valueReference="81" description="Supply gauge pressure while use_p_supply is true (a supply disturbance); its start is the default of p_s. Ignored while use_p_supply is false" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" min="10000" max="1000000" nominal="100000" start="600000"/>
+    </ScalarVariable>
+    <ScalarVariable name="use_p_supply" valueReference="82" description="true: the supply is the input p_supply, at every step and at initialization; false (default): the parameter p_s" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -15,10 +15,12 @@
 //! - a failed step leaves the state at the start of the step and returns
 //!   fmi2Discard, so that the master can retry with a shorter step;
 //! - FMU-state snapshots of the integration state, checked on restore;
-//! - sensor noise and resolution on the measured outputs ([`sensors`]).
+//! - sensor noise and resolution on the measured outputs ([`sensors`]);
+//! - the supply pressure as an input beside the parameter ([`supply`]).
 #![forbid(unsafe_code)]
 
 pub mod sensors;
+pub mod supply;
 
 use fmi2_slave::{Experiment, Integration, Model, ModelError, ModelInfo, Restored, SnapshotError, StateReader, StateWriter, Values};
 use ode::{IntegrationError, Tolerance};

@@ -43,8 +43,14 @@ pub type Plant = Continuous<Arm, { plant::N }>;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Arm;
 
+/// The arm with the supply of the input `p_supply` when `use_p_supply` is
+/// on (the valve's flows and the start's holding-pressure check see it).
+fn supplied(arm: &HydraulicArm, v: &Values) -> HydraulicArm {
+    if v.boolean(USE_P_SUPPLY) { arm.with_supply(v.real(P_SUPPLY)) } else { *arm }
+}
+
 fn write_outputs(arm: &HydraulicArm, y: &State, v: &mut Values) {
-    let o = arm.observe(y);
+    let o = supplied(arm, v).observe(y);
     let q = 2.0 * PI / v.integer(ENC_COUNTS) as f64;
     v.set_real(THETA, y[plant::THETA]);
     v.set_real(THETA_ENC, (y[plant::THETA] / q).round() * q);
@@ -113,6 +119,7 @@ impl ContinuousPlant<{ plant::N }> for Arm {
     /// initialization ends. (Inputs change during a run, so this is checked
     /// here and not in `validate`, which also judges restored states.)
     fn start(arm: &HydraulicArm, v: &Values) -> Result<State, ModelError> {
+        let arm = &supplied(arm, v);
         let (start, tau_load) = (v.real(THETA_START), v.real(TAU_LOAD));
         let p_hold = arm.holding_pressure_under(start, tau_load);
         let p_s = arm.supply();
@@ -162,7 +169,7 @@ impl ContinuousPlant<{ plant::N }> for Arm {
         h_next: &mut f64,
         tolerance: &Tolerance<{ plant::N }>,
     ) -> Result<(), IntegrationError> {
-        let sys = Driven { arm, u: v.real(U_V), tau_load: v.real(TAU_LOAD) };
+        let sys = Driven { arm: &supplied(arm, v), u: v.real(U_V), tau_load: v.real(TAU_LOAD) };
         let substeps = ((h / v.real(H_FIXED)) * (1.0 - 1e-12)).ceil().max(1.0) as u32;
         match v.integer(SOLVER) {
             SOLVER_RODAS4 => ode::rodas4(&sys, y, h, h_next, tolerance, Limits::default()),

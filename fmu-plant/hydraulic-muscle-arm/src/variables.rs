@@ -5,7 +5,7 @@
 //! (see docs/meller2018.md for their sources); the FMU adds its inputs,
 //! outputs and the parameters of its integration and sensors.
 
-use fmi2_plant::sensors;
+use fmi2_plant::{sensors, supply};
 use fmi2_slave::units::display;
 use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 use hydraulics::PlantParameters;
@@ -70,7 +70,9 @@ pub const SD_THETA_ENC: Vr = TAU_LOAD + 3;
 pub const SD_P_M: Vr = TAU_LOAD + 4;
 pub const RES_P_M: Vr = TAU_LOAD + 5;
 pub const HYSTERESIS: Vr = RES_P_M + 1;
-pub const COUNT: usize = HYSTERESIS as usize + PHYSICS.1.len();
+pub const P_SUPPLY: Vr = HYSTERESIS + PHYSICS.1.len() as Vr;
+pub const USE_P_SUPPLY: Vr = P_SUPPLY + 1;
+pub const COUNT: usize = USE_P_SUPPLY as usize + 1;
 
 /// Values of `load`: what the valve's port A feeds.
 pub const LOAD_MUSCLES: i32 = 0;
@@ -185,4 +187,5 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
             .source("[ASSUMED] 12 bits over 10 bar"),
     ])
     .parameters(PHYSICS.1)
+    .variables(&supply::variables(P_SUPPLY, PlantParameters::M_CAL.valve.p_s, 1e3, 1e8))
     .done();

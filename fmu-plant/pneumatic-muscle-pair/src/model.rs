@@ -73,6 +73,12 @@ pub type Plant = Continuous<Pair, N>;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Pair;
 
+/// The pair with the supply of the input `p_supply` when `use_p_supply`
+/// is on (valve, regulators and the state of rest at the start see it).
+fn supplied(pair: &MusclePair, v: &Values) -> MusclePair {
+    if v.boolean(USE_P_SUPPLY) { pair.with_supply(v.real(P_SUPPLY)) } else { *pair }
+}
+
 fn start_error(v: &Values, why: &str) -> ModelError {
     match v.integer(VALVE) {
         VALVE_REGULATORS => ModelError::parameter("p_start", v.real(P_START), &format!("no state of rest: {why}")),
@@ -152,7 +158,7 @@ impl ContinuousPlant<N> for Pair {
 
     /// The state of rest, from parameters that passed `validate`.
     fn start(pair: &MusclePair, v: &Values) -> Result<State, ModelError> {
-        steady_state(pair, rest(v)).map_err(|e| start_error(v, &e))
+        steady_state(&supplied(pair, v), rest(v)).map_err(|e| start_error(v, &e))
     }
 
     fn integrate(
@@ -164,6 +170,7 @@ impl ContinuousPlant<N> for Pair {
         tolerance: &Tolerance<N>,
     ) -> Result<(), IntegrationError> {
         let command = Command { u: v.real(U), p1_cmd: v.real(P1_CMD), p2_cmd: v.real(P2_CMD) };
+        let pair = &supplied(pair, v);
         let sys = Driven { pair, setpoint: pair.setpoint(&command), tau_load: v.real(TAU_LOAD) };
         ode::dopri5(&sys, y, h, h_next, tolerance, LIMITS).map(|_| ())
     }
@@ -175,6 +182,7 @@ impl ContinuousPlant<N> for Pair {
     });
 
     fn write_outputs(pair: &MusclePair, y: &State, v: &mut Values) {
+        let pair = &supplied(pair, v);
         let o = pair.observe(y);
         v.set_real(PHI, y[pair::PHI]);
         v.set_real(PHI_M, o.phi_m);

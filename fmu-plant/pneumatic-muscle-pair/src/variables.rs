@@ -4,7 +4,7 @@
 //! their defaults the set P-CAL (see docs/takosoglu2020.md for their
 //! sources); the FMU adds its inputs, outputs, start and tolerance.
 
-use fmi2_plant::sensors;
+use fmi2_plant::{sensors, supply};
 use fmi2_slave::units::display;
 use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 use muscle_pair::PairParameters;
@@ -64,7 +64,9 @@ pub const NOISE_SEED: Vr = TAU_LOAD + 2;
 pub const SD_PHI_M: Vr = TAU_LOAD + 3;
 pub const RES_PHI_M: Vr = TAU_LOAD + 4;
 pub const HYSTERESIS: Vr = RES_PHI_M + 1;
-pub const COUNT: usize = HYSTERESIS as usize + FRICTION.len();
+pub const P_SUPPLY: Vr = HYSTERESIS + FRICTION.len() as Vr;
+pub const USE_P_SUPPLY: Vr = P_SUPPLY + 1;
+pub const COUNT: usize = USE_P_SUPPLY as usize + 1;
 
 /// The pair's table around `u_start`, which the FMU numbered before the
 /// valve mode and the elements added with it, and the friction, added
@@ -169,4 +171,5 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
             .source("[ASSUMED] 0.02 deg"),
     ])
     .parameters(FRICTION)
+    .variables(&supply::variables(P_SUPPLY, PairParameters::P_CAL.valve.p_s, 1e3, 5e5))
     .done();

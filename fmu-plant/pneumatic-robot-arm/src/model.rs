@@ -45,6 +45,12 @@ pub type Plant = Continuous<Arm, { plant::N }>;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Arm;
 
+/// The robot with the supply of the input `p_supply` when `use_p_supply`
+/// is on (the valves' flows see it; the muscles' forces do not depend on it).
+fn supplied(robot: &Robot, v: &Values) -> Robot {
+    if v.boolean(USE_P_SUPPLY) { robot.with_supply(v.real(P_SUPPLY)) } else { *robot }
+}
+
 /// The robot's physics and whether its joints are clamped.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Physics {
@@ -190,7 +196,8 @@ impl ContinuousPlant<{ plant::N }> for Arm {
         let q = [v.real(Q_START[0]), v.real(Q_START[1])];
         let p_mean = v.real(P_MEAN_START);
         // The clamp holds any torque: every muscle starts at the mean.
-        Ok(if physics.clamped { physics.robot.with_pressures(q, [p_mean; 4]) } else { physics.robot.at_rest(q, p_mean).state })
+        let robot = supplied(&physics.robot, v);
+        Ok(if physics.clamped { robot.with_pressures(q, [p_mean; 4]) } else { robot.at_rest(q, p_mean).state })
     }
 
     fn integrate(
@@ -203,7 +210,7 @@ impl ContinuousPlant<{ plant::N }> for Arm {
     ) -> Result<(), IntegrationError> {
         let inputs =
             Inputs { u: [v.real(U[0]), v.real(U[1]), v.real(U[2]), v.real(U[3])], tau_ext: [v.real(TAU_EXT[0]), v.real(TAU_EXT[1])] };
-        let sys = Driven { robot: &physics.robot, inputs, clamped: physics.clamped };
+        let sys = Driven { robot: &supplied(&physics.robot, v), inputs, clamped: physics.clamped };
         let limits = Limits { max_steps: MAX_STEPS, ..Limits::default() };
         ode::dopri5(&sys, y, h, h_next, tolerance, limits).map(|_| ())
     }

@@ -5,7 +5,7 @@
 //! their defaults the set H-SPEC (docs/hildebrandt2005.md gives their
 //! sources).
 
-use fmi2_plant::sensors;
+use fmi2_plant::{sensors, supply};
 use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 use parameters::{Declared, Parameter};
 use pneumatic_robot::RobotParameters;
@@ -64,7 +64,9 @@ pub const SD_Q_ENC: Vr = RTOL + 3;
 pub const SD_TAU: Vr = RTOL + 4;
 pub const RES_TAU: Vr = RTOL + 5;
 pub const HYSTERESIS: Vr = RES_TAU + 1;
-pub const COUNT: usize = HYSTERESIS as usize + OWN.1.len();
+pub const P_SUPPLY: Vr = HYSTERESIS + OWN.1.len() as Vr;
+pub const USE_P_SUPPLY: Vr = P_SUPPLY + 1;
+pub const COUNT: usize = USE_P_SUPPLY as usize + 1;
 
 const fn input(vr: Vr, name: &'static str, start: f64, unit: &'static str, text: &'static str) -> Variable {
     Variable::real(vr, name).input(start).unit(unit).describe(text)
@@ -172,4 +174,5 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
             .source("[ASSUMED]"),
     ])
     .parameters(OWN.1)
+    .variables(&supply::variables(P_SUPPLY, Drive::H_SPEC.p_s, 1e4, 1e6))
     .done();

@@ -313,6 +313,12 @@ impl HydraulicArm {
         self.friction.rate(y[F_H], stroke_rate * y[OMEGA], level)
     }
 
+    /// The same arm with the supply gauge pressure `p_s` (the plant's
+    /// input `p_supply`, when it is used).
+    pub fn with_supply(self, p_s: f64) -> HydraulicArm {
+        HydraulicArm { valve: Valve { p_s, ..self.valve }, ..self }
+    }
+
     /// The supply gauge pressure p_s.
     pub fn supply(&self) -> f64 {
         self.valve.p_s

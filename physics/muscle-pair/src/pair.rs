@@ -144,6 +144,12 @@ impl MusclePair {
         }
     }
 
+    /// The same pair with the supply gauge pressure `p_s` (valve and
+    /// regulators; the plant's input `p_supply`, when it is used).
+    pub fn with_supply(self, p_s: f64) -> MusclePair {
+        MusclePair { p_s, valve: self.valve.with_supply(self.p_atm + p_s), ..self }
+    }
+
     /// Whether the muscles have friction (the state H moves).
     pub fn has_friction(&self) -> bool {
         self.friction.on

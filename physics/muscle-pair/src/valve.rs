@@ -91,6 +91,11 @@ impl Mpye {
     pub fn supply(&self) -> f64 {
         self.p_sup
     }
+
+    /// The same valve with the supply at the absolute pressure `p_sup`.
+    pub fn with_supply(self, p_sup: f64) -> Mpye {
+        Mpye { p_sup, ..self }
+    }
 }
 
 /// The root of a non-increasing function on [lo, hi] with f(lo) ≥ 0 ≥

@@ -169,6 +169,15 @@ impl Robot {
         Robot { parameters: *parameters, dynamics: Dynamics::new(&parameters.links) }
     }
 
+    /// The same robot with the supply gauge pressure `p_s` (the plant's
+    /// input `p_supply`, when it is used).
+    pub fn with_supply(mut self, p_s: f64) -> Robot {
+        let d = &mut self.parameters.drive;
+        d.p_s = p_s;
+        d.ports.p_supply = p_s + d.ports.p_atm;
+        self
+    }
+
     fn muscles(&self, y: &State) -> Muscles {
         let d = &self.parameters.drive;
         let mut m = Muscles { z: [0.0; 4], dz: [0.0; 4], force: [0.0; 4] };
