@@ -20,7 +20,7 @@
 /// Which force law the muscle follows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ForceModel {
-    /// F_m = max(p A(z) − F(z), 0): Eq. 5 of the seed paper.
+    /// F_m = max(p A(z) − F(z), 0): Eq. 5 of Hildebrandt et al. 2005.
     AreaMinusMembrane,
     /// F_m = max(p A(z), 0): force proportional to pressure.
     Proportional,
@@ -224,7 +224,7 @@ mod tests {
             assert!((z - want).abs() < 5e-4, "{p} Pa: {z} vs {want}");
             assert!(m.tension(z, p).abs() < 1e-9);
         }
-        // 6 bar at z = 0 pulls 1800 N, the seed's maximum force.
+        // 6 bar at z = 0 pulls 1800 N, the paper's maximum force.
         assert!((m.force(0.0, 6e5) - 1800.0).abs() < 1e-9);
     }
 

@@ -7,7 +7,7 @@
 //!
 //! and the valve equation inverted for the spool that passes it
 //! (`ProportionalValve::command`). The spool's own lag (about 100 Hz) is
-//! neglected, as the seed paper does for its 20 Hz loop.
+//! neglected, as the paper does for its 20 Hz loop.
 
 use crate::drive::Drive;
 

@@ -59,7 +59,7 @@ pub struct RobotParameters {
 }
 
 impl RobotParameters {
-    /// The set H-SPEC of docs/hildebrandt2005.md: the seed's values where it
+    /// The set H-SPEC of docs/hildebrandt2005.md: the paper's values where it
     /// gives them, a consistent Festo-class placeholder for the rest.
     pub const H_SPEC: RobotParameters = RobotParameters {
         links: Links::H_SPEC,
