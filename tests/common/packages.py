@@ -164,3 +164,21 @@ def factory(pkg):
         return inst
 
     return make, made
+
+
+SSV = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+
+
+def ssv_values(root):
+    """{name: value} of the parameters of a parsed .ssv file (Reals as
+    floats, Integers as ints, Booleans as bools)."""
+    values = {}
+    for p in root.find("ssv:Parameters", SSV).findall("ssv:Parameter", SSV):
+        real, integer, boolean = p.find("ssv:Real", SSV), p.find("ssv:Integer", SSV), p.find("ssv:Boolean", SSV)
+        if real is not None:
+            values[p.get("name")] = float(real.get("value"))
+        elif integer is not None:
+            values[p.get("name")] = int(integer.get("value"))
+        else:
+            values[p.get("name")] = boolean.get("value") in ("true", "1")
+    return values

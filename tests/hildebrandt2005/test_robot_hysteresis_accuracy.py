@@ -15,6 +15,7 @@ import numpy as np
 
 import oracle_robot as oracle
 from robot_helpers import run_plant
+from steps import random_steps
 
 # F_h0 and a_h 2 and 2.5 times the defaults (2 N, 0.3 cm2), the default
 # presliding travel: at 3-4.5 bar a joint's level is 2 (4 N + 0.75 cm2 *
@@ -55,24 +56,6 @@ def reference(key, params, u, hold, t_end):
         t, Y = oracle.run(params, u, hold, t_end)
         _oracle[key] = t, oracle.outputs(params, Y)
     return _oracle[key]
-
-
-def random_steps(rng, hold=HOLD, t_end=T_END, h_min=1e-4, h_max=1e-2):
-    """Communication steps drawn uniformly from [h_min, h_max]; a step never
-    crosses a hold point (where the inputs change), and every piece stays
-    at least h_min long."""
-    steps = []
-    for _ in range(int(round(t_end / hold))):
-        left = hold
-        while left > 1e-12:
-            h = rng.uniform(h_min, h_max)
-            if left <= h_max and h > left - h_min:
-                h = left
-            elif left > h_max:
-                h = min(h, left - h_min)
-            steps.append(h)
-            left -= h
-    return steps
 
 
 def run_steps(robot, values, inputs, steps, hold):
@@ -162,7 +145,7 @@ def test_1ms_steps_match_the_oracle_with_friction(robot):
 
 
 def test_random_steps_from_0_1_to_10_ms_match_the_oracle_with_friction(robot):
-    steps = random_steps(random.Random(SEED))
+    steps = random_steps(random.Random(SEED), HOLD, T_END)
     assert min(steps) >= 1e-4 - 1e-15 and max(steps) <= 1e-2 + 1e-15 and len(steps) > 2 * T_END / HOLD
     _, want = reference("on", oracle.make_params(**FRICTION), held(), HOLD, T_END)
     _, want_off = reference("off", oracle.make_params(), held(), HOLD, T_END)

@@ -4,9 +4,7 @@ import math
 import xml.etree.ElementTree as ET
 import zipfile
 
-from packages import DIST
-
-SSV = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+from packages import DIST, ssv_values
 
 
 def parameter_set(name, from_fmu=None):
@@ -16,16 +14,7 @@ def parameter_set(name, from_fmu=None):
             root = ET.fromstring(z.read(f"resources/{name}.ssv"))
     else:
         root = ET.parse(DIST / f"HydraulicMuscleArm.{name}.ssv").getroot()
-    values = {}
-    for p in root.find("ssv:Parameters", SSV).findall("ssv:Parameter", SSV):
-        real, integer, boolean = p.find("ssv:Real", SSV), p.find("ssv:Integer", SSV), p.find("ssv:Boolean", SSV)
-        if real is not None:
-            values[p.get("name")] = float(real.get("value"))
-        elif integer is not None:
-            values[p.get("name")] = int(integer.get("value"))
-        else:
-            values[p.get("name")] = boolean.get("value") in ("true", "1")
-    return values
+    return ssv_values(root)
 
 
 def apply(fmu, vr, md, values):

@@ -13,6 +13,7 @@ import pytest
 
 from plant_helpers import parameter_set, start
 from reference_plant import M_CAL, Arm, reference_run
+from steps import random_steps
 
 # Friction parameters of the test: F_h0 and a_h 2.3 times the defaults (1 N,
 # 0.15 cm2), the default presliding travel. Six muscles at the holding
@@ -46,24 +47,6 @@ def reference(params_key, u=command, hold=HOLD, t_end=T_END):
         params = dict(M_CAL, **FRICTION) if params_key == "on" else dict(M_CAL)
         _reference[key] = reference_run(params, lambda t: held(t, hold, u), hold, t_end, method="DOP853")
     return _reference[key]
-
-
-def random_steps(rng, hold=HOLD, t_end=T_END, h_min=1e-4, h_max=1e-2):
-    """Communication steps drawn uniformly from [h_min, h_max]; a step never
-    crosses a hold point (where the input changes), and every piece stays
-    at least h_min long."""
-    steps = []
-    for _ in range(int(round(t_end / hold))):
-        left = hold
-        while left > 1e-12:
-            h = rng.uniform(h_min, h_max)
-            if left <= h_max and h > left - h_min:
-                h = left
-            elif left > h_max:
-                h = min(h, left - h_min)
-            steps.append(h)
-            left -= h
-    return steps
 
 
 def fmu_run(plant, values, steps, u=command, hold=HOLD):
@@ -138,7 +121,7 @@ def test_1ms_steps_match_the_reference_with_friction(plant):
 
 
 def test_random_steps_from_0_1_to_10_ms_match_the_reference_with_friction(plant):
-    steps = random_steps(random.Random(SEED))
+    steps = random_steps(random.Random(SEED), HOLD, T_END)
     assert min(steps) >= 1e-4 - 1e-15 and max(steps) <= 1e-2 + 1e-15 and len(steps) > 2 * T_END / HOLD
     ref = reference("on")
     got = fmu_run(plant, with_friction(), steps)

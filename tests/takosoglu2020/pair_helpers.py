@@ -5,25 +5,15 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from packages import DIST
+from packages import DIST, ssv_values
 
-SSV = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
 BAR = 1e5
 
 
 def parameter_set(name):
     """{name: value} of a shipped parameter set (dist/PneumaticMusclePair.<name>.ssv)."""
     root = ET.parse(DIST / f"PneumaticMusclePair.{name}.ssv").getroot()
-    values = {}
-    for p in root.find("ssv:Parameters", SSV).findall("ssv:Parameter", SSV):
-        real, integer, boolean = p.find("ssv:Real", SSV), p.find("ssv:Integer", SSV), p.find("ssv:Boolean", SSV)
-        if real is not None:
-            values[p.get("name")] = float(real.get("value"))
-        elif integer is not None:
-            values[p.get("name")] = int(integer.get("value"))
-        else:
-            values[p.get("name")] = boolean.get("value") in ("true", "1")
-    return values
+    return ssv_values(root)
 
 
 def start(pkg, values=None, name="pair"):

@@ -16,6 +16,7 @@ from scipy.optimize import brentq
 
 import oracle_pair as op
 from pair_helpers import parameter_set, start
+from steps import random_steps
 
 # F_h0 and a_h 2 and 2.5 times the defaults (2 N, 0.3 cm2), the default
 # presliding travel: with both muscles near 3.56 bar (the valve's rest at
@@ -57,24 +58,6 @@ def oracle(key, vals, inputs, hold, t_end):
         t, Y = op.run_full(params, inputs, hold, t_end)
         _oracle[key] = t, Y, op.record(params, Y)
     return _oracle[key]
-
-
-def random_steps(rng, hold=HOLD, t_end=T_END, h_min=1e-4, h_max=1e-2):
-    """Communication steps drawn uniformly from [h_min, h_max]; a step never
-    crosses a hold point (where the input changes), and every piece stays
-    at least h_min long."""
-    steps = []
-    for _ in range(int(round(t_end / hold))):
-        left = hold
-        while left > 1e-12:
-            h = rng.uniform(h_min, h_max)
-            if left <= h_max and h > left - h_min:
-                h = left
-            elif left > h_max:
-                h = min(h, left - h_min)
-            steps.append(h)
-            left -= h
-    return steps
 
 
 def fmu_run(pair, vals, inputs, steps, hold, outputs=("phi", "omega", "p1", "p2", "F1", "F2")):
@@ -158,7 +141,7 @@ def test_1ms_steps_match_the_oracle_with_friction(pair):
 
 
 def test_random_steps_from_0_1_to_10_ms_match_the_oracle_with_friction(pair):
-    steps = random_steps(random.Random(SEED))
+    steps = random_steps(random.Random(SEED), HOLD, T_END)
     assert min(steps) >= 1e-4 - 1e-15 and max(steps) <= 1e-2 + 1e-15 and len(steps) > 2 * T_END / HOLD
     _, _, rec = oracle("valve on", values(), held(), HOLD, T_END)
     _, _, rec_off = oracle("valve off", values(False), held(), HOLD, T_END)
