@@ -35,7 +35,8 @@ def test_no_ssp_lists_an_input_that_nothing_drives():
 
 
 def test_the_disturbance_inputs_are_left_at_their_start_in_the_packaged_systems():
-    for ssp, component, name in (("MuscleArmClosedLoop.ssp", "plant", "tau_load"), ("PneumaticMusclePair.ssp", "plant", "tau_load"),
+    # (MuscleArmClosedLoop drives its tau_load: the disturbance experiment.)
+    for ssp, component, name in (("MuscleArmClosedLoop.ssp", "plant", "p_supply"), ("PneumaticMusclePair.ssp", "plant", "tau_load"),
                                  ("PneumaticRobotArm.ssp", "plant", "tau_ext1")):
         with zipfile.ZipFile(DIST / ssp) as z:
             root = ET.fromstring(z.read("SystemStructure.ssd"))

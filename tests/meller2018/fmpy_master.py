@@ -27,15 +27,17 @@ def sine(f):
                       5 * DEG * 2 * math.pi * f * math.cos(2 * math.pi * f * t))
 
 
-def closed_loop(controller, plant, mode, reference, t_end, plant_values=None, h=1e-3):
+def closed_loop(controller, plant, mode, reference, t_end, plant_values=None, h=1e-3, load=None):
     """Returns arrays t, theta, theta_ref, u_v, p_m sampled after every step
-    (and at t = 0). `plant` may be a bench proxy standing in for the plant."""
+    (and at t = 0). `plant` may be a bench proxy standing in for the plant.
+    `load(t)` is the load torque on the plant's input tau_load (0 by
+    default: the reference's second channel)."""
     packages = {"MuscleArmController": controller, "HydraulicMuscleArm": plant}
     start = {f"plant.{k}": v for k, v in (plant_values or {}).items()}
     if "theta_start" in plant.vr:  # a bench proxy has no plant parameters: the bench has them
         start["plant.theta_start"] = reference(0.0)[0]
     start["controller.mode"] = mode
-    signals = {"y1": lambda t: reference(t)[0], "y1_der": lambda t: reference(t)[1]}
+    signals = {"y1": lambda t: reference(t)[0], "y1_der": lambda t: reference(t)[1], "y2": load or (lambda t: 0.0)}
     tr = gauss_seidel(WIRING, packages, start, signals, t_end,
                       ["plant.theta", "y1", "controller.u_v", "plant.p_m"], h=h)
     return tr["time"], tr["plant.theta"], tr["y1"], tr["controller.u_v"], tr["plant.p_m"]

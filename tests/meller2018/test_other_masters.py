@@ -130,14 +130,14 @@ def test_ssp_structure_validates_and_lists_the_parameter_sets():
     ssd = read_ssd(str(SSP), validate=True)  # against the SSP 1.0 schema fmpy ships
     names = sorted(c.name for c in ssd.system.elements)
     assert names == ["controller", "plant", "reference"]
-    assert len(ssd.system.connections) == 5
+    assert len(ssd.system.connections) == 6  # the controller's loop, theta_ref and its derivative, tau_load
     with zipfile.ZipFile(SSP) as z:
         files = set(z.namelist())
     for s in ("M-CAL", "M-STIFF"):
         assert f"resources/plant.{s}.ssv" in files and f"resources/plant.{s}.step.ssv" in files
         assert f"resources/MuscleArmClosedLoop.plant.{s}.ssv" in files
     variant = read_ssd(str(ROOT / "dist" / "MuscleArmClosedLoop.input.ssp"), validate=True)
-    assert sorted(c.name for c in variant.system.connectors) == ["theta_ref", "theta_ref_der"]
+    assert sorted(c.name for c in variant.system.connectors) == ["tau_load", "theta_ref", "theta_ref_der"]
 
 
 def test_ssp_with_the_reference_as_system_input_in_fmpy(rust):

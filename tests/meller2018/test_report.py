@@ -15,7 +15,7 @@ def test_the_report_loads_offline_with_every_plot_and_the_csv_numbers(rust_suite
     report = out / "report.html"
     open_offline(browser, report)
     shown_images = images(browser)
-    assert len(shown_images) == 4, shown_images
+    assert len(shown_images) == 5, shown_images
     for alt, complete, natural, w, h in shown_images:
         assert complete and natural > 0 and w > 100 and h > 100, (alt, natural, w, h)
     # The step metrics table equals step_metrics.csv, cell for cell.
@@ -34,6 +34,12 @@ def test_the_report_loads_offline_with_every_plot_and_the_csv_numbers(rust_suite
     for key in ("pi", "piff", "pipff"):
         shown = [r[:5] for r in table(browser, f"#frequency-{key}")[1:]]
         assert shown == [r[1:] for r in freq_rows if r[0] == key]
+    # The disturbance rejection beside the paper's ratings, as in disturbance.csv.
+    with open(out / "disturbance.csv") as f:
+        dist_rows = list(csv.reader(f))[1:]
+    shown = table(browser, "#disturbance")
+    assert [r[1:5] for r in shown[1:]] == [r[1:5] for r in dist_rows]
+    assert [r[5] for r in shown[1:]] == ["fair", "fair", "good"]
     # Parameters, gains and the FMUs with their GUIDs.
     fmus = table(browser, "#fmus")
     assert {r[1] for r in fmus[1:]} == {"MuscleArmController", "HydraulicMuscleArm"}

@@ -15,18 +15,12 @@ use fmi2_slave::{Variable, Vr};
 /// the same range) and `use_p_supply` at `vr + 1`.
 pub const fn variables(vr: Vr, start: f64, min: f64, max: f64) -> [Variable; 2] {
     [
-        Variable::real(vr, "p_supply")
-            .input(start)
-            .range(min, max)
-            .unit("Pa")
-            .display("bar")
-            .nominal(1e5)
-            .describe(
-                "Supply gauge pressure while use_p_supply is true (a supply disturbance); its start is the default of p_s. \
+        Variable::real(vr, "p_supply").input(start).range(min, max).unit("Pa").display("bar").nominal(1e5).describe(
+            "Supply gauge pressure while use_p_supply is true (a supply disturbance); its start is the default of p_s. \
                  Ignored while use_p_supply is false",
-            ),
-        Variable::boolean(vr + 1, "use_p_supply").parameter(0.0).describe(
-            "true: the supply is the input p_supply, at every step and at initialization; false (default): the parameter p_s",
         ),
+        Variable::boolean(vr + 1, "use_p_supply")
+            .parameter(0.0)
+            .describe("true: the supply is the input p_supply, at every step and at initialization; false (default): the parameter p_s"),
     ]
 }

@@ -91,6 +91,9 @@ struct SuiteArgs {
     /// Leave out the step test
     #[arg(long)]
     no_step: bool,
+    /// Leave out the load-torque step (Table 2's disturbance rejection)
+    #[arg(long)]
+    no_disturbance: bool,
     /// Gains: `spec` (the FMU defaults) or `tuned` (Tyreus-Luyben by linearisation of the chosen set).
     /// Default: spec for M-CAL, tuned otherwise
     #[arg(long, value_parser = ["spec", "tuned"])]
@@ -141,8 +144,11 @@ fn meller(a: SuiteArgs) -> Result<(), Error> {
     }
     let mut tests: Vec<Test> = if a.no_step { vec![] } else { vec![Test::Step] };
     tests.extend(a.frequencies.unwrap_or_else(suite::paper_frequencies).into_iter().map(Test::Sine));
+    if !a.no_disturbance {
+        tests.push(Test::Disturbance);
+    }
     if tests.is_empty() {
-        return Err(Error::Invalid("nothing to run: --no-step and no frequencies".into()));
+        return Err(Error::Invalid("nothing to run: --no-step, --no-disturbance and no frequencies".into()));
     }
     let gains = a.gains.unwrap_or(if a.set == "M-CAL" { "spec".into() } else { "tuned".into() });
     let gains = if gains == "tuned" {
@@ -172,6 +178,7 @@ fn meller(a: SuiteArgs) -> Result<(), Error> {
     println!();
     print!("{}", report::step_table(&setup, &results));
     print!("{}", report::frequency_table(&setup, &results));
+    print!("{}", report::disturbance_table(&setup, &results));
     for r in &results {
         let label = setup.spec.variant(&r.controller).map_or(r.controller.clone(), |v| v.label.clone());
         for (inst, m) in &r.trace.messages {
@@ -189,6 +196,10 @@ fn meller(a: SuiteArgs) -> Result<(), Error> {
     }
     write("step_metrics.csv", report::step_csv(&results))?;
     write("frequency_response.csv", report::frequency_csv(&results))?;
+    if results.iter().any(|r| r.test == Test::Disturbance) {
+        write("disturbance.csv", report::disturbance_csv(&results))?;
+        plots::disturbance(&setup, &results, &out.join("disturbance.svg"))?;
+    }
     plots::step(&setup, &results, &out.join("step.svg"))?;
     plots::bode(&setup, &results, &out.join("bode.svg"))?;
     plots::tracking(&setup, &results, 0.25, &out.join("tracking_0.25Hz.svg"))?;

@@ -101,12 +101,42 @@ pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<s
         }
     }
 
+    let rejections: Vec<(&RunResult, [String; 4])> = results.iter().filter_map(|r| report::disturbance_cells(r).map(|c| (r, c))).collect();
+    if !rejections.is_empty() {
+        page.heading("Disturbance rejection against Table 2");
+        page.paragraph(
+            "The paper rates the disturbance rejection of the three controllers in Table 2 without numbers. Here the arm \
+             holds -10 deg and a load torque of -2 N m (a tenth of the gravity torque, pulling the arm down) comes on at \
+             5 s within 40 ms, through the plant's input tau_load; measured on the true angle.",
+        );
+        let rows: Vec<Vec<Cell>> = rejections
+            .iter()
+            .map(|(r, c)| {
+                let (label, i) = controller(setup, &r.controller);
+                let mut row = vec![Cell::text(label)];
+                row.extend(c.iter().map(|x| Cell::number(x.clone())));
+                row.push(Cell::text(paper::DISTURBANCE_REJECTION[i]));
+                row
+            })
+            .collect();
+        page.table(
+            "disturbance",
+            "Load step -2 N m at 5 s while holding -10 deg (as in disturbance.csv)",
+            &["controller", "peak deviation [deg]", "IAE [deg s]", "recovery to 0.1 deg [s]", "max_u after the step [V]", "paper"],
+            &rows,
+        );
+        if let Some(v) = report::disturbance_verdict(results) {
+            page.paragraph(&format!("Verdict: {v}."));
+        }
+    }
+
     page.heading("Plots");
     for (file, caption) in [
         ("step.svg", "Step responses and valve commands (like Fig. 12)"),
         ("bode.svg", "Magnitude, phase and RMS error against frequency (like Fig. 11)"),
         ("tracking_0.25Hz.svg", "Tracking at 1/4 Hz and its error (like Figs. 8-9)"),
         ("tracking_1Hz.svg", "Tracking at 1 Hz and its error (like Fig. 10)"),
+        ("disturbance.svg", "The load step while holding -10 deg: deviation of the true angle and valve commands"),
     ] {
         let path = cx.out.join(file);
         if path.exists() {

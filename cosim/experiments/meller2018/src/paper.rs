@@ -6,6 +6,9 @@
 /// for PI, PI+FF, PI-P+FF.
 pub const TABLE2: [[f64; 4]; 3] = [[0.88, 0.26, 7.52, 22.8], [0.61, 0.13, 7.38, 13.8], [0.27, 0.16, 1.81, 20.3]];
 
+/// The disturbance-rejection row of Table 2 \[M18\]: PI, PI+FF, PI-P+FF.
+pub const DISTURBANCE_REJECTION: [&str; 3] = ["fair", "fair", "good"];
+
 /// Text observations of the frequency response [M18 §5.1-5.2, §6].
 pub const OBSERVATIONS: [&str; 3] = [
     "PI: -3 dB near 3/8 Hz, about -11 dB at 1 Hz, about 67 deg lag at 1/4 Hz, RMS error quickly over 4 deg",

@@ -107,3 +107,31 @@ pub fn tracking(setup: &Setup, results: &[RunResult], frequency: f64, path: &Pat
     panel(&bottom, &format!("Tracking error, {set}"), "t [s]", "theta_ref - theta [deg]", &e)?;
     root.present().map_err(err)
 }
+
+/// The load step: the true angle's deviation from the held reference, and
+/// the valve commands, from just before the step on.
+pub fn disturbance(setup: &Setup, results: &[RunResult], path: &Path) -> Result<(), Error> {
+    let runs: Vec<&RunResult> = results.iter().filter(|r| r.test == Test::Disturbance).collect();
+    let Some(t0) = runs.first().and_then(|r| r.load_t0) else {
+        return Ok(());
+    };
+    let (from, to) = (t0 - 0.5, runs[0].duration);
+    let root = canvas(path, (900, 700))?;
+    let (top, bottom) = root.split_vertically(400);
+    let deviation = |r: &RunResult| -> Vec<(f64, f64)> {
+        let (th, re) = (window(r, "theta", from, to, DEG), window(r, "theta_ref", from, to, DEG));
+        th.iter().zip(&re).map(|(a, b)| (a.0, a.1 - b.1)).collect()
+    };
+    let s: Vec<Series> = runs.iter().map(|r| (label(setup, &r.controller), color(setup, &r.controller), deviation(r))).collect();
+    panel(
+        &top,
+        &format!("Load step of -2 N m at {t0} s while holding -10 deg, {}", set_name(setup)),
+        "t [s]",
+        "theta - theta_ref [deg]",
+        &s,
+    )?;
+    let u: Vec<Series> =
+        runs.iter().map(|r| (label(setup, &r.controller), color(setup, &r.controller), window(r, "u_v", from, to, 1.0))).collect();
+    panel(&bottom, &format!("Valve command, {}", set_name(setup)), "t [s]", "u_v [V]", &u)?;
+    root.present().map_err(err)
+}

@@ -3,7 +3,7 @@
 //! 1 ms trace and are written to the millisecond; see `cosim::format`.
 
 use crate::paper;
-use crate::suite::{RunResult, Test, WINDOW};
+use crate::suite::{RECOVERY_BAND, RunResult, Test, WINDOW};
 use cosim::Setup;
 use cosim::format::{column, fixed, sig};
 use cosim::metrics::FrequencyPoint;
@@ -45,6 +45,83 @@ pub fn pressure_range(setup: &Setup, r: &RunResult) -> (f64, f64) {
     let pm = &r.trace.column("p_m")[w..];
     let (lo, hi) = pm.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
     (lo / p_s * 100.0, hi / p_s * 100.0)
+}
+
+/// The disturbance columns after `controller`.
+pub const DISTURBANCE_COLUMNS: [(&str, &str); 4] = [("peak_deviation", "deg"), ("iae", "deg.s"), ("recovery", "s"), ("max_u", "V")];
+
+/// One disturbance run's rejection, written (empty for other runs).
+pub fn disturbance_cells(r: &RunResult) -> Option<[String; 4]> {
+    let d = r.rejection()?;
+    Some([fixed(d.peak.to_degrees(), 3), fixed(d.iae.to_degrees(), 3), time(d.recovery), fixed(r.max_u_from(r.load_t0?), 3)])
+}
+
+/// `disturbance.csv`.
+pub fn disturbance_csv(results: &[RunResult]) -> String {
+    let mut s = String::from("controller");
+    for (n, u) in DISTURBANCE_COLUMNS {
+        let _ = write!(s, ",{}", column(n, u));
+    }
+    s.push('\n');
+    for r in results {
+        if let Some(c) = disturbance_cells(r) {
+            let _ = writeln!(s, "{},{}", r.controller, c.join(","));
+        }
+    }
+    s
+}
+
+/// Whether Table 2's disturbance row (PI and PI+FF fair, PI-P+FF good)
+/// appears, metric by metric: PI-P+FF against the better of the other two
+/// in peak deviation, IAE and recovery time, and whether PI and PI+FF are
+/// alike (peaks within 25 %: the feedforward acts on the reference, not on
+/// a load). The paper rates it without a test ("while not tested, also
+/// theoretically allows for improved disturbance rejection"). None without
+/// the three controllers' runs.
+pub fn disturbance_verdict(results: &[RunResult]) -> Option<String> {
+    let get = |key: &str| results.iter().find(|r| r.controller == key && r.test == Test::Disturbance).and_then(|r| r.rejection());
+    let (pi, piff, pipff) = (get("pi")?, get("piff")?, get("pipff")?);
+    let rec = |d: &crate::suite::Rejection| d.recovery.unwrap_or(f64::INFINITY);
+    let metrics = [
+        ("peak deviation", pipff.peak.to_degrees(), pi.peak.min(piff.peak).to_degrees(), "deg"),
+        ("IAE", pipff.iae.to_degrees(), pi.iae.min(piff.iae).to_degrees(), "deg s"),
+        ("recovery", rec(&pipff), rec(&pi).min(rec(&piff)), "s"),
+    ];
+    let (better, worse): (Vec<_>, Vec<_>) = metrics.iter().partition(|(_, c, o, _)| c < o);
+    let say = |m: &[&(&str, f64, f64, &str)]| {
+        m.iter().map(|(n, c, o, u)| format!("{n} {} against {} {u}", fixed(*c, 3), fixed(*o, 3))).collect::<Vec<_>>().join(", ")
+    };
+    let alike = (pi.peak - piff.peak).abs() <= 0.25 * pi.peak.max(piff.peak);
+    let others = if alike { "PI and PI+FF alike, as the paper says" } else { "PI and PI+FF differ" };
+    Some(match (better.is_empty(), worse.is_empty()) {
+        (false, true) => format!("reproduced: PI-P+FF rejects the load best ({}); {others}", say(&better)),
+        (true, _) => format!("not reproduced: PI-P+FF rejects the load worst ({}); {others}", say(&worse)),
+        (false, false) => format!("partly reproduced: PI-P+FF is better in {} but worse in {}; {others}", say(&better), say(&worse)),
+    })
+}
+
+/// The disturbance table for the terminal, beside the paper's ratings.
+pub fn disturbance_table(setup: &Setup, results: &[RunResult]) -> String {
+    let mut s = String::new();
+    let rows: Vec<(&RunResult, [String; 4])> = results.iter().filter_map(|r| disturbance_cells(r).map(|c| (r, c))).collect();
+    if rows.is_empty() {
+        return s;
+    }
+    let _ = writeln!(
+        s,
+        "\nDisturbance rejection (holding -10 deg, a -2 N m load step at 5 s; paper: Table 2's last row; recovery to {} deg)",
+        fixed(RECOVERY_BAND.to_degrees(), 1)
+    );
+    let _ =
+        writeln!(s, "  {:<10} {:>10} {:>12} {:>12} {:>10} {:>7}", "", "peak [deg]", "IAE [deg s]", "recovery [s]", "max|u| [V]", "paper");
+    for (r, c) in &rows {
+        let (label, i) = controller(setup, &r.controller);
+        let _ = writeln!(s, "  {label:<10} {:>10} {:>12} {:>12} {:>10} {:>7}", c[0], c[1], c[2], c[3], paper::DISTURBANCE_REJECTION[i]);
+    }
+    if let Some(v) = disturbance_verdict(results) {
+        let _ = writeln!(s, "  verdict: {v}");
+    }
+    s
 }
 
 /// `step_metrics.csv`.

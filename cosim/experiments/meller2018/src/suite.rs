@@ -1,5 +1,6 @@
 //! The Meller 2018 experiment suite on the two packaged FMUs: the Eq. 9
-//! step and the sines of 1/8 … 1 Hz, for the three controllers. The runs
+//! step, the sines of 1/8 … 1 Hz and the load-torque step (Table 2's
+//! disturbance rejection), for the three controllers. The runs
 //! are wired from the system declaration; this module only says which
 //! runs, what to log, and how to measure them (metrics of `cosim`).
 
@@ -14,6 +15,25 @@ pub enum Test {
     Step,
     /// The `sine` experiment at this frequency, 40 s.
     Sine(f64),
+    /// The `disturbance` experiment: holding −10°, a load-torque step, 20 s.
+    Disturbance,
+}
+
+/// The band the arm must return to after the load step: 0.1°, three
+/// encoder counts.
+pub const RECOVERY_BAND: f64 = 0.1 * std::f64::consts::PI / 180.0;
+
+/// How a controller rejects the load step, measured on the true angle
+/// from the step's centre t0 on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rejection {
+    /// The largest |θ − θ_ref|, rad.
+    pub peak: f64,
+    /// ∫|θ − θ_ref| dt, rad s.
+    pub iae: f64,
+    /// Time from t0 after which |θ − θ_ref| stays within [`RECOVERY_BAND`]
+    /// (None: not within the run).
+    pub recovery: Option<f64>,
 }
 
 /// The analysis window of a sine test: the last 16 s (whole periods of
@@ -25,12 +45,14 @@ impl Test {
         match self {
             Test::Step => "step",
             Test::Sine(_) => "sine",
+            Test::Disturbance => "disturbance",
         }
     }
     pub fn key(self) -> String {
         match self {
             Test::Step => "step".into(),
             Test::Sine(f) => format!("sine_{f}Hz"),
+            Test::Disturbance => "disturbance".into(),
         }
     }
 }
@@ -43,6 +65,8 @@ pub struct RunResult {
     /// The run's reference shape and duration.
     pub shape: Shape,
     pub duration: f64,
+    /// The centre of the load step (the disturbance experiment).
+    pub load_t0: Option<f64>,
     pub trace: Trace,
 }
 
@@ -70,8 +94,21 @@ impl RunResult {
                 self.duration,
                 WINDOW,
             )),
-            Test::Step => None,
+            Test::Step | Test::Disturbance => None,
         }
+    }
+    /// max |u_v| from `from` on.
+    pub fn max_u_from(&self, from: f64) -> f64 {
+        metrics::max_abs_from(&self.trace.time, self.trace.column("u_v"), from)
+    }
+    /// The load-step rejection (the disturbance experiment only).
+    pub fn rejection(&self) -> Option<Rejection> {
+        let t0 = self.load_t0?;
+        let t = &self.trace.time;
+        let e: Vec<f64> = self.trace.column("theta").iter().zip(self.trace.column("theta_ref")).map(|(y, r)| y - r).collect();
+        let u = self.trace.column("u_v");
+        let ix = metrics::indices(t, &e, u, 0.0, t0, RECOVERY_BAND, 1.0);
+        Some(Rejection { peak: metrics::max_abs_from(t, &e, t0), iae: ix.iae, recovery: ix.settling })
     }
     /// max |u_v| over the analysis window (sines) or after t0 (step).
     pub fn max_u(&self) -> f64 {
@@ -113,8 +150,13 @@ pub fn run_with(
     every: usize,
 ) -> Result<RunResult, Error> {
     let (run, shape, duration) = prepare(setup, controller, test, settings, duration, every)?;
+    let load_t0 = match (test, run.shape_of("tau_load")) {
+        (Test::Disturbance, Some(&Shape::SmoothStep { t0, .. })) => Some(t0),
+        (Test::Disturbance, _) => return Err(Error::Invalid("the disturbance experiment must shape tau_load as a smooth step".into())),
+        _ => None,
+    };
     let trace = run.execute()?;
-    Ok(RunResult { controller: controller.to_owned(), test, shape, duration, trace })
+    Ok(RunResult { controller: controller.to_owned(), test, shape, duration, load_t0, trace })
 }
 
 /// The run of [`run_with`], configured and not yet executed (a benchmark
@@ -148,6 +190,7 @@ pub fn prepare<'a>(
         .log("controller.u_ff", "u_ff")
         .log("controller.p_ref", "p_ref")
         .log("plant.p_m", "p_m");
+    let run = if test == Test::Disturbance { run.log("tau_load", "tau_load") } else { run };
     Ok((run, shape, duration))
 }
 
