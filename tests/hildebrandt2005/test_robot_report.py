@@ -6,16 +6,17 @@ wall time that timing.csv records."""
 import csv
 
 import golden
+import hysteresis_loop
 
 import unit_csv
 from report_page import images, open_offline, table
 
-PLOTS = 6
+PLOTS = 7  # plots::FILES and the hysteresis loop
 TABLES = ["torque-bandwidth", "tracking", "modelling", "stiffness", "torque-frequency-response"]
 
 
 def test_the_report_shows_every_plot_and_the_csv_tables(robot_study, browser):
-    out, _, _ = robot_study
+    out, stdout, _ = robot_study
     open_offline(browser, out / "report.html")
     shown = images(browser)
     assert len(shown) == PLOTS, shown
@@ -30,6 +31,8 @@ def test_the_report_shows_every_plot_and_the_csv_tables(robot_study, browser):
     assert all(len(r[3]) == 38 and r[3].startswith("{") for r in fmus[1:])
     plant = {r[0]: r for r in table(browser, "#plant-parameters")[1:]}
     assert plant["p_s"][2] == "bar" and plant["p_s"][3] == "H-SPEC" and float(plant["p_s"][1]) == 6
+    w = hysteresis_loop.check(out, stdout, "q1", "tau1", 1.0, "N m")
+    print(f"\nrobot loop widths [N m]: {w}")
 
 
 def test_the_report_states_the_time_and_the_stiffness_verdict(robot_study, browser):

@@ -6,6 +6,7 @@ metrics CSV files."""
 import csv
 
 import golden
+import hysteresis_loop
 
 from report_page import images, open_offline, table
 
@@ -15,7 +16,7 @@ def test_the_report_loads_offline_with_every_plot_and_the_csv_numbers(rust_suite
     report = out / "report.html"
     open_offline(browser, report)
     shown_images = images(browser)
-    assert len(shown_images) == 5, shown_images
+    assert len(shown_images) == 6, shown_images
     for alt, complete, natural, w, h in shown_images:
         assert complete and natural > 0 and w > 100 and h > 100, (alt, natural, w, h)
     # The step metrics table equals step_metrics.csv, cell for cell.
@@ -40,6 +41,9 @@ def test_the_report_loads_offline_with_every_plot_and_the_csv_numbers(rust_suite
     shown = table(browser, "#disturbance")
     assert [r[1:5] for r in shown[1:]] == [r[1:5] for r in dist_rows]
     assert [r[5] for r in shown[1:]] == ["fair", "fair", "good"]
+    # The muscles' hysteresis loop: the printed widths are those of the CSV.
+    w = hysteresis_loop.check(out, stdout, "theta", "p_m", 1e-5, "bar", min_ratio=2.0)  # tau_c makes a loop too
+    print(f"\nMeller loop widths [bar]: {w}")
     # Parameters, gains and the FMUs with their GUIDs.
     fmus = table(browser, "#fmus")
     assert {r[1] for r in fmus[1:]} == {"MuscleArmController", "HydraulicMuscleArm"}

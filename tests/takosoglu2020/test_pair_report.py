@@ -1,9 +1,10 @@
 """report.html of `cosim takosoglu` in the headless browser: it loads
-offline, shows its six plots, every table equals its CSV file cell for
+offline, shows its seven plots, every table equals its CSV file cell for
 cell, and it names the FMUs it ran."""
 import csv
 
 import golden
+import hysteresis_loop
 
 from report_page import images, open_offline, table
 
@@ -11,10 +12,10 @@ TABLES = ["identification", "ziegler-nichols", "regulator-tuning", "blackbox", "
 
 
 def test_the_report_shows_every_plot_and_the_csv_tables(study, browser):
-    out, _, wall = study
+    out, stdout, wall = study
     open_offline(browser, out / "report.html")
     shown = images(browser)
-    assert len(shown) == 6, shown
+    assert len(shown) == 7, shown
     for alt, complete, natural, w, h in shown:
         assert complete and natural > 0 and w > 100 and h > 100, (alt, natural, w, h)
     for name in TABLES:
@@ -26,7 +27,8 @@ def test_the_report_shows_every_plot_and_the_csv_tables(study, browser):
     assert all(len(r[3]) == 38 and r[3].startswith("{") for r in fmus[1:])
     plant = {r[0]: r for r in table(browser, "#plant-parameters")[1:]}
     assert plant["g_v"][3] == "P-CAL" and float(plant["g_v"][1]) > 0
-    print(f"\ncosim takosoglu: {wall:.2f} s (a figure, not a check: timing belongs in the benchmarks)")
+    w = hysteresis_loop.check(out, stdout, "p1 - p2", "phi", 180 / 3.141592653589793, "deg")
+    print(f"\ncosim takosoglu: {wall:.2f} s (a figure, not a check: timing belongs in the benchmarks); loop widths [deg] {w}")
 
 
 def test_the_study_csvs_are_the_recorded_bytes(study):

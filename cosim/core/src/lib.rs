@@ -13,6 +13,8 @@
 //!   integral performance indices, limit cycles
 //! - [`identify`]: a first-order-plus-dead-time model from a step response
 //!   (tangent and least squares), Ziegler-Nichols tables
+//! - [`hysteresis`]: the quasi-static loop of a plant, with the muscles'
+//!   friction on and off, and its width
 //! - [`fit`]: Levenberg–Marquardt least squares with confidence intervals,
 //!   and the fit of any system's parameters to a recorded run
 //! - [`recorded`]: checked `name [unit]` CSV tables a user brings
@@ -38,6 +40,7 @@ pub mod bench;
 mod error;
 pub mod fit;
 pub mod format;
+pub mod hysteresis;
 pub mod identify;
 pub mod metrics;
 pub mod paper;

@@ -937,7 +937,14 @@ impl Case<'_> {
         }
         self.machine = machine;
         let Some(restored) = self.read_all() else { return };
-        if !(same_bits(&before.0, &restored.0) && before.1 == restored.1 && before.2 == restored.2 && before.3 == restored.3) {
+        // A proxy's outputs in initialization mode are what its bench answers
+        // when they are computed: a read after anything was set (a restored
+        // state too) asks the bench again, within a 20 ms timeout, and on a
+        // loaded machine one such read may get the reply and the next time
+        // out, whatever the state (seen once in CI). They are not its state.
+        let network_read = !self.s.deterministic && machine == Machine::InitializationMode;
+        let same = same_bits(&before.0, &restored.0) && before.1 == restored.1 && before.2 == restored.2 && before.3 == restored.3;
+        if !network_read && !same {
             self.w.find("state round trip", format!("the values after the round trip differ in state {}", machine.name()));
         }
         if !self.s.deterministic || machine != Machine::StepComplete {

@@ -58,9 +58,22 @@ fn write_all(study: &campaign::Study, out: &Path, tables: &[Table], simulated: f
         write(&report::run_file(r), r.trace.every(10).to_csv())?;
     }
     plots::all(study, out)?;
+    let loops = crate::hysteresis::loops(&study.joints)?;
+    write("hysteresis_loop.csv", loops.csv(&crate::hysteresis::X, &crate::hysteresis::Y))?;
+    loops.plot(
+        &out.join("hysteresis.svg"),
+        "Slow cycle of joint 1's valves, the plant alone (H-SPEC)",
+        &crate::hysteresis::X,
+        &crate::hysteresis::Y,
+    )?;
+    println!(
+        "Hysteresis loop (slow valve cycle of joint 1, tau1 against q1 at mid-stroke): {} N m with the muscles' friction, {} N m without",
+        cosim::format::sig(loops.on.width, 3),
+        cosim::format::sig(loops.off.width, 3)
+    );
     // The report states the wall time of everything before it.
     let wall = started.elapsed().as_secs_f64();
-    let path = html::write(study, out, tables, simulated, wall)?;
+    let path = html::write(study, out, tables, simulated, wall, &loops)?;
     let total = started.elapsed().as_secs_f64();
     write(
         "timing.csv",

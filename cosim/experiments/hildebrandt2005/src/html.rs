@@ -14,7 +14,14 @@ fn find<'a>(tables: &'a [Table], id: &str) -> Option<&'a Table> {
     tables.iter().find(|t| t.id == id)
 }
 
-pub fn write(study: &Study, out: &Path, tables: &[Table], simulated: f64, wall: f64) -> Result<std::path::PathBuf, Error> {
+pub fn write(
+    study: &Study,
+    out: &Path,
+    tables: &[Table],
+    simulated: f64,
+    wall: f64,
+    loops: &cosim::hysteresis::Loops,
+) -> Result<std::path::PathBuf, Error> {
     let mut page = Page::new("Hildebrandt 2005: a two-axis robot on four pneumatic muscles, cascaded torque control");
     page.paragraph(&format!(
         "{}. Paper: {}.",
@@ -53,8 +60,19 @@ pub fn write(study: &Study, out: &Path, tables: &[Table], simulated: f64, wall: 
     put(&mut page, "stiffness");
     page.paragraph(&report::stiffness_verdict(study));
 
+    page.heading("Hysteresis of the muscles");
+    page.paragraph(&format!(
+        "The plant alone, joint 1's two valves cycled slowly in opposition (+-0.1, 4 s period): the torque of its muscles, \
+         r (F1 - F2) without the friction, against its angle over the second period, with the muscles' friction off (the \
+         named sets) and on (hysteresis = true, the declared F_h0, a_h, delta_h). Width of the loop at mid-stroke: {} N m \
+         with the friction, {} N m without; docs/muscle-hysteresis.md gives the model.",
+        cosim::format::sig(loops.on.width, 3),
+        cosim::format::sig(loops.off.width, 3)
+    ));
+
     page.heading("Plots");
-    for (file, caption) in plots::FILES {
+    let own = [("hysteresis.svg", "The muscles' hysteresis loop: tau1 against q1 in a slow valve cycle, friction off and on")];
+    for (file, caption) in plots::FILES.iter().chain(&own) {
         let path = out.join(file);
         if path.exists() {
             page.svg_file(caption, &path)?;

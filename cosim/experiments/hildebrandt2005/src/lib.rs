@@ -12,6 +12,7 @@
 //!   opened, and the position loop's settled deflection
 //! - `campaign`: all of it, in parallel; `paper`: the paper's aims;
 //!   `report`, `html`, `plots`: the numbers; `cli`: `cosim hildebrandt`
+//! - `hysteresis`: the muscles' quasi-static loop, friction off and on
 //!
 //! The TCP loop is declared in `systems/hildebrandt2005.toml`, the loop with
 //! joint references and external torques as signals in
@@ -22,6 +23,7 @@ pub mod campaign;
 pub mod cli;
 pub mod entry;
 pub mod html;
+pub mod hysteresis;
 pub mod paper;
 pub mod plots;
 pub mod report;

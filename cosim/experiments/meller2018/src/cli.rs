@@ -204,12 +204,22 @@ fn meller(a: SuiteArgs) -> Result<(), Error> {
     plots::bode(&setup, &results, &out.join("bode.svg"))?;
     plots::tracking(&setup, &results, 0.25, &out.join("tracking_0.25Hz.svg"))?;
     plots::tracking(&setup, &results, 1.0, &out.join("tracking_1Hz.svg"))?;
+    let loops = crate::hysteresis::loops(&setup)?;
+    write("hysteresis_loop.csv", loops.csv(&crate::hysteresis::X, &crate::hysteresis::Y))?;
+    let title = format!("Slow valve cycle of the plant alone ({})", a.set);
+    loops.plot(&out.join("hysteresis.svg"), &title, &crate::hysteresis::X, &crate::hysteresis::Y)?;
+    println!(
+        "\nHysteresis loop (slow valve cycle, p_m against theta at mid-stroke): {} bar with the muscles' friction, {} bar without",
+        cosim::format::sig(loops.on.width * 1e-5, 3),
+        cosim::format::sig(loops.off.width * 1e-5, 3)
+    );
     let note = if gains.is_empty() {
         "the controller FMU's defaults (the values of docs/meller2018.md section 4)".to_owned()
     } else {
         format!("Tyreus-Luyben by linearisation of {} (marked `this run` below)", a.set)
     };
-    let html = crate::html::write(&setup, &results, &crate::html::Context { gains_note: &note, gains: &gains, wall, out })?;
+    let html =
+        crate::html::write(&setup, &results, &crate::html::Context { gains_note: &note, gains: &gains, wall, out, loops: Some(&loops) })?;
     println!(
         "\nWrote CSV time series, metrics, SVG plots and {} to {}",
         html.file_name().map_or("".into(), |f| f.to_string_lossy()),

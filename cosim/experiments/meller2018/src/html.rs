@@ -22,6 +22,8 @@ pub struct Context<'a> {
     pub wall: f64,
     /// The folder with the SVG plots (and where report.html goes).
     pub out: &'a Path,
+    /// The muscles' quasi-static loops (friction off and on), if run.
+    pub loops: Option<&'a cosim::hysteresis::Loops>,
 }
 
 fn percent(ours: &str, paper: f64) -> String {
@@ -130,6 +132,19 @@ pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<s
         }
     }
 
+    if let Some(l) = cx.loops {
+        page.heading("Hysteresis of the muscles");
+        page.paragraph(&format!(
+            "The plant alone, its valve command cycled slowly (0.08 V amplitude, 20 s period): the muscle pressure \
+             against the arm's angle over the second period, with the muscles' friction off (the named sets) and on \
+             (hysteresis = true, the declared F_h0, a_h, delta_h). Width of the loop at mid-stroke: {} bar with the \
+             friction, {} bar without (the joint's own Coulomb friction tau_c and damping b_v); docs/muscle-hysteresis.md gives \
+             the model.",
+            sig(l.on.width * 1e-5, 3),
+            sig(l.off.width * 1e-5, 3)
+        ));
+    }
+
     page.heading("Plots");
     for (file, caption) in [
         ("step.svg", "Step responses and valve commands (like Fig. 12)"),
@@ -137,6 +152,7 @@ pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<s
         ("tracking_0.25Hz.svg", "Tracking at 1/4 Hz and its error (like Figs. 8-9)"),
         ("tracking_1Hz.svg", "Tracking at 1 Hz and its error (like Fig. 10)"),
         ("disturbance.svg", "The load step while holding -10 deg: deviation of the true angle and valve commands"),
+        ("hysteresis.svg", "The muscles' hysteresis loop: p_m against theta in a slow valve cycle, friction off and on"),
     ] {
         let path = cx.out.join(file);
         if path.exists() {

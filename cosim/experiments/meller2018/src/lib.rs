@@ -11,6 +11,7 @@
 //!   or from measurements; `idreport` writes what it finds
 //! - `sweep`: the system as a sweep's evaluator (step and 1 Hz metrics
 //!   per controller); `robustness`: the Monte Carlo campaign and its report
+//! - `hysteresis`: the muscles' quasi-static loop, friction off and on
 //! - `cli`: the `cosim meller` command
 //!
 //! The system itself (FMUs, connections, parameter sets, signals,
@@ -20,6 +21,7 @@
 pub mod cli;
 pub mod entry;
 pub mod html;
+pub mod hysteresis;
 pub mod identify;
 pub mod idreport;
 pub mod paper;

@@ -186,7 +186,16 @@ fn write_all(study: &campaign::Study, out: &Path, tables: &[report::Table], wall
     plots::step(study, &out.join("step.svg"))?;
     plots::blackbox(study, &out.join("blackbox.svg"))?;
     plots::limit_cycles(study, &out.join("limit_cycles.svg"))?;
-    let html = html::write(study, out, wall)?;
+    let loops = crate::hysteresis::loops(&study.setups[0])?;
+    write("hysteresis_loop.csv", loops.csv(&crate::hysteresis::X, &crate::hysteresis::Y))?;
+    let title = format!("Slow pressure cycle of the plant alone ({}, regulators)", campaign::SETS[0]);
+    loops.plot(&out.join("hysteresis.svg"), &title, &crate::hysteresis::X, &crate::hysteresis::Y)?;
+    println!(
+        "Hysteresis loop (slow pressure cycle, phi against p1 - p2 at mid-stroke): {} deg with the muscles' friction, {} deg without",
+        cosim::format::sig(loops.on.width.to_degrees(), 3),
+        cosim::format::sig(loops.off.width.to_degrees(), 3)
+    );
+    let html = html::write(study, out, wall, &loops)?;
     println!("\nWrote CSV files, SVG plots and {} to {}", html.file_name().map_or("".into(), |f| f.to_string_lossy()), out.display());
     Ok(())
 }

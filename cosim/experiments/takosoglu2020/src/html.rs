@@ -11,7 +11,7 @@ use crate::report;
 use cosim::report::{FMU_HEADER, PARAMETER_HEADER, Page, command_line, fmu_rows, parameter_rows};
 use std::path::Path;
 
-pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf, Error> {
+pub fn write(study: &Study, out: &Path, wall: f64, loops: &cosim::hysteresis::Loops) -> Result<std::path::PathBuf, Error> {
     let mut page = Page::new("Takosoglu 2020: the antagonistic pneumatic muscle pair, identified and tuned by Ziegler and Nichols");
     page.paragraph(&format!("{}. Paper: {}.", study.spec().description, study.spec().paper));
     page.note(&format!("Made by the command {} in {wall:.2} s of wall time, at a 1 ms communication step.", command_line()));
@@ -41,6 +41,16 @@ pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf,
     report::regulator_tuning(study).put(&mut page);
     page.paragraph(&report::regulators_verdict(study));
 
+    page.heading("Hysteresis of the muscles");
+    page.paragraph(&format!(
+        "The plant alone on its two regulators (valve = 2), the muscles' pressures cycled slowly in opposition (2.5 bar \
+         +- 1 bar, 10 s period): the arm's angle against the pressure difference over the second period, with the \
+         muscles' friction off (the named sets) and on (hysteresis = true, the declared F_h0, a_h, delta_h). Width of \
+         the loop at mid-stroke: {} deg with the friction, {} deg without; docs/muscle-hysteresis.md gives the model.",
+        cosim::format::sig(loops.on.width.to_degrees(), 3),
+        cosim::format::sig(loops.off.width.to_degrees(), 3)
+    ));
+
     page.heading("Plots");
     for (file, caption) in [
         ("characteristic.svg", "Blocked-port pressures over the valve voltage (like Fig. 5)"),
@@ -49,6 +59,7 @@ pub fn write(study: &Study, out: &Path, wall: f64) -> Result<std::path::PathBuf,
         ("step.svg", "The 10 deg step: P, PI, PID and the two regulators"),
         ("blackbox.svg", "The black-box loop, derivative on the measurement and on the error"),
         ("limit_cycles.svg", "PID at the Ziegler-Nichols gains of each set, and detuned"),
+        ("hysteresis.svg", "The muscles' hysteresis loop: phi against p1 - p2 in a slow pressure cycle, friction off and on"),
     ] {
         let path = out.join(file);
         if path.exists() {

@@ -10,6 +10,7 @@
 //!   two-regulator variant, the paper's indices, limit cycles and the
 //!   detuning that removes them
 //! - `characteristic`: the valve's blocked-port pressures over 0–10 V
+//! - `hysteresis`: the muscles' quasi-static loop, friction off and on
 //! - `campaign`: all of it, in parallel, for the report
 //! - `paper`: the published numbers; `report`, `html` and `plots` set ours
 //!   beside them; `cli`: the `cosim takosoglu` command
@@ -23,6 +24,7 @@ pub mod characteristic;
 pub mod cli;
 pub mod entry;
 pub mod html;
+pub mod hysteresis;
 pub mod identification;
 pub mod loops;
 pub mod paper;
