@@ -202,12 +202,10 @@ impl Declared for PlantParameters {
             .source("[ASSUMED] below it the oil releases air and vapour")
             .of(field!(M, p_floor)),
         // Added after the FMU's other parameters (their value references are kept).
-        hysteresis::HYSTERESIS.source("[ASSUMED] docs/muscle-hysteresis.md").of(flag!(M, friction.on)),
-        hysteresis::F_H0.source("[ASSUMED] docs/muscle-hysteresis.md").of(field!(M, friction.f_h0)),
-        hysteresis::A_H
-            .source("[ASSUMED] about 3 % of the muscles' pressure force (docs/muscle-hysteresis.md)")
-            .of(field!(M, friction.a_h)),
-        hysteresis::DELTA_H.source("[ASSUMED] docs/muscle-hysteresis.md").of(field!(M, friction.delta_h)),
+        hysteresis::HYSTERESIS.of(flag!(M, friction.on)),
+        hysteresis::F_H0.of(field!(M, friction.f_h0)),
+        hysteresis::A_H.of(field!(M, friction.a_h)),
+        hysteresis::DELTA_H.of(field!(M, friction.delta_h)),
     ];
 
     /// The geometry (a part), then the plant's own parameters.

@@ -81,20 +81,26 @@ impl Friction {
     }
 }
 
-/// The declarations of the four parameters, without value and source:
-/// each plant binds them to its own field with its own calibration.
-pub const HYSTERESIS: Meta =
-    Meta::boolean("hysteresis").describe("Friction and hysteresis of the muscles (a Dahl element per joint); false: the ideal muscle");
-pub const F_H0: Meta =
-    Meta::real("F_h0", "N").range(0.0, 1e5).describe("Coulomb friction level of one muscle at zero gauge pressure (Dahl element)");
+/// The declarations of the four parameters, with the sources of their
+/// first estimates; each plant binds them to its own field and value (a
+/// calibration overrides the source).
+pub const HYSTERESIS: Meta = Meta::boolean("hysteresis")
+    .describe("Friction and hysteresis of the muscles (a Dahl element per joint); false: the ideal muscle")
+    .source("[ASSUMED] off until calibrated; the Dahl element (Dahl 1968) with a level growing with the pressure, after Chou and Hannaford 1996 and Tondu 2012");
+pub const F_H0: Meta = Meta::real("F_h0", "N")
+    .range(0.0, 1e5)
+    .describe("Coulomb friction level of one muscle at zero gauge pressure (Dahl element)")
+    .source("[ASSUMED] small beside the pressure part (Chou and Hannaford 1996: a Coulomb-type friction that grows with the pressure)");
 pub const A_H: Meta = Meta::real("a_h", "m2")
     .display("cm2")
     .range(0.0, 1.0)
-    .describe("Growth of one muscle's friction level with its gauge pressure, F_c = F_h0 + a_h p");
+    .describe("Growth of one muscle's friction level with its gauge pressure, F_c = F_h0 + a_h p")
+    .source("[ASSUMED] about 3 % of the muscle's pressure force, the order of the loops of Chou and Hannaford 1996");
 pub const DELTA_H: Meta = Meta::real("delta_h", "m")
     .display("mm")
     .above(0.0, 1.0)
-    .describe("Presliding travel of the friction: after a reversal the friction crosses over within a few delta_h of contraction");
+    .describe("Presliding travel of the friction: after a reversal the friction crosses over within a few delta_h of contraction")
+    .source("[ASSUMED] a travel far below the stroke, so that the loop is rate-independent and nearly square");
 
 #[cfg(test)]
 mod tests {

@@ -328,12 +328,10 @@ impl Declared for PairParameters {
             .source("[ASSUMED] the MPYE's C_max")
             .of(field!(D, regulator.c_reg)),
         // Added after the FMU's other parameters (their value references are kept).
-        hysteresis::HYSTERESIS.source("[ASSUMED] docs/muscle-hysteresis.md").of(flag!(D, friction.on)),
-        hysteresis::F_H0.source("[ASSUMED] docs/muscle-hysteresis.md").of(field!(D, friction.f_h0)),
-        hysteresis::A_H
-            .source("[ASSUMED] about 3 % of the muscle's pressure force (docs/muscle-hysteresis.md)")
-            .of(field!(D, friction.a_h)),
-        hysteresis::DELTA_H.source("[ASSUMED] docs/muscle-hysteresis.md").of(field!(D, friction.delta_h)),
+        hysteresis::HYSTERESIS.of(flag!(D, friction.on)),
+        hysteresis::F_H0.of(field!(D, friction.f_h0)),
+        hysteresis::A_H.of(field!(D, friction.a_h)),
+        hysteresis::DELTA_H.of(field!(D, friction.delta_h)),
     ];
 }
 

@@ -107,12 +107,10 @@ impl Declared for RobotParameters {
             .source("[H05] about 100 Hz; first order [ASSUMED]")
             .of(field!(H, tau_v)),
         // Added after the FMU's other parameters (their value references are kept).
-        hysteresis::HYSTERESIS.source("[ASSUMED] docs/muscle-hysteresis.md").of(flag!(H, friction.on)),
-        hysteresis::F_H0.source("[ASSUMED] docs/muscle-hysteresis.md").of(field!(H, friction.f_h0)),
-        hysteresis::A_H
-            .source("[ASSUMED] about 3 % of the muscle's pressure force (docs/muscle-hysteresis.md)")
-            .of(field!(H, friction.a_h)),
-        hysteresis::DELTA_H.source("[ASSUMED] docs/muscle-hysteresis.md").of(field!(H, friction.delta_h)),
+        hysteresis::HYSTERESIS.of(flag!(H, friction.on)),
+        hysteresis::F_H0.of(field!(H, friction.f_h0)),
+        hysteresis::A_H.of(field!(H, friction.a_h)),
+        hysteresis::DELTA_H.of(field!(H, friction.delta_h)),
     ];
 
     fn from_lookup(get: impl Fn(&str) -> Result<f64, String>) -> Result<RobotParameters, String> {
