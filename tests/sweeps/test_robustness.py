@@ -7,16 +7,21 @@ import math
 import re
 
 import numpy as np
+import pytest
 from fmpy import read_model_description
 
 from sweep_helpers import ROOT, cosim
 
 RUNS = 10
+# Thresholds low enough that some of the ten plants fail, so that the
+# counts are tested on something.
+FAIL_RMS, FAIL_OVERSHOOT = 1.5, 30.0
 
 
 def test_the_campaign_s_statistics_are_numpy_s(tmp_path):
     out = tmp_path / "rb"
-    done = cosim("meller", "robustness", "--runs", RUNS, "--seed", 3, "--threads", 2, "--out", out)
+    done = cosim("meller", "robustness", "--runs", RUNS, "--seed", 3, "--threads", 2, "--out", out,
+                 "--fail-rms", FAIL_RMS, "--fail-overshoot", FAIL_OVERSHOOT)
     with open(out / "sweep.csv", newline="") as f:
         table = list(csv.DictReader(f))
     assert len(table) == RUNS and all(r["error [1]"] == "" for r in table)
@@ -53,3 +58,25 @@ def test_the_campaign_s_statistics_are_numpy_s(tmp_path):
         best = min(labels, key=lambda c: p95[(c, m)])
         assert re.search(re.escape(f"{title}: {labels[best]} (") , done.stdout), (m, best)
     assert html.count("<img") == 2 and 'id="robustness"' in html
+    check_the_tail(out, table, done.stdout, labels)
+
+
+def check_the_tail(out, table, stdout, labels):
+    """Failures past the thresholds, the worst five and the magnitude split,
+    recomputed from sweep.csv with numpy."""
+    col = lambda c, m: np.array([float(r[next(h for h in r if h.startswith(f"{c}.{m} "))] or "nan") for r in table])
+    with open(out / "worst.csv", newline="") as f:
+        worst = list(csv.DictReader(f))
+    points = np.array([int(r["point [1]"]) for r in table])
+    total = 0
+    for c, label in labels.items():
+        rms, over, mag = np.degrees(col(c, "rms_1Hz")), col(c, "overshoot"), col(c, "magnitude_1Hz")
+        fails = int(np.sum((rms > FAIL_RMS) | (over > FAIL_OVERSHOOT) | np.isnan(rms)))
+        total += fails
+        assert re.search(rf"\n  {re.escape(label)} +{fails} of {RUNS} ", stdout), (label, fails, stdout[-3000:])
+        assert f"attenuated on {int(np.sum(mag < 0))} plants" in stdout.split(f"\n  {label} ", 1)[1].split("\n", 1)[0]
+        order = points[np.argsort(-rms, kind="stable")][:5]
+        mine = [r for r in worst if r["controller [1]"] == label]
+        assert [int(r["point [1]"]) for r in mine] == list(order), (label, mine, order)
+        assert [float(r["rms_1Hz [deg]"]) for r in mine] == pytest.approx(sorted(rms, reverse=True)[:5], rel=1e-3)
+    assert total > 0, "the thresholds should make some plants fail"

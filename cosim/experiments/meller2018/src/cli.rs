@@ -41,9 +41,22 @@ struct RobustnessArgs {
     dist: PathBuf,
     #[arg(long, default_value = "M-CAL")]
     set: String,
-    /// Output folder (sweep.csv, which an interrupted campaign resumes from, summary.csv, SVG plots, report.html)
+    /// Output folder (sweep.csv, which an interrupted campaign resumes from, summary.csv, worst.csv, SVG plots, report.html)
     #[arg(long, default_value = "out/meller2018/robustness")]
     out: PathBuf,
+    /// A controller fails on a plant whose RMS error at 1 Hz exceeds this, deg
+    #[arg(long, default_value_t = 5.0, value_parser = positive_number)]
+    fail_rms: f64,
+    /// ... or whose step overshoot exceeds this, %
+    #[arg(long, default_value_t = 50.0, value_parser = positive_number)]
+    fail_overshoot: f64,
+}
+
+fn positive_number(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(x) if x.is_finite() && x > 0.0 => Ok(x),
+        _ => Err(format!("`{s}` is not a number above 0")),
+    }
 }
 
 #[derive(Args, Debug)]
@@ -367,7 +380,8 @@ fn robustness(a: RobustnessArgs) -> Result<(), Error> {
         a.seed,
         runs * 6
     );
-    let (an, wall) = rb::campaign(&setup, runs, a.seed, threads, &a.out, true)?;
+    let thresholds = crate::tail::Thresholds { rms_deg: a.fail_rms, overshoot: a.fail_overshoot };
+    let (an, rows, _, wall) = rb::campaign(&setup, runs, a.seed, threads, &a.out, true, &thresholds)?;
     println!("  {wall:.1} s of wall time for the points this run computed");
     let label = |k: &str| setup.spec.variant(k).map_or(k.to_owned(), |v| v.label.clone());
     println!("{:<24} {:<10} {:>10} {:>10} {:>10} {:>10}", "metric", "controller", "p5", "median", "p95", "p5-p95");
@@ -390,7 +404,29 @@ fn robustness(a: RobustnessArgs) -> Result<(), Error> {
         an.controllers.iter().zip(&an.unsettled).map(|(c, n)| format!("{} {n}", label(c))).collect::<Vec<_>>().join(", "),
         an.failed
     );
+    println!("Failures ({}):", thresholds.describe());
+    for (k, t) in an.controllers.iter().zip(&an.tails) {
+        let (at, re) = (&t.attenuation, &t.resonance);
+        let extreme = |n: usize, x: f64, word: &str| if n == 0 { String::new() } else { format!(" ({word} {x:.2} dB)") };
+        println!(
+            "  {:<10} {} of {} ({:.1} %); at 1 Hz attenuated on {} plants{}, resonant on {}{}",
+            label(k),
+            t.failures.len(),
+            an.runs,
+            100.0 * t.failures.len() as f64 / an.runs.max(1) as f64,
+            at.n,
+            extreme(at.n, at.max, "deepest"),
+            re.n,
+            extreme(re.n, re.max, "largest")
+        );
+    }
+    println!(
+        "The five worst plants per controller by RMS error at 1 Hz (controller, point, m_load, beta_e, p_s, c_v (SI), RMS deg, overshoot %):"
+    );
+    for r in rb::worst_rows(&setup, &an, &rows) {
+        println!("  {}", r.join(", "));
+    }
     println!("{}", rb::verdict(&setup, &an));
-    println!("Wrote sweep.csv, summary.csv, boxes.svg, histograms.svg and report.html to {}", a.out.display());
+    println!("Wrote sweep.csv, summary.csv, worst.csv, boxes.svg, histograms.svg and report.html to {}", a.out.display());
     Ok(())
 }

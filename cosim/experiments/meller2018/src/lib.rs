@@ -10,7 +10,8 @@
 //! - `identify`: α0 and c_v as in the paper's section 4, on the plant FMU
 //!   or from measurements; `idreport` writes what it finds
 //! - `sweep`: the system as a sweep's evaluator (step and 1 Hz metrics
-//!   per controller); `robustness`: the Monte Carlo campaign and its report
+//!   per controller); `robustness`: the Monte Carlo campaign and its report;
+//!   `tail`: the failures, worst plants and magnitude split it reports
 //! - `hysteresis`: the muscles' quasi-static loop, friction off and on
 //! - `cli`: the `cosim meller` command
 //!
@@ -30,6 +31,7 @@ pub mod report;
 pub mod robustness;
 pub mod suite;
 pub mod sweep;
+pub mod tail;
 pub mod tuning;
 
 /// The experiments fail with the master's error: every reason they give is one

@@ -14,6 +14,7 @@
 
 use crate::Error;
 use crate::sweep::{METRICS, MellerSweep};
+use crate::tail::{Tail, Thresholds, tail};
 use cosim::Setup;
 use cosim::format::{column, fixed, sig};
 use cosim::plot::{PALETTE, canvas, err};
@@ -77,9 +78,13 @@ pub struct Analysis {
     pub unsettled: Vec<usize>,
     pub failed: usize,
     pub runs: usize,
+    /// Per controller: the failures past `thresholds`, the worst plants and
+    /// the magnitude split (`crate::tail`).
+    pub thresholds: Thresholds,
+    pub tails: Vec<Tail>,
 }
 
-pub fn analyse(rows: &[Row], outputs: &[(String, String)], controllers: &[String]) -> Analysis {
+pub fn analyse(rows: &[Row], outputs: &[(String, String)], controllers: &[String], thresholds: &Thresholds) -> Analysis {
     let summaries =
         controllers.iter().map(|c| BADNESS.iter().map(|(m, _, _, f)| Summary::of(&badness(rows, outputs, c, m, *f))).collect()).collect();
     let unsettled = controllers
@@ -95,6 +100,8 @@ pub fn analyse(rows: &[Row], outputs: &[(String, String)], controllers: &[String
         unsettled,
         failed: rows.iter().filter(|r| !r.error.is_empty()).count(),
         runs: rows.len(),
+        thresholds: *thresholds,
+        tails: controllers.iter().map(|c| tail(rows, outputs, c, thresholds)).collect(),
     }
 }
 
@@ -152,7 +159,15 @@ impl Analysis {
 
 /// Runs the campaign into `out` (resuming an interrupted one) and writes
 /// the report. Returns the analysis and the wall time of the sweep.
-pub fn campaign(setup: &Setup, runs: usize, seed: u64, threads: usize, out: &Path, progress: bool) -> Result<(Analysis, f64), Error> {
+pub fn campaign(
+    setup: &Setup,
+    runs: usize,
+    seed: u64,
+    threads: usize,
+    out: &Path,
+    progress: bool,
+    thresholds: &Thresholds,
+) -> Result<(Analysis, Vec<Row>, Design, f64), Error> {
     let controllers: Vec<String> = setup.spec.variants.iter().map(|v| v.key.clone()).collect();
     let evaluator = MellerSweep::new(setup, controllers.clone(), Vec::new())?;
     let design = design(setup, runs, seed)?;
@@ -164,11 +179,13 @@ pub fn campaign(setup: &Setup, runs: usize, seed: u64, threads: usize, out: &Pat
     let header = sweep::header(&design, &evaluator)?;
     let rows = sweep::read_rows(&text, &header, design.factors.len(), &table.display().to_string())?;
     let outputs = cosim::sweep::Evaluator::outputs(&evaluator);
-    let analysis = analyse(&rows, &outputs, &controllers);
+    let analysis = analyse(&rows, &outputs, &controllers, thresholds);
     std::fs::write(out.join("summary.csv"), analysis.csv()).map_err(|e| Error::io(out, e))?;
+    let factors = &header[1..=design.factors.len()];
+    std::fs::write(out.join("worst.csv"), worst_csv(setup, factors, &analysis, &rows)).map_err(|e| Error::io(out, e))?;
     plots(setup, &analysis, &rows, &outputs, out)?;
-    page(setup, &design, &analysis, wall, threads, out)?;
-    Ok((analysis, wall))
+    page(setup, &design, factors, &analysis, &rows, wall, threads, out)?;
+    Ok((analysis, rows, design, wall))
 }
 
 fn label(setup: &Setup, key: &str) -> String {
@@ -203,7 +220,17 @@ fn plots(setup: &Setup, a: &Analysis, rows: &[Row], outputs: &[(String, String)]
     root.present().map_err(err)
 }
 
-fn page(setup: &Setup, design: &Design, a: &Analysis, wall: f64, threads: usize, out: &Path) -> Result<(), Error> {
+#[allow(clippy::too_many_arguments)] // the campaign's pieces, each written once
+fn page(
+    setup: &Setup,
+    design: &Design,
+    factors: &[String],
+    a: &Analysis,
+    plants: &[Row],
+    wall: f64,
+    threads: usize,
+    out: &Path,
+) -> Result<(), Error> {
     let set = setup.set("plant").map_or("defaults".to_owned(), |(n, _)| n.clone());
     let mut p = Page::new(&format!("Meller et al. 2018: robustness of the three controllers ({} plants around {set})", a.runs));
     p.paragraph(&format!(
@@ -266,6 +293,52 @@ fn page(setup: &Setup, design: &Design, a: &Analysis, wall: f64, threads: usize,
         &["metric", "controller", "p5", "median", "p95", "spread p5-p95", "unsettled / failed", ""],
         &rows,
     );
+    p.heading("The tail the percentiles hide");
+    p.paragraph(&format!("Failures: {}.", a.thresholds.describe()));
+    let failures: Vec<Vec<Cell>> = a
+        .controllers
+        .iter()
+        .zip(&a.tails)
+        .map(|(k, t)| {
+            let (at, re) = (&t.attenuation, &t.resonance);
+            // A split with no plants has no statistics to show.
+            let sig = |x: f64, d: usize| if x.is_nan() { "-".to_owned() } else { sig(x, d) };
+            vec![
+                Cell::text(label(setup, k)),
+                Cell::number(t.failures.len().to_string()),
+                Cell::number(fixed(100.0 * t.failures.len() as f64 / a.runs.max(1) as f64, 1)),
+                Cell::number(at.n.to_string()),
+                Cell::number(sig(at.p95, 4)),
+                Cell::number(sig(at.max, 4)),
+                Cell::number(re.n.to_string()),
+                Cell::number(sig(re.p95, 4)),
+                Cell::number(sig(re.max, 4)),
+            ]
+        })
+        .collect();
+    p.table(
+        "failures",
+        "Failures per controller, and the magnitude at 1 Hz split into attenuation (below 0 dB, depth) and resonance (above)",
+        &[
+            "controller",
+            "failures",
+            "share [%]",
+            "attenuated plants",
+            "depth p95 [dB]",
+            "deepest [dB]",
+            "resonant plants",
+            "gain p95 [dB]",
+            "largest [dB]",
+        ],
+        &failures,
+    );
+    let worst = worst_rows(setup, a, plants);
+    let mut header = vec!["controller".to_owned(), "point".to_owned()];
+    header.extend(factors.iter().cloned());
+    header.extend(["RMS at 1 Hz [deg]".to_owned(), "overshoot [%]".to_owned()]);
+    let header: Vec<&str> = header.iter().map(String::as_str).collect();
+    let cells: Vec<Vec<Cell>> = worst.into_iter().map(|r| r.into_iter().map(Cell::text).collect()).collect();
+    p.table("worst", "The five plants with the largest RMS error at 1 Hz, per controller (SI; as in worst.csv)", &header, &cells);
     p.paragraph(&verdict(setup, a));
     p.svg_file("Box plots: box from the first to the third quartile, line at the median, whiskers from the 5th to the 95th percentile, dots at the extremes", &out.join("boxes.svg"))?;
     p.svg_file("Histograms of the same metrics (fraction of the runs per bin)", &out.join("histograms.svg"))?;
@@ -306,14 +379,68 @@ pub fn verdict(setup: &Setup, a: &Analysis) -> String {
             format!("{title}: {} ({} {unit})", label(setup, &a.controllers[c]), sig(a.summaries[c][m].p90_range(), 3))
         })
         .collect();
+    let fails: Vec<String> = a
+        .controllers
+        .iter()
+        .zip(&a.tails)
+        .map(|(k, t)| {
+            format!("{} {} ({} %)", label(setup, k), t.failures.len(), fixed(100.0 * t.failures.len() as f64 / a.runs.max(1) as f64, 1))
+        })
+        .collect();
+    let fewest = (0..a.controllers.len()).min_by_key(|&c| a.tails[c].failures.len()).unwrap_or(0);
+    let caveat = if a.tails[top].failures.len() > a.tails[fewest].failures.len() {
+        format!(
+            " But {} fails on more plants than {} ({} against {}): its 95th percentiles do not show its tail.",
+            label(setup, &a.controllers[top]),
+            label(setup, &a.controllers[fewest]),
+            a.tails[top].failures.len(),
+            a.tails[fewest].failures.len()
+        )
+    } else {
+        String::new()
+    };
     format!(
-        "Most robust by this measure: {}, lowest 95th percentile in {} of the {} metrics. Per metric, the most robust: {}. The smallest spread (p5 to p95), whatever the level: {}.",
+        "Most robust by this measure: {}, lowest 95th percentile in {} of the {} metrics. Per metric, the most robust: {}. The smallest spread (p5 to p95), whatever the level: {}. Failures ({}) of {} plants: {}.{caveat}",
         label(setup, &a.controllers[top]),
         wins[top],
         BADNESS.len(),
         parts.join("; "),
-        spread.join("; ")
+        spread.join("; "),
+        a.thresholds.describe(),
+        a.runs,
+        fails.join(", ")
     )
+}
+
+/// The worst plants per controller as text cells: controller, point, the
+/// sampled parameters (SI), RMS error at 1 Hz (deg) and overshoot (%).
+pub fn worst_rows(setup: &Setup, a: &Analysis, rows: &[Row]) -> Vec<Vec<String>> {
+    let mut out = Vec::new();
+    for (k, t) in a.controllers.iter().zip(&a.tails) {
+        for w in &t.worst {
+            let r = &rows[w.row];
+            let mut row = vec![label(setup, k), r.point.to_string()];
+            row.extend(r.values.iter().map(|v| sig(*v, 6)));
+            row.extend([sig(w.rms_deg, 4), sig(w.overshoot, 4)]);
+            out.push(row);
+        }
+    }
+    out
+}
+
+/// `worst.csv`: the rows of [`worst_rows`]; `factors` are the sweep's
+/// parameter columns (`name [unit]`).
+pub fn worst_csv(setup: &Setup, factors: &[String], a: &Analysis, rows: &[Row]) -> String {
+    let mut header = vec![column("controller", ""), column("point", "")];
+    header.extend(factors.iter().cloned());
+    header.extend([column("rms_1Hz", "deg"), column("overshoot", "%")]);
+    let mut s = header.join(",");
+    s.push('\n');
+    for r in worst_rows(setup, a, rows) {
+        s.push_str(&r.join(","));
+        s.push('\n');
+    }
+    s
 }
 
 /// The column names of the sweep's metrics, for tests.
