@@ -49,16 +49,42 @@ def test_an_interrupted_sweep_resumes_where_it_stopped(tmp_path):
     resumed = cosim("sweep", *SMALL, "--runs", 40, "--seed", 2, "--threads", 2, "--out", out)
     assert f"resuming: {done_before} of 40 points already done in the interrupted" in resumed.stderr
     assert f"[{40 - done_before}/{40 - done_before}]" in resumed.stderr, "only the missing points ran"
+    assert f"sweep: {40 - done_before} points computed, {done_before} taken from the journal (resumed) in" in resumed.stderr
     assert out.read_text() == reference
     assert not partial.exists()
     again = cosim("sweep", *SMALL, "--runs", 40, "--seed", 2, "--threads", 2, "--out", out)
     assert "resuming: 40 of 40 points already done in the finished" in again.stderr
+    assert "sweep: 0 points computed, 40 taken from the journal (resumed) in" in again.stderr
     assert out.read_text() == reference
     # Another sweep does not mix into a journal that is not its own.
     partial.write_text(reference.splitlines()[0] + "\n")
     (tmp_path / "sweep.csv.sweep").write_text("something else\n")
     bad = cosim("sweep", *SMALL, "--runs", 41, "--out", out, check=False)
     assert bad.returncode != 0 and "interrupted sweep with other arguments" in bad.stderr
+
+
+def test_a_journal_is_refused_after_the_fmus_change_unless_forced(tmp_path):
+    """The table's sidecar records each FMU's sha256: resuming with rebuilt
+    FMUs (here the plant FMU with one more file in its archive) would mix
+    two builds' rows, so it is refused, and --force overrides it."""
+    import shutil
+    import zipfile
+    dist = tmp_path / "dist"
+    shutil.copytree(ROOT / "dist", dist)
+    out = tmp_path / "sweep.csv"
+    args = [*SMALL, "--runs", 6, "--seed", 4, "--threads", 2, "--out", out]
+    fresh = cosim("sweep", *args, "--dist", dist)
+    assert "sweep: 6 points computed in" in fresh.stderr and "resumed" not in fresh.stderr
+    sidecar = (tmp_path / "sweep.csv.sweep").read_text()
+    assert "fmus:\nMuscleArmController.fmu " in sidecar and "\nHydraulicMuscleArm.fmu " in sidecar, sidecar
+    with zipfile.ZipFile(dist / "HydraulicMuscleArm.fmu", "a") as z:
+        z.writestr("documentation/rebuilt.txt", "another build")
+    refused = cosim("sweep", *args, "--dist", dist, check=False)
+    last = refused.stderr.strip().splitlines()[-1]
+    assert refused.returncode != 0 and "other FMUs than these (HydraulicMuscleArm.fmu " in last and " recorded, " in last, refused.stderr
+    assert "MuscleArmController" not in last and "--force" in last, last
+    forced = cosim("sweep", *args, "--dist", dist, "--force")
+    assert "sweep: 0 points computed, 6 taken from the journal (resumed)" in forced.stderr
 
 
 def error_of(*args):

@@ -39,6 +39,9 @@ pub struct SweepArgs {
     /// No progress on stderr
     #[arg(long)]
     quiet: bool,
+    /// Resume a journal even though the FMUs changed since it was written (its rows then mix two builds)
+    #[arg(long)]
+    force: bool,
     /// Folder with the packaged FMUs and parameter files
     #[arg(long, default_value = "dist")]
     dist: PathBuf,
@@ -107,9 +110,10 @@ fn run(a: &SweepArgs, ev: &dyn Evaluator) -> Result<(), Error> {
         eprintln!("sweep: {}; {n} of them on {threads} threads", d.describe());
     }
     let started = std::time::Instant::now();
-    let text = sweep::run(&d, ev, &sweep::Options { threads, points, out: a.out.clone(), progress: !a.quiet })?;
+    let outcome = sweep::run(&d, ev, &sweep::Options { threads, points, out: a.out.clone(), progress: !a.quiet, force: a.force })?;
+    let text = &outcome.text;
     if !a.quiet {
-        eprintln!("sweep: {n} points in {:.1} s", started.elapsed().as_secs_f64());
+        eprintln!("sweep: {} in {:.1} s", outcome.describe(), started.elapsed().as_secs_f64());
     }
     match &a.out {
         Some(p) => {

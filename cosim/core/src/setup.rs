@@ -76,6 +76,20 @@ impl Setup {
         Ok(Setup { spec, dist: dist.to_owned(), fmus, sets: chosen, step_size })
     }
 
+    /// (file name, sha256) of every FMU of the system, in the
+    /// declaration's order: the identity a sweep's journal records. A file
+    /// that cannot be read gives its error as the digest, which never
+    /// matches a recorded one.
+    pub fn fmu_digests(&self) -> Vec<(String, String)> {
+        self.fmus
+            .iter()
+            .map(|f| {
+                let name = f.path.file_name().map_or_else(|| f.path.display().to_string(), |n| n.to_string_lossy().into_owned());
+                (name, crate::sweep::sha256_of(&f.path).unwrap_or_else(|e| format!("unreadable ({e})")))
+            })
+            .collect()
+    }
+
     /// The FMU of a component.
     pub fn fmu(&self, component: &str) -> Result<&Fmu, Error> {
         let i = self

@@ -16,6 +16,11 @@
 //!   back and runs only the points missing. When all are done the sorted
 //!   table is written to `<out>` and the journal removed; the same sweep
 //!   started again finds its finished table and runs nothing.
+//! - **Tied to its FMUs.** `<out>.sweep` also records the sha256 of every
+//!   FMU that computes the points ([`Evaluator::fmus`]); a resume after a
+//!   rebuild is refused, since it would mix rows of two builds, unless the
+//!   caller forces it ([`Options::force`]). [`Outcome`] says how many
+//!   points were computed and how many were taken from the journal.
 
 use crate::Error;
 use crate::format::{column, sig};
@@ -232,6 +237,11 @@ pub trait Evaluator: Sync {
     /// What is evaluated, in one line (system, parameter set, experiments),
     /// for the resume check.
     fn describe(&self) -> String;
+    /// The FMUs that compute the points, as (file name, sha256 in hex),
+    /// which a journal records (none by default).
+    fn fmus(&self) -> Vec<(String, String)> {
+        Vec::new()
+    }
     /// The unit of a parameter that can be swept (SI), or an error naming
     /// it if the system has no such parameter.
     fn parameter_unit(&self, path: &str) -> Result<String, Error>;
@@ -268,6 +278,62 @@ pub struct Options {
     pub out: Option<PathBuf>,
     /// Show progress on stderr.
     pub progress: bool,
+    /// Resume a journal even if the FMUs changed since it was written.
+    pub force: bool,
+}
+
+/// What a sweep did.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    /// The table.
+    pub text: String,
+    /// Points this run computed.
+    pub computed: usize,
+    /// Points read back from a journal or a finished table (0: a fresh run).
+    pub from_journal: usize,
+}
+
+impl Outcome {
+    /// "n points computed" and, after a resume, how many the journal gave.
+    pub fn describe(&self) -> String {
+        if self.from_journal == 0 {
+            format!("{} points computed", self.computed)
+        } else {
+            format!("{} points computed, {} taken from the journal (resumed)", self.computed, self.from_journal)
+        }
+    }
+}
+
+/// The sidecar's record of the FMUs: one `name sha256` line each.
+fn identity(evaluator: &dyn Evaluator) -> String {
+    evaluator.fmus().iter().map(|(n, h)| format!("{n} {h}\n")).collect()
+}
+
+/// The sha256 of a file, in hex.
+pub fn sha256_of(path: &Path) -> Result<String, Error> {
+    use sha2::Digest;
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    Ok(sha2::Sha256::digest(&bytes).iter().map(|b| format!("{b:02x}")).collect())
+}
+
+const FMUS: &str = "fmus:\n";
+
+/// Which FMUs differ between two sidecar records, with the digests'
+/// first 12 hex digits: "X.fmu a1b2… recorded, c3d4… now".
+fn changed_fmus(was: &str, now: &str) -> String {
+    let map = |t: &str| t.lines().filter_map(|l| l.split_once(' ')).map(|(n, h)| (n.to_owned(), h.to_owned())).collect::<Vec<_>>();
+    let (was, now) = (map(was), map(now));
+    let short = |h: Option<&String>| h.map_or("none".to_owned(), |h| format!("{}…", &h[..h.len().min(12)]));
+    let mut names: Vec<&String> = was.iter().chain(&now).map(|(n, _)| n).collect();
+    names.sort();
+    names.dedup();
+    let get = |list: &[(String, String)], n: &str| list.iter().find(|(m, _)| m == n).map(|(_, h)| h).cloned();
+    let diffs: Vec<String> = names
+        .into_iter()
+        .filter(|n| get(&was, n) != get(&now, n))
+        .map(|n| format!("{n} {} recorded, {} now", short(get(&was, n).as_ref()), short(get(&now, n).as_ref())))
+        .collect();
+    if diffs.is_empty() { "the journal records no FMUs".to_owned() } else { diffs.join("; ") }
 }
 
 /// The table's header.
@@ -373,8 +439,8 @@ pub fn table_text(header: &[String], lines: &mut [(usize, String)]) -> Result<St
 
 /// Runs the points of `design` that `options.points` selects with
 /// `evaluator` on `options.threads` threads, resuming from a journal of an
-/// interrupted run, and writes the sorted table. Returns the table's text.
-pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Result<String, Error> {
+/// interrupted run, and writes the sorted table.
+pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Result<Outcome, Error> {
     let header = header(design, evaluator)?;
     let n_out = evaluator.outputs().len();
     let range = options.points.clone().unwrap_or(0..design.len());
@@ -388,11 +454,13 @@ pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Res
     }
     let fingerprint =
         format!("{}\n{}\npoints {}..{}\n{}\n", evaluator.describe(), design.describe(), range.start, range.end, header.join(","));
+    let fmus = identity(evaluator);
     let mut lines: Vec<(usize, String)> = Vec::new();
     let mut journal = None;
     if let Some(out) = &options.out {
         let (partial, sidecar) = journal_paths(out);
-        let was = std::fs::read_to_string(&sidecar).unwrap_or_default();
+        let sidecar_text = std::fs::read_to_string(&sidecar).unwrap_or_default();
+        let (was, was_fmus) = sidecar_text.split_once(FMUS).unwrap_or((sidecar_text.as_str(), ""));
         // A finished table of the same sweep is read back like a journal.
         let finished = !partial.exists() && out.exists() && was == fingerprint;
         if finished {
@@ -405,6 +473,17 @@ pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Res
                     partial.display(),
                     sidecar.display(),
                     out.display()
+                )));
+            }
+            if was_fmus != fmus && !options.force {
+                if finished {
+                    let _ = std::fs::remove_file(&partial);
+                }
+                return Err(Error::Invalid(format!(
+                    "{} was written by other FMUs than these ({}): resuming would mix rows of two builds. Remove it to \
+                     start afresh, or force the resume (cosim sweep --force)",
+                    if finished { out.display() } else { partial.display() },
+                    changed_fmus(was_fmus, &fmus)
                 )));
             }
             let text = std::fs::read_to_string(&partial).map_err(|e| Error::io(&partial, e))?;
@@ -434,13 +513,14 @@ pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Res
             if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
                 std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
             }
-            std::fs::write(&sidecar, &fingerprint).map_err(|e| Error::io(&sidecar, e))?;
+            std::fs::write(&sidecar, format!("{fingerprint}{FMUS}{fmus}")).map_err(|e| Error::io(&sidecar, e))?;
             std::fs::write(&partial, csv_line(&header)?).map_err(|e| Error::io(&partial, e))?;
         }
         let file = std::fs::OpenOptions::new().append(true).open(&partial).map_err(|e| Error::io(&partial, e))?;
         journal = Some((file, partial, sidecar));
     }
     let done: std::collections::BTreeSet<usize> = lines.iter().map(|(p, _)| *p).collect();
+    let from_journal = done.len();
     let pending: Vec<usize> = range.clone().filter(|p| !done.contains(p)).collect();
     let bar = options.progress.then(|| Progress::throttled(pending.len(), "points", 10.0));
     // Each finished point goes to the journal at once, so an interrupted
@@ -477,7 +557,7 @@ pub fn run(design: &Design, evaluator: &dyn Evaluator, options: &Options) -> Res
         // The sidecar stays: the same sweep run again reads the table back.
         let _ = std::fs::remove_file(partial);
     }
-    Ok(text)
+    Ok(Outcome { text, computed: pending.len(), from_journal })
 }
 
 #[cfg(test)]
@@ -501,6 +581,26 @@ mod tests {
         }
         fn parameter_unit(&self, path: &str) -> Result<String, Error> {
             if path.starts_with("x.") { Ok("m".into()) } else { Err(Error::Invalid(format!("no parameter {path}"))) }
+        }
+    }
+
+    /// The formula computed by "FMUs" of a given build.
+    struct Built(&'static str);
+    impl Evaluator for Built {
+        fn outputs(&self) -> Vec<(String, String)> {
+            Formula.outputs()
+        }
+        fn evaluate(&self, p: &[(String, f64)]) -> Result<Vec<f64>, Error> {
+            Formula.evaluate(p)
+        }
+        fn describe(&self) -> String {
+            Formula.describe()
+        }
+        fn parameter_unit(&self, path: &str) -> Result<String, Error> {
+            Formula.parameter_unit(path)
+        }
+        fn fmus(&self) -> Vec<(String, String)> {
+            vec![("Plant.fmu".into(), self.0.into())]
         }
     }
 
@@ -565,15 +665,15 @@ mod tests {
     #[test]
     fn tables_are_the_same_bytes_on_any_thread_count_and_resume_finishes_a_journal() {
         let d = mc(40, 3);
-        let o = |threads, out: Option<PathBuf>| Options { threads, points: None, out, progress: false };
-        let one = run(&d, &Formula, &o(1, None)).unwrap();
-        let four = run(&d, &Formula, &o(4, None)).unwrap();
+        let o = |threads, out: Option<PathBuf>| Options { threads, points: None, out, progress: false, force: false };
+        let one = run(&d, &Formula, &o(1, None)).unwrap().text;
+        let four = run(&d, &Formula, &o(4, None)).unwrap().text;
         assert_eq!(one, four);
         // Chunks put together give the same table.
         let h = header(&d, &Formula).unwrap();
         let mut lines = Vec::new();
         for r in [0..13, 13..40] {
-            let t = run(&d, &Formula, &Options { points: Some(r), ..o(2, None) }).unwrap();
+            let t = run(&d, &Formula, &Options { points: Some(r), ..o(2, None) }).unwrap().text;
             lines.extend(t.lines().skip(1).map(|l| (l.split(',').next().unwrap().parse::<usize>().unwrap(), format!("{l}\n"))));
         }
         assert_eq!(table_text(&h, &mut lines).unwrap(), one);
@@ -594,11 +694,15 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let out = dir.join("t.csv");
         let (partial, sidecar) = journal_paths(&out);
-        run(&d, &Formula, &o(2, Some(out.clone()))).unwrap();
+        let fresh = run(&d, &Formula, &o(2, Some(out.clone()))).unwrap();
+        assert_eq!((fresh.computed, fresh.from_journal), (40, 0));
+        assert_eq!(fresh.describe(), "40 points computed");
         assert_eq!(std::fs::read_to_string(&out).unwrap(), one);
         assert!(!partial.exists() && sidecar.exists());
         // Run again: the finished table is read back, nothing recomputed.
-        assert_eq!(run(&d, &Formula, &o(2, Some(out.clone()))).unwrap(), one);
+        let again = run(&d, &Formula, &o(2, Some(out.clone()))).unwrap();
+        assert_eq!((again.text.as_str(), again.computed, again.from_journal), (one.as_str(), 0, 40));
+        assert!(again.describe().contains("resumed"));
         // Make the journal of a run cut short, then resume.
         let fingerprint = format!("formula\n{}\npoints 0..40\n{}\n", d.describe(), h.join(","));
         std::fs::write(&sidecar, &fingerprint).unwrap();
@@ -606,12 +710,26 @@ mod tests {
         journal.push_str("17,0.5");
         std::fs::write(&partial, journal).unwrap();
         std::fs::remove_file(&out).unwrap();
-        assert_eq!(run(&d, &Formula, &o(2, Some(out.clone()))).unwrap(), one);
+        let resumed = run(&d, &Formula, &o(2, Some(out.clone()))).unwrap();
+        assert_eq!((resumed.text.as_str(), resumed.computed, resumed.from_journal), (one.as_str(), 30, 10));
         assert_eq!(std::fs::read_to_string(&out).unwrap(), one);
         // A journal of another sweep is not mixed in.
         std::fs::write(&sidecar, "other").unwrap();
         std::fs::write(&partial, "x\n").unwrap();
         assert!(run(&d, &Formula, &o(2, Some(out.clone()))).unwrap_err().to_string().contains("interrupted sweep with other arguments"));
+        // A journal is tied to its FMUs: after a rebuild the resume is
+        // refused unless forced, the finished table too.
+        std::fs::remove_file(&partial).unwrap();
+        std::fs::remove_file(&sidecar).unwrap();
+        std::fs::remove_file(&out).unwrap();
+        run(&d, &Built("aaaa"), &o(2, Some(out.clone()))).unwrap();
+        assert!(std::fs::read_to_string(&sidecar).unwrap().ends_with("fmus:\nPlant.fmu aaaa\n"));
+        let e = run(&d, &Built("bbbb"), &o(2, Some(out.clone()))).unwrap_err().to_string();
+        assert!(e.contains("other FMUs than these (Plant.fmu aaaa… recorded, bbbb… now)"), "{e}");
+        assert!(!partial.exists(), "a refused resume leaves no journal behind");
+        let forced = run(&d, &Built("bbbb"), &Options { force: true, ..o(2, Some(out.clone())) }).unwrap();
+        assert_eq!((forced.computed, forced.from_journal), (0, 40));
+        assert_eq!(run(&d, &Built("aaaa"), &o(2, Some(out.clone()))).unwrap().from_journal, 40);
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

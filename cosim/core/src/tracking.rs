@@ -52,6 +52,10 @@ impl<'a> Tracking<'a> {
 }
 
 impl Evaluator for Tracking<'_> {
+    fn fmus(&self) -> Vec<(String, String)> {
+        self.setup.fmu_digests()
+    }
+
     fn outputs(&self) -> Vec<(String, String)> {
         let mut out = Vec::new();
         for (v, e) in self.runs() {

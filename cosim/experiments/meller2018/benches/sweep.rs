@@ -36,9 +36,9 @@ fn main() {
     )
     .expect("the design");
     let swept = |threads: usize| {
-        let options = Options { threads, points: None, out: None, progress: false };
+        let options = Options { threads, points: None, out: None, progress: false, force: false };
         let start = Instant::now();
-        let table = cosim::sweep::run(&design, &sweep, &options).expect("the sweep");
+        let table = cosim::sweep::run(&design, &sweep, &options).expect("the sweep").text;
         (points as f64 / start.elapsed().as_secs_f64(), table)
     };
     let bare = || {

@@ -381,8 +381,8 @@ fn robustness(a: RobustnessArgs) -> Result<(), Error> {
         runs * 6
     );
     let thresholds = crate::tail::Thresholds { rms_deg: a.fail_rms, overshoot: a.fail_overshoot };
-    let (an, rows, _, wall) = rb::campaign(&setup, runs, a.seed, threads, &a.out, true, &thresholds)?;
-    println!("  {wall:.1} s of wall time for the points this run computed");
+    let (an, rows, outcome, wall) = rb::campaign(&setup, runs, a.seed, threads, &a.out, true, &thresholds)?;
+    println!("  {}, {wall:.1} s of wall time", outcome.describe());
     let label = |k: &str| setup.spec.variant(k).map_or(k.to_owned(), |v| v.label.clone());
     println!("{:<24} {:<10} {:>10} {:>10} {:>10} {:>10}", "metric", "controller", "p5", "median", "p95", "p5-p95");
     for (m, (_, title, unit, _)) in rb::BADNESS.iter().enumerate() {

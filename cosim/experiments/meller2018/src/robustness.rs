@@ -167,25 +167,27 @@ pub fn campaign(
     out: &Path,
     progress: bool,
     thresholds: &Thresholds,
-) -> Result<(Analysis, Vec<Row>, Design, f64), Error> {
+) -> Result<(Analysis, Vec<Row>, sweep::Outcome, f64), Error> {
     let controllers: Vec<String> = setup.spec.variants.iter().map(|v| v.key.clone()).collect();
     let evaluator = MellerSweep::new(setup, controllers.clone(), Vec::new())?;
     let design = design(setup, runs, seed)?;
     std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
     let table = out.join("sweep.csv");
     let started = std::time::Instant::now();
-    let text = sweep::run(&design, &evaluator, &sweep::Options { threads, points: None, out: Some(table.clone()), progress })?;
+    let options = sweep::Options { threads, points: None, out: Some(table.clone()), progress, force: false };
+    let outcome = sweep::run(&design, &evaluator, &options)?;
+    let text = &outcome.text;
     let wall = started.elapsed().as_secs_f64();
     let header = sweep::header(&design, &evaluator)?;
-    let rows = sweep::read_rows(&text, &header, design.factors.len(), &table.display().to_string())?;
+    let rows = sweep::read_rows(text, &header, design.factors.len(), &table.display().to_string())?;
     let outputs = cosim::sweep::Evaluator::outputs(&evaluator);
     let analysis = analyse(&rows, &outputs, &controllers, thresholds);
     std::fs::write(out.join("summary.csv"), analysis.csv()).map_err(|e| Error::io(out, e))?;
     let factors = &header[1..=design.factors.len()];
     std::fs::write(out.join("worst.csv"), worst_csv(setup, factors, &analysis, &rows)).map_err(|e| Error::io(out, e))?;
     plots(setup, &analysis, &rows, &outputs, out)?;
-    page(setup, &design, factors, &analysis, &rows, wall, threads, out)?;
-    Ok((analysis, rows, design, wall))
+    page(setup, &design, factors, &analysis, &rows, (wall, &outcome), threads, out)?;
+    Ok((analysis, rows, outcome, wall))
 }
 
 fn label(setup: &Setup, key: &str) -> String {
@@ -227,7 +229,7 @@ fn page(
     factors: &[String],
     a: &Analysis,
     plants: &[Row],
-    wall: f64,
+    (wall, outcome): (f64, &sweep::Outcome),
     threads: usize,
     out: &Path,
 ) -> Result<(), Error> {
@@ -243,9 +245,10 @@ fn page(
         a.runs * a.controllers.len() * 2
     ));
     p.note(&format!(
-        "Made by the command {}; the sweep took {:.1} s of wall time on {threads} threads (a resumed sweep: only the points it ran).",
+        "Made by the command {}; the sweep took {:.1} s of wall time on {threads} threads: {}.",
         command_line(),
-        wall
+        wall,
+        outcome.describe()
     ));
     let rows: Vec<Vec<Cell>> = design
         .factors

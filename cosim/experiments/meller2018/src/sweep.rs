@@ -73,6 +73,10 @@ impl<'a> MellerSweep<'a> {
 }
 
 impl Evaluator for MellerSweep<'_> {
+    fn fmus(&self) -> Vec<(String, String)> {
+        self.setup.fmu_digests()
+    }
+
     fn outputs(&self) -> Vec<(String, String)> {
         self.controllers.iter().flat_map(|c| self.metrics().map(move |(m, u)| (format!("{c}.{m}"), (*u).to_owned()))).collect()
     }
