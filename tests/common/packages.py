@@ -52,18 +52,24 @@ class Packaged:
         self.is_proxy = "bench_port" in self.vr
         self.bench_port = None
 
-    def prepare(self, set_integer):
+    def prepare(self, set_integer, set_real):
         """Parameters an instance needs before it can initialize (the bench
-        port of a proxy); `set_integer(vrs, values)`."""
+        port of a proxy); `set_integer(vrs, values)`, `set_real(vrs, values)`.
+        A proxy also waits up to 2 s for each reply instead of its default
+        0.1 s: the session's bench answers in well under a millisecond, but
+        on a loaded machine a reply can be late, and the generic tests are
+        not about lost replies (test_hil.py and test_link_faults.py are, with
+        timeouts of their own)."""
         if self.is_proxy:
             set_integer([self.vr["bench_port"]], [self.bench_port])
+            set_real([self.vr["timeout"]], [2.0])
 
     def slave(self, name="slave"):
         from fmpy.fmi2 import FMU2Slave
         fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=str(self.dir), modelIdentifier=self.model,
                         instanceName=name)
         fmu.instantiate()
-        self.prepare(fmu.setInteger)
+        self.prepare(fmu.setInteger, fmu.setReal)
         return fmu
 
 
@@ -159,7 +165,7 @@ def factory(pkg):
         kw.setdefault("resource", pkg.resources)
         inst = Instance(pkg.lib, **kw)
         if inst.c:
-            pkg.prepare(inst.set_integer)
+            pkg.prepare(inst.set_integer, inst.set_real)
         made.append(inst)
         return inst
 

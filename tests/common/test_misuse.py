@@ -156,7 +156,7 @@ def test_state_machine(name, state, new_any):
         assert inst.errors()[-1] == "fmi2DoStep: illegal call sequence in state error"
         assert inst.get_real([vr[names["output"]]])[0] == OK
         assert inst.lib.fmi2Reset(inst.c) == OK
-        pkg.prepare(inst.set_integer)  # reset returns the parameters to their start values
+        pkg.prepare(inst.set_integer, inst.set_real)  # reset returns the parameters to their start values
         inst.init()
         assert inst.step(0.0, 1e-3) == OK
     inst.lib.fmi2FreeFMUstate(inst.c, C.byref(snapshot))
