@@ -172,6 +172,19 @@ def factory(pkg):
     return make, made
 
 
+def set_by_name(fmu, pkg, values):
+    """Sets {name: value} on an fmpy instance of `pkg`, each value with the
+    setter of its variable's declared type."""
+    for name, value in values.items():
+        v = pkg.variables[name]
+        if v.type == "Integer":
+            fmu.setInteger([v.valueReference], [int(value)])
+        elif v.type == "Boolean":
+            fmu.setBoolean([v.valueReference], [bool(value)])
+        else:
+            fmu.setReal([v.valueReference], [float(value)])
+
+
 SSV = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
 
 

@@ -16,7 +16,7 @@ import math
 import numpy as np
 import pytest
 
-from packages import packaged
+from packages import packaged, set_by_name
 
 PLANTS = {
     # plant: (inputs held, the measured output with its sensor's parameters, a true-state output)
@@ -29,14 +29,7 @@ PLANTS = {
 def run(pkg, steps, parameters, inputs, outputs, snapshot_at=None):
     fmu = pkg.slave("noise")
     fmu.setupExperiment(startTime=0.0)
-    for name, value in parameters.items():
-        v = pkg.variables[name]
-        if v.type == "Boolean":
-            fmu.setBoolean([v.valueReference], [bool(value)])
-        elif v.type == "Integer":
-            fmu.setInteger([v.valueReference], [int(value)])
-        else:
-            fmu.setReal([v.valueReference], [float(value)])
+    set_by_name(fmu, pkg, parameters)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
     vrs = [pkg.vr[o] for o in outputs]

@@ -3,6 +3,8 @@ parameters, a plant run with held inputs, and the closed loop (path
 generator, controller, plant in Gauss-Seidel order at 1 ms)."""
 import numpy as np
 
+from packages import set_by_name
+
 PLANT_OUT = ["q1", "q2", "dq1", "dq2", "q1_enc", "q2_enc", "p1", "p2", "p3", "p4", "F1", "F2", "F3", "F4",
              "x_tcp", "y_tcp", "tau1", "tau2"]
 CONTROLLER_OUT = ["u1", "u2", "u3", "u4", "tau1_d", "tau2_d", "p1_d", "p2_d", "p3_d", "p4_d", "p_mean1", "p_mean2",
@@ -14,14 +16,7 @@ def start(pkg, values=None, name="fmu"):
     """An initialized fmpy instance of `pkg` with `values` set by name."""
     fmu = pkg.slave(name)
     fmu.setupExperiment(startTime=0.0)
-    for key, value in (values or {}).items():
-        v = pkg.variables[key]
-        if v.type == "Integer":
-            fmu.setInteger([v.valueReference], [int(value)])
-        elif v.type == "Boolean":
-            fmu.setBoolean([v.valueReference], [bool(value)])
-        else:
-            fmu.setReal([v.valueReference], [float(value)])
+    set_by_name(fmu, pkg, values or {})
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
     return fmu

@@ -4,7 +4,7 @@ import math
 import xml.etree.ElementTree as ET
 import zipfile
 
-from packages import DIST, ssv_values
+from packages import DIST, set_by_name, ssv_values
 
 
 def parameter_set(name, from_fmu=None):
@@ -17,21 +17,10 @@ def parameter_set(name, from_fmu=None):
     return ssv_values(root)
 
 
-def apply(fmu, vr, md, values):
-    types = {v.name: v.type for v in md.modelVariables}
-    for name, value in values.items():
-        if types[name] == "Integer":
-            fmu.setInteger([vr[name]], [int(value)])
-        elif types[name] == "Boolean":
-            fmu.setBoolean([vr[name]], [bool(value)])
-        else:
-            fmu.setReal([vr[name]], [float(value)])
-
-
 def start(plant, values=None, name="plant", tolerance=None):
     fmu = plant.slave(name)
     fmu.setupExperiment(startTime=0.0, tolerance=tolerance)
-    apply(fmu, plant.vr, plant.md, values or {})
+    set_by_name(fmu, plant, values or {})
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
     return fmu

@@ -5,7 +5,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from packages import DIST, ssv_values
+from packages import DIST, set_by_name, ssv_values
 
 BAR = 1e5
 
@@ -20,14 +20,7 @@ def start(pkg, values=None, name="pair"):
     """An instance with `values` applied, initialized (at rest)."""
     fmu = pkg.slave(name)
     fmu.setupExperiment(startTime=0.0)
-    types = {v.name: v.type for v in pkg.md.modelVariables}
-    for k, v in (values or {}).items():
-        if types[k] == "Integer":
-            fmu.setInteger([pkg.vr[k]], [int(v)])
-        elif types[k] == "Boolean":
-            fmu.setBoolean([pkg.vr[k]], [bool(v)])
-        else:
-            fmu.setReal([pkg.vr[k]], [float(v)])
+    set_by_name(fmu, pkg, values or {})
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
     return fmu
