@@ -10,6 +10,7 @@ use hydraulics::arm::{self as plant, Driven, HydraulicArm, PlantParameters, Port
 use mckibben::ALPHA_NEUTRAL;
 use ode::{IntegrationError, Limits, Tolerance};
 use parameters::Declared;
+use std::borrow::Cow;
 use std::f64::consts::PI;
 
 /// Scales of the states for the absolute tolerance: θ, ω, p_m, x_v, V_in,
@@ -45,8 +46,9 @@ pub struct Arm;
 
 /// The arm with the supply of the input `p_supply` when `use_p_supply` is
 /// on (the valve's flows and the start's holding-pressure check see it).
-fn supplied(arm: &HydraulicArm, v: &Values) -> HydraulicArm {
-    if v.boolean(USE_P_SUPPLY) { arm.with_supply(v.real(P_SUPPLY)) } else { *arm }
+/// Borrowed while the switch is off: no copy on the step's path.
+fn supplied<'a>(arm: &'a HydraulicArm, v: &Values) -> Cow<'a, HydraulicArm> {
+    if v.boolean(USE_P_SUPPLY) { Cow::Owned(arm.with_supply(v.real(P_SUPPLY))) } else { Cow::Borrowed(arm) }
 }
 
 fn write_outputs(arm: &HydraulicArm, y: &State, v: &mut Values) {

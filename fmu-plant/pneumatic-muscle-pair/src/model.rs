@@ -11,6 +11,7 @@ use muscle_pair::pair::{self, N, State};
 use muscle_pair::{Command, Driven, MusclePair, PairParameters, Rest, ValveMode, steady_state};
 use ode::{IntegrationError, Limits, Tolerance};
 use parameters::Declared;
+use std::borrow::Cow;
 
 /// Scales of the states for the absolute tolerance: φ, ω, p1, p2, s, the
 /// line pressures, the two filter stages, the regulator pressures, the
@@ -75,8 +76,9 @@ pub struct Pair;
 
 /// The pair with the supply of the input `p_supply` when `use_p_supply`
 /// is on (valve, regulators and the state of rest at the start see it).
-fn supplied(pair: &MusclePair, v: &Values) -> MusclePair {
-    if v.boolean(USE_P_SUPPLY) { pair.with_supply(v.real(P_SUPPLY)) } else { *pair }
+/// Borrowed while the switch is off: no copy on the step's path.
+fn supplied<'a>(pair: &'a MusclePair, v: &Values) -> Cow<'a, MusclePair> {
+    if v.boolean(USE_P_SUPPLY) { Cow::Owned(pair.with_supply(v.real(P_SUPPLY))) } else { Cow::Borrowed(pair) }
 }
 
 fn start_error(v: &Values, why: &str) -> ModelError {

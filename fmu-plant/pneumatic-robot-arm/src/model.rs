@@ -9,6 +9,7 @@ use fmi2_slave::{ModelError, ModelInfo, Values, Vr};
 use ode::{IntegrationError, Limits, Tolerance};
 use parameters::Declared;
 use pneumatic_robot::robot::{self as plant, Driven, Inputs, Robot, RobotParameters, State};
+use std::borrow::Cow;
 use std::f64::consts::PI;
 
 /// Scales of the states for the absolute tolerance: q, q̇, p (1 bar), s.
@@ -47,8 +48,9 @@ pub struct Arm;
 
 /// The robot with the supply of the input `p_supply` when `use_p_supply`
 /// is on (the valves' flows see it; the muscles' forces do not depend on it).
-fn supplied(robot: &Robot, v: &Values) -> Robot {
-    if v.boolean(USE_P_SUPPLY) { robot.with_supply(v.real(P_SUPPLY)) } else { *robot }
+/// Borrowed while the switch is off: no copy on the step's path.
+fn supplied<'a>(robot: &'a Robot, v: &Values) -> Cow<'a, Robot> {
+    if v.boolean(USE_P_SUPPLY) { Cow::Owned(robot.with_supply(v.real(P_SUPPLY))) } else { Cow::Borrowed(robot) }
 }
 
 /// The robot's physics and whether its joints are clamped.
