@@ -58,15 +58,19 @@ pub fn disturbance_cells(r: &RunResult) -> Option<[String; 4]> {
 
 /// `disturbance.csv`.
 pub fn disturbance_csv(results: &[RunResult]) -> String {
+    metrics_csv(&DISTURBANCE_COLUMNS, results.iter().filter_map(|r| Some((r, disturbance_cells(r)?.to_vec()))))
+}
+
+/// A metrics CSV: `controller`, then `columns` (name, unit); one row per
+/// run with its cells.
+fn metrics_csv<'a>(columns: &[(&str, &str)], rows: impl Iterator<Item = (&'a RunResult, Vec<String>)>) -> String {
     let mut s = String::from("controller");
-    for (n, u) in DISTURBANCE_COLUMNS {
+    for (n, u) in columns {
         let _ = write!(s, ",{}", column(n, u));
     }
     s.push('\n');
-    for r in results {
-        if let Some(c) = disturbance_cells(r) {
-            let _ = writeln!(s, "{},{}", r.controller, c.join(","));
-        }
+    for (r, cells) in rows {
+        let _ = writeln!(s, "{},{}", r.controller, cells.join(","));
     }
     s
 }
@@ -126,30 +130,12 @@ pub fn disturbance_table(setup: &Setup, results: &[RunResult]) -> String {
 
 /// `step_metrics.csv`.
 pub fn step_csv(results: &[RunResult]) -> String {
-    let mut s = String::from("controller");
-    for (n, u) in STEP_COLUMNS {
-        let _ = write!(s, ",{}", column(n, u));
-    }
-    s.push('\n');
-    for r in results.iter().filter(|r| r.test == Test::Step) {
-        let _ = writeln!(s, "{},{}", r.controller, step_cells(r).join(","));
-    }
-    s
+    metrics_csv(&STEP_COLUMNS, results.iter().filter(|r| r.test == Test::Step).map(|r| (r, step_cells(r).to_vec())))
 }
 
 /// `frequency_response.csv`.
 pub fn frequency_csv(results: &[RunResult]) -> String {
-    let mut s = String::from("controller");
-    for (n, u) in FREQUENCY_COLUMNS {
-        let _ = write!(s, ",{}", column(n, u));
-    }
-    s.push('\n');
-    for r in results {
-        if let Some(p) = r.frequency_point() {
-            let _ = writeln!(s, "{},{}", r.controller, frequency_cells(r, &p).join(","));
-        }
-    }
-    s
+    metrics_csv(&FREQUENCY_COLUMNS, results.iter().filter_map(|r| Some((r, frequency_cells(r, &r.frequency_point()?).to_vec()))))
 }
 
 /// The rows of Table 2 of the paper, in the order of [`paper::TABLE2`]'s
