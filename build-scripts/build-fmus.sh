@@ -13,3 +13,7 @@ target="${CARGO_TARGET_DIR:-$root/target}"
 cargo build --release --locked
 "$target/release/fmu-packager" --lib-dir "$target/release" --out "$root/dist" --docs "$root/docs" \
   --systems "$root/systems" --model-descriptions "$root/modelDescription"
+# The same FMUs and systems with the selectors declared as Integers, for
+# masters that skip FMI 2.0 Enumeration variables (libcosim, ecos).
+"$target/release/fmu-packager" --lib-dir "$target/release" --out "$root/dist/integer-selectors" --docs "$root/docs" \
+  --systems "$root/systems" --integer-selectors

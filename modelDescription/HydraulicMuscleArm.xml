@@ -67,6 +67,22 @@
       <DisplayUnit name="cm2" factor="10000"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Integrator" description="The plant's integrator">
+      <Enumeration>
+        <Item name="dopri5" value="1" description="Dormand-Prince 5(4), adaptive"/>
+        <Item name="rodas" value="2" description="Rosenbrock RODAS 4(3), adaptive"/>
+        <Item name="rk4_fixed" value="3" description="RK4, fixed step"/>
+        <Item name="rodas_fixed" value="4" description="RODAS, fixed step (real time)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ValveLoad" description="What the servovalve feeds">
+      <Enumeration>
+        <Item name="muscles" value="0" description="the muscles (the arm)"/>
+        <Item name="ports_connected" value="1" description="ports A and B connected (no-load flow test)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
@@ -192,7 +208,7 @@
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="-0.17453292519943295"/>
     </ScalarVariable>
     <ScalarVariable name="solver" valueReference="38" description="Integrator: 1 = Dormand-Prince 5(4) adaptive, 2 = Rosenbrock RODAS 4(3) adaptive (stiff sets such as M-STIFF), 3 = RK4 fixed step, 4 = RODAS fixed step (real time)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="4" start="1"/>
+      <Enumeration declaredType="Integrator" min="1" max="4" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="rtol" valueReference="39" description="Relative tolerance of the adaptive integrators (absolute: rtol times 1 rad, 1 rad/s, 1 bar, 1 V, 0.1 L); a smaller tolerance from fmi2SetupExperiment wins" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.00000000000001" max="0.01" start="0.00000001"/>
@@ -201,7 +217,7 @@
       <Real unit="s" displayUnit="ms" min="0.0000001" max="1" start="0.00025"/>
     </ScalarVariable>
     <ScalarVariable name="load" valueReference="41" description="What the valve feeds: 0 = the muscles (the arm), 1 = ports A and B connected, the muscles shut off (the no-load flow test of [M18 4.2]; the arm holds still and q_v is the flow from A to B)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+      <Enumeration declaredType="ValveLoad" min="0" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_load" valueReference="42" description="External torque on the joint, positive lifting the arm (a disturbance; 0 by default). Set before initialization ends, the arm starts at rest under it" causality="input" variability="continuous">
       <Real unit="N.m" min="-10000" max="10000" start="0"/>

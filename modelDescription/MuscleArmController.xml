@@ -49,6 +49,22 @@
       <DisplayUnit name="L/(min.V.bar0.5)" factor="18973665.961010274"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="ControlLaw" description="Control law of the arm (Meller 2018, sections 3.1-3.3)">
+      <Enumeration>
+        <Item name="pi" value="1" description="PI"/>
+        <Item name="pi_ff" value="2" description="PI+FF"/>
+        <Item name="pi_p_ff" value="3" description="PI-P+FF"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="DerivativeSource" description="Where the feedforward takes the derivative of theta_ref from">
+      <Enumeration>
+        <Item name="input" value="1" description="input theta_ref_der"/>
+        <Item name="input_derivatives" value="2" description="fmi2SetRealInputDerivatives"/>
+        <Item name="backward_difference" value="3" description="backward difference over one sample"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
@@ -81,7 +97,7 @@
       <Real unit="Pa" displayUnit="bar" nominal="100000"/>
     </ScalarVariable>
     <ScalarVariable name="mode" valueReference="7" description="Control law: 1 = PI, 2 = PI + model feedforward, 3 = cascaded PI-P + feedforward" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="3" start="1"/>
+      <Enumeration declaredType="ControlLaw" min="1" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="Kp" valueReference="8" description="Proportional gain of the angle PI (modes 1, 2)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="V/rad" displayUnit="V/deg" min="0" max="1000000" start="2.984"/>
@@ -108,7 +124,7 @@
       <Real unit="s" displayUnit="ms" min="0.000001" max="1" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="ref_der_source" valueReference="16" description="Reference derivative for the feedforward: 1 = input theta_ref_der, 2 = derivative of theta_ref given by fmi2SetRealInputDerivatives, 3 = backward difference of theta_ref over one sample" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="3" start="1"/>
+      <Enumeration declaredType="DerivativeSource" min="1" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="N" valueReference="17" description="Number of muscles in parallel" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000" start="6"/>

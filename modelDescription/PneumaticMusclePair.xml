@@ -68,6 +68,14 @@
       <DisplayUnit name="cm2" factor="10000"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="ValveKind" description="What feeds the muscles">
+      <Enumeration>
+        <Item name="mpye" value="1" description="one 5/3 proportional flow valve (MPYE)"/>
+        <Item name="regulators" value="2" description="two proportional pressure regulators"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
@@ -181,7 +189,7 @@
       <Real unit="V" min="0" max="10" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="valve" valueReference="34" description="Valve: 1 = one 5/3 proportional flow valve (input u), 2 = two proportional pressure regulators (inputs p1_cmd, p2_cmd)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="2" start="1"/>
+      <Enumeration declaredType="ValveKind" min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="g_v" valueReference="35" description="Null flow gain factor: an edge opens g_v C_max per unit spool travel, up to C_max; leakage scales with it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1" max="100" start="4.43"/>

@@ -41,6 +41,16 @@
       <BaseUnit kg="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="ControlLaw" description="Control law of the pair (Takosoglu 2020, sections 3.1 and 4)">
+      <Enumeration>
+        <Item name="p" value="1" description="P"/>
+        <Item name="pi" value="2" description="PI"/>
+        <Item name="pid" value="3" description="PID"/>
+        <Item name="pressure_pid" value="4" description="2 regulators"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
@@ -70,7 +80,7 @@
       <Real unit="Pa" displayUnit="bar" nominal="100000"/>
     </ScalarVariable>
     <ScalarVariable name="mode" valueReference="6" description="Control law: 1 = P, 2 = PI, 3 = PID on the valve voltage; 4 = PID on the pressure difference of two regulators around p_mean, with the static torque balance as feedforward" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="4" start="3"/>
+      <Enumeration declaredType="ControlLaw" min="1" max="4" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="kp" valueReference="7" description="Proportional gain on the valve voltage (modes 1-3); negative: below 5 V the angle grows" causality="parameter" variability="tunable" initial="exact">
       <Real unit="V/rad" displayUnit="V/deg" min="-1000000" max="1000000" start="-3.124"/>

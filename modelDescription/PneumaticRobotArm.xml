@@ -67,6 +67,14 @@
       <DisplayUnit name="ms" factor="1000"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="ForceLaw" description="The muscle's force law">
+      <Enumeration>
+        <Item name="area_minus_membrane" value="1" description="F = p A(z) - F(z) (Eq. 5 of Hildebrandt et al. 2005)"/>
+        <Item name="proportional" value="2" description="F = p A(z), proportional to the pressure"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
@@ -231,7 +239,7 @@
       <Real unit="1" min="0.01" max="10" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="force_model" valueReference="51" description="Muscle force law: 1 = F = p A(z) - F(z) (Eq. 5 of Hildebrandt et al. 2005), 2 = F = p A(z), proportional to the pressure (the simpler law that paper argues against); both only pull" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="2" start="1"/>
+      <Enumeration declaredType="ForceLaw" min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="p_s" valueReference="52" description="Supply pressure, gauge" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="10000" max="1000000" start="600000"/>

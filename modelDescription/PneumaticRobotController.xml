@@ -72,6 +72,21 @@
       <DisplayUnit name="degC" factor="1" offset="-273.15"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="PositionLaw" description="Position law and mean pressure (Hildebrandt et al. 2005, Fig. 6)">
+      <Enumeration>
+        <Item name="max_stiffness" value="1" description="computed torque, max. stiffness"/>
+        <Item name="fixed_mean" value="2" description="computed torque, fixed p_mean"/>
+        <Item name="pd_gravity" value="3" description="PD + gravity, max. stiffness"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ForceLaw" description="The muscle's force law">
+      <Enumeration>
+        <Item name="area_minus_membrane" value="1" description="F = p A(z) - F(z) (Eq. 5 of Hildebrandt et al. 2005)"/>
+        <Item name="proportional" value="2" description="F = p A(z), proportional to the pressure"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
@@ -161,7 +176,7 @@
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="mode" valueReference="26" description="Position law and mean pressure: 1 = computed torque, mean pressure of maximum stiffness; 2 = computed torque, fixed mean pressure p_mean; 3 = PD with gravity compensation, mean pressure of maximum stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="3" start="1"/>
+      <Enumeration declaredType="PositionLaw" min="1" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="Ts" valueReference="27" description="Sample period: inputs are sampled and outputs updated at start time + k Ts" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="0.00001" max="1" start="0.001"/>
@@ -290,7 +305,7 @@
       <Real unit="1" min="0.01" max="10" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="force_model" valueReference="69" description="Muscle force law: 1 = F = p A(z) - F(z) (Eq. 5 of Hildebrandt et al. 2005), 2 = F = p A(z), proportional to the pressure (the simpler law that paper argues against); both only pull" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="2" start="1"/>
+      <Enumeration declaredType="ForceLaw" min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="p_s" valueReference="70" description="Supply pressure, gauge" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="10000" max="1000000" start="600000"/>

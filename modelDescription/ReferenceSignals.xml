@@ -14,6 +14,19 @@
       <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="SignalKind" description="Shape of a reference channel's signal">
+      <Enumeration>
+        <Item name="constant" value="0" description="constant (offset)"/>
+        <Item name="step" value="1" description="step"/>
+        <Item name="smooth_step" value="2" description="smooth step (Eq. 9 of Meller 2018)"/>
+        <Item name="ramp" value="3" description="ramp"/>
+        <Item name="sine" value="4" description="sine"/>
+        <Item name="chirp" value="5" description="chirp"/>
+        <Item name="table" value="6" description="table (CSV file)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
@@ -34,7 +47,7 @@
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="kind1" valueReference="3" description="Signal kind: 0 constant (offset), 1 step, 2 smooth step (Eq. 9 of Meller 2018), 3 ramp, 4 sine, 5 chirp, 6 table (CSV file); steps and ramps start at offset and rise by amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="6" start="0"/>
+      <Enumeration declaredType="SignalKind" min="0" max="6" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="offset1" valueReference="4" description="Start value (steps, ramps), centre (sine, chirp) or value (constant)" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1000000000000" max="1000000000000" start="0"/>
@@ -73,7 +86,7 @@
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="kind2" valueReference="16" description="Signal kind: 0 constant (offset), 1 step, 2 smooth step (Eq. 9 of Meller 2018), 3 ramp, 4 sine, 5 chirp, 6 table (CSV file); steps and ramps start at offset and rise by amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="6" start="0"/>
+      <Enumeration declaredType="SignalKind" min="0" max="6" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="offset2" valueReference="17" description="Start value (steps, ramps), centre (sine, chirp) or value (constant)" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1000000000000" max="1000000000000" start="0"/>
@@ -112,7 +125,7 @@
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="kind3" valueReference="29" description="Signal kind: 0 constant (offset), 1 step, 2 smooth step (Eq. 9 of Meller 2018), 3 ramp, 4 sine, 5 chirp, 6 table (CSV file); steps and ramps start at offset and rise by amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="6" start="0"/>
+      <Enumeration declaredType="SignalKind" min="0" max="6" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="offset3" valueReference="30" description="Start value (steps, ramps), centre (sine, chirp) or value (constant)" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1000000000000" max="1000000000000" start="0"/>
@@ -151,7 +164,7 @@
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="kind4" valueReference="42" description="Signal kind: 0 constant (offset), 1 step, 2 smooth step (Eq. 9 of Meller 2018), 3 ramp, 4 sine, 5 chirp, 6 table (CSV file); steps and ramps start at offset and rise by amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="6" start="0"/>
+      <Enumeration declaredType="SignalKind" min="0" max="6" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="offset4" valueReference="43" description="Start value (steps, ramps), centre (sine, chirp) or value (constant)" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1000000000000" max="1000000000000" start="0"/>

@@ -26,6 +26,21 @@
       <DisplayUnit name="ms" factor="1000"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="PathKind" description="The tool centre point's path">
+      <Enumeration>
+        <Item name="hold" value="1" description="hold (x_a, y_a)"/>
+        <Item name="line" value="2" description="straight line, rest to rest"/>
+        <Item name="circle" value="3" description="circle"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ElbowBranch" description="Branch of the inverse kinematics">
+      <Enumeration>
+        <Item name="positive" value="1" description="link 2 at 0 to 180 deg against link 1"/>
+        <Item name="mirrored" value="-1" description="the mirror image"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Functions that return fmi2Warning (always logged)"/>
     <Category name="logStatusDiscard" description="Functions that return fmi2Discard (always logged)"/>
@@ -61,7 +76,7 @@
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="path" valueReference="8" description="Path: 1 = hold (x_a, y_a); 2 = straight line from (x_a, y_a) to (x_b, y_b) over duration from t0, rest to rest (quintic time law); 3 = circle around (x_c, y_c) of radius and frequency from phase, its speed rising smoothly over duration from t0" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="3" start="1"/>
+      <Enumeration declaredType="PathKind" min="1" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="x_a" valueReference="9" description="x of the hold point and the line's start (default: the TCP of the neutral pose)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="-10" max="10" start="-0.4"/>
@@ -97,7 +112,7 @@
       <Real unit="s" min="0" max="1000000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="elbow" valueReference="20" description="Elbow branch of the inverse kinematics: +1 = angle of link 2 against link 1 in [0, 180 deg] (the neutral pose's), -1 = the mirror image" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="-1" max="1" start="1"/>
+      <Enumeration declaredType="ElbowBranch" min="-1" max="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="l1" valueReference="21" description="Length of link 1 (joint 1 to joint 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.01" max="5" start="0.5"/>

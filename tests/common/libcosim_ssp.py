@@ -1,12 +1,18 @@
 """Running a shipped .ssp in libcosim (libcosimpy): its loader applies the
 first ParameterBinding of each component; `initial` sets values on top,
 `probes` are recorded at every 1 ms step."""
+import pathlib
+
 import numpy as np
 
 
 def run(ssp, t_end, initial, probes, step=1e-3):
     """initial: {(component, variable): int or float}; probes: [(component,
-    variable)] of Reals. Returns (t, [array per probe]), t from 0."""
+    variable)] of Reals. Returns (t, [array per probe]), t from 0. The
+    system's copy with Integer selectors runs: libcosim skips Enumeration
+    variables, and its loader would find no `mode` to bind."""
+    from packages import INTEGER_DIST
+    ssp = INTEGER_DIST / pathlib.Path(ssp).name
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver

@@ -15,6 +15,9 @@ from fmpy import read_model_description
 ROOT = pathlib.Path(__file__).resolve().parent.parent.parent
 DIST = ROOT / "dist"
 COSIM = ROOT / "target" / "release" / "cosim"
+# The same FMUs and systems with the selectors declared as Integers: libcosim
+# and ecos skip FMI 2.0 Enumeration variables, so their tests use these.
+INTEGER_DIST = DIST / "integer-selectors"
 
 from fmi2_ctypes import Instance, Library
 
@@ -174,10 +177,11 @@ def factory(pkg):
 
 def set_by_name(fmu, pkg, values):
     """Sets {name: value} on an fmpy instance of `pkg`, each value with the
-    setter of its variable's declared type."""
+    setter of its variable's declared type (an Enumeration's is
+    fmi2SetInteger)."""
     for name, value in values.items():
         v = pkg.variables[name]
-        if v.type == "Integer":
+        if v.type in ("Integer", "Enumeration"):
             fmu.setInteger([v.valueReference], [int(value)])
         elif v.type == "Boolean":
             fmu.setBoolean([v.valueReference], [bool(value)])

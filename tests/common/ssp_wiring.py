@@ -73,7 +73,7 @@ def gauss_seidel(wiring, packages, start_values, signals, t_end, log, h=1e-3, st
         s.setupExperiment(startTime=0.0, stopTime=t_end if stop_time else None)
     for path, value in start_values.items():
         c, name = path.split(".", 1)
-        setter = {"Integer": slaves[c].setInteger, "Boolean": slaves[c].setBoolean}.get(kinds[c][name].type, slaves[c].setReal)
+        setter = {"Integer": slaves[c].setInteger, "Enumeration": slaves[c].setInteger, "Boolean": slaves[c].setBoolean}.get(kinds[c][name].type, slaves[c].setReal)
         setter([vrs[c][name]], [value])
     for s in slaves.values():
         s.enterInitializationMode()

@@ -26,14 +26,14 @@ ALLOWED = {name: set(states) for name, states in TABLE["allowed"].items()}
 
 
 def names_of(pkg):
-    """An output, an Integer parameter, an input (or None), a fixed Real
+    """An output, an Integer or Enumeration parameter (both use fmi2Get/SetInteger), an input (or None), a fixed Real
     parameter, and whether the FMU interpolates inputs, from its model
     description."""
     vs = pkg.md.modelVariables
     first = lambda pred: next((v.name for v in vs if pred(v)), None)
     return dict(
         output=first(lambda v: v.causality == "output" and v.type == "Real"),
-        integer=first(lambda v: v.causality == "parameter" and v.type == "Integer"),
+        integer=first(lambda v: v.causality == "parameter" and v.type in ("Integer", "Enumeration")),
         input=first(lambda v: v.causality == "input" and v.type == "Real"),
         fixed=first(lambda v: v.causality == "parameter" and v.variability == "fixed" and v.type == "Real"),
         interpolates=pkg.md.coSimulation.canInterpolateInputs,

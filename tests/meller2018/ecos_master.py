@@ -6,6 +6,7 @@ from ecospy.EcosSimulation import EcosSimulation
 from ecospy.EcosSimulationStructure import EcosSimulationStructure
 
 from fmpy_master import WIRING
+from packages import INTEGER_DIST
 from libcosim_master import experiment_values
 
 
@@ -14,7 +15,7 @@ def closed_loop(reference, controller, plant, mode, test, t_end, h=1e-3):
     kinds = {name: packages[model].variables for name, model in WIRING.components}
     with EcosSimulationStructure() as ss:
         for name, model in WIRING.components:
-            ss.add_model(name, str(packages[model].path))
+            ss.add_model(name, str(INTEGER_DIST / packages[model].path.name))
         for a, out, b, inp in WIRING.connections:
             ss.make_real_connection(f"{a}::{out}", f"{b}::{inp}")
         values = experiment_values(test)
@@ -22,7 +23,7 @@ def closed_loop(reference, controller, plant, mode, test, t_end, h=1e-3):
         params = {}
         for path, v in values.items():
             c, n = path.split(".", 1)
-            params[f"{c}::{n}"] = int(v) if kinds[c][n].type == "Integer" else float(v)
+            params[f"{c}::{n}"] = int(v) if kinds[c][n].type in ("Integer", "Enumeration") else float(v)
         ss.add_parameter_set("experiment", params)
         with EcosSimulation(structure=ss, step_size=h) as sim:
             sim.init(parameter_set="experiment")

@@ -12,6 +12,7 @@ from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
 from fmpy_master import WIRING
+from packages import INTEGER_DIST
 
 log_output_level(CosimLogLevel.ERROR)
 
@@ -33,13 +34,13 @@ def closed_loop(reference, controller, plant, mode, test, t_end, h=1e-3):
     idx, vrs, kinds = {}, {}, {}
     for name, model in WIRING.components:
         pkg = packages[model]
-        idx[name] = ex.add_local_slave(CosimLocalSlave(fmu_path=str(pkg.path), instance_name=name))
+        idx[name] = ex.add_local_slave(CosimLocalSlave(fmu_path=str(INTEGER_DIST / pkg.path.name), instance_name=name))
         vrs[name], kinds[name] = pkg.vr, pkg.variables
     values = experiment_values(test)
     values["controller.mode"] = mode
     for path, value in values.items():
         c, n = path.split(".", 1)
-        if kinds[c][n].type == "Integer":
+        if kinds[c][n].type in ("Integer", "Enumeration"):
             ex.integer_initial_value(idx[c], vrs[c][n], int(value))
         else:
             ex.real_initial_value(idx[c], vrs[c][n], float(value))

@@ -40,6 +40,9 @@ pub fn short(x: f64) -> String {
 /// the unit: "54.7356 deg", "0.1 m".
 pub fn display_value(info: &ModelInfo, v: &Variable, x: f64) -> String {
     let unit = v.unit.and_then(|u| units::find(info.units, u));
+    if let Some(c) = v.choices.and_then(|c| c.by_value(x as i32)) {
+        return format!("{} ({})", c.value, c.name);
+    }
     match (v.kind, v.display_unit, unit) {
         (Kind::Real, Some(d), Some(u)) => match u.display.iter().find(|x| x.name == d) {
             Some(du) => format!("{} {d}", short(du.factor * x + du.offset)),
@@ -52,8 +55,12 @@ pub fn display_value(info: &ModelInfo, v: &Variable, x: f64) -> String {
 }
 
 /// A variable's declared range in its display unit: "a … b", or one bound
-/// after `at_least` / `at_most` (the page's signs), or "" without bounds.
+/// after `at_least` / `at_most` (the page's signs), or "" without bounds;
+/// an enumeration's items.
 pub(crate) fn range_text(info: &ModelInfo, v: &Variable, at_least: &str, at_most: &str) -> String {
+    if let Some(c) = v.choices {
+        return c.listing();
+    }
     match (v.min, v.max) {
         (Some(a), Some(b)) => format!("{} … {}", display_value(info, v, a), display_value(info, v, b)),
         (Some(a), None) => format!("{at_least} {}", display_value(info, v, a)),

@@ -25,6 +25,7 @@ mod ssv;
 
 pub use documentation::{display_value, documentation_html, markdown, short};
 pub use error::{Error, Result};
+pub use fmi2_slave::description::Selectors;
 pub use registry::{FMUS, FmuSpec};
 pub use ssv::parameter_file;
 
@@ -76,20 +77,20 @@ pub fn generation_time() -> Result<String> {
 
 /// The modelDescription.xml that goes into the .fmu: the declaration's,
 /// with `generationDateAndTime`.
-pub fn packaged_model_description(spec: &FmuSpec, generated: &str) -> Result<String> {
-    let mut md = fmi2_slave::description::describe(spec.info).map_err(Error::Invalid)?;
+pub fn packaged_model_description(spec: &FmuSpec, generated: &str, selectors: Selectors) -> Result<String> {
+    let mut md = fmi2_slave::description::describe_as(spec.info, selectors).map_err(Error::Invalid)?;
     md.generation_date_and_time = Some(generated.to_owned());
     fmi2_schema::to_xml(&md).map_err(Error::Invalid)
 }
 
 /// Writes `<out_dir>/<modelIdentifier>.fmu` from the library in `lib_dir`
-/// and the page in `docs_dir`.
-pub fn package(spec: &FmuSpec, lib_dir: &Path, docs_dir: &Path, out_dir: &Path) -> Result<PathBuf> {
+/// and the page in `docs_dir`, its selectors declared as `selectors` says.
+pub fn package(spec: &FmuSpec, lib_dir: &Path, docs_dir: &Path, out_dir: &Path, selectors: Selectors) -> Result<PathBuf> {
     let id = spec.info.model_identifier;
     let lib = lib_dir.join(fmi2_host_library_file(spec.library));
     let binary =
         std::fs::read(&lib).map_err(|e| Error::Invalid(format!("{}: {e} (build it with cargo build --release)", lib.display())))?;
-    let xml = packaged_model_description(spec, &generation_time()?)?;
+    let xml = packaged_model_description(spec, &generation_time()?, selectors)?;
     let page_path = docs_dir.join(spec.docs);
     let page = std::fs::read_to_string(&page_path).map_err(|e| Error::io(&page_path, e))?;
     let html = documentation_html(spec.info, &page);

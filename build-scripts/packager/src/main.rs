@@ -2,16 +2,20 @@
 //!
 //! ```text
 //! fmu-packager [--lib-dir DIR] [--out DIR] [--docs DIR] [--systems DIR] [--model-descriptions DIR]
+//!              [--integer-selectors]
 //! ```
 //! Packs every FMU of the registry and a proxy for each plant from the
 //! libraries in `--lib-dir` (default target/release) into `--out` (default
 //! dist), with their pages of `--docs` (default docs), then every system
 //! declared in `--systems` (default systems, one .toml each) as an .ssp.
 //! `--model-descriptions DIR` also writes `DIR/<modelIdentifier>.xml`, the
-//! committed copies the drift test compares against.
+//! committed copies the drift test compares against. `--integer-selectors`
+//! declares the selectors as Integers instead of Enumerations, for masters
+//! that ignore Enumeration variables (the same binaries; see
+//! [`fmu_packager::Selectors`]).
 #![forbid(unsafe_code)]
 
-use fmu_packager::{Error, all_fmus, model_description, package, ssp};
+use fmu_packager::{Error, Selectors, all_fmus, model_description, package, ssp};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use system_spec::SystemSpec;
@@ -36,6 +40,7 @@ fn main() -> ExitCode {
     let (mut lib_dir, mut out, mut docs, mut system_dir) =
         (PathBuf::from("target/release"), PathBuf::from("dist"), PathBuf::from("docs"), PathBuf::from("systems"));
     let mut descriptions: Option<PathBuf> = None;
+    let mut selectors = Selectors::Enumeration;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut value = |flag: &str| args.next().map(PathBuf::from).ok_or_else(|| Error::Invalid(format!("{flag} needs a value")));
@@ -45,8 +50,15 @@ fn main() -> ExitCode {
             "--docs" => value("--docs").map(|v| docs = v),
             "--systems" => value("--systems").map(|v| system_dir = v),
             "--model-descriptions" => value("--model-descriptions").map(|v| descriptions = Some(v)),
+            "--integer-selectors" => {
+                selectors = Selectors::Integer;
+                Ok(())
+            }
             "-h" | "--help" => {
-                println!("usage: fmu-packager [--lib-dir DIR] [--out DIR] [--docs DIR] [--systems DIR] [--model-descriptions DIR]");
+                println!(
+                    "usage: fmu-packager [--lib-dir DIR] [--out DIR] [--docs DIR] [--systems DIR] [--model-descriptions DIR] \
+                     [--integer-selectors]"
+                );
                 return ExitCode::SUCCESS;
             }
             _ => Err(Error::Invalid(format!("unknown argument {a}"))),
@@ -66,7 +78,7 @@ fn main() -> ExitCode {
                     .and_then(|_| std::fs::write(dir.join(format!("{id}.xml")), xml))
                     .map_err(|e| Error::Invalid(format!("{id}: {e}")))?;
             }
-            println!("wrote {}", package(spec, &lib_dir, &docs, &out).map_err(|e| e.within(id))?.display());
+            println!("wrote {}", package(spec, &lib_dir, &docs, &out, selectors).map_err(|e| e.within(id))?.display());
         }
         for system in systems(&system_dir)? {
             for p in ssp::package(&system, &fmus, &out).map_err(|e| e.within(system.name.clone()))? {

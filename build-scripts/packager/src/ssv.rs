@@ -25,6 +25,17 @@ fn typed(info: &ModelInfo, name: &str, value: &Value, set: &str) -> Result<(Para
     Ok(match (v.kind, value) {
         (Kind::Real, Value::Number(x)) => (ParameterValue::Real(*x), v.unit),
         (Kind::Integer, Value::Number(x)) if x.fract() == 0.0 && x.abs() <= i32::MAX as f64 => (ParameterValue::Integer(*x as i32), None),
+        // An enumeration item by name. The .ssv holds its code as an
+        // ssv:Integer: fmpy's SSP reader (0.3) converts every value of an
+        // Enumeration variable with int(), so ssv:Enumeration's item name
+        // would fail there.
+        (Kind::Integer, Value::Text(t)) => match v.choices.and_then(|c| c.by_name(t)) {
+            Some(c) => (ParameterValue::Integer(c.value), None),
+            None => {
+                let items = v.choices.map_or("none: it is not an enumeration".to_owned(), |c| c.listing());
+                return Err(Error::Invalid(format!("{set}: `{name}` has no item `{t}` (its items: {items})")));
+            }
+        },
         (Kind::Boolean, Value::Boolean(b)) => (ParameterValue::Boolean(*b), None),
         // A declared set holds a Boolean as 0 or 1 (parameters::flag!).
         (Kind::Boolean, Value::Number(x)) if *x == 0.0 || *x == 1.0 => (ParameterValue::Boolean(*x == 1.0), None),

@@ -10,7 +10,7 @@ mod registry;
 mod sweep;
 
 use clap::{CommandFactory, FromArgMatches, Subcommand};
-use cosim::system::{Order, Value};
+use cosim::system::Order;
 use cosim::{Fmu, System};
 use error::Error;
 use signals::{Chirp, Signal, Sine, SmoothStep, Step, Table};
@@ -65,7 +65,8 @@ struct RunArgs {
     /// NAME=PATH of an FMU (repeat; order = execution order)
     #[arg(long = "fmu")]
     fmus: Vec<String>,
-    /// NAME.VAR=VALUE[unit], e.g. plant.theta_start=-10deg or plant.p_s=7.6bar (a display unit of the variable, or SI)
+    /// NAME.VAR=VALUE[unit], e.g. plant.theta_start=-10deg or plant.p_s=7.6bar (a display unit of the variable, or SI);
+    /// an enumeration by item name or code, e.g. controller.mode=pi_ff
     #[arg(long = "param")]
     params: Vec<String>,
     /// FROM.VAR=TO.VAR: connect an output to an input of another instance
@@ -201,11 +202,7 @@ fn run(a: RunArgs) -> Result<(), Error> {
     }
     for p in &a.params {
         let (var, value) = pair(p, "--param")?;
-        let v = match cosim::system::number_with_unit(value) {
-            Ok((v, unit)) => Value::Number { value: v, unit },
-            Err(_) if value == "true" || value == "false" => Value::Boolean(value == "true"),
-            Err(e) => return Err(Error::Invalid(format!("--param {p}: {e}"))),
-        };
+        let v = cosim::system::parse_value(value);
         sys.set(var, &v).map_err(|e| Error::from(e).within(format!("--param {p}")))?;
     }
     for c in &a.connections {

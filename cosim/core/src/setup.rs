@@ -129,6 +129,23 @@ impl Setup {
         Ok((md, v))
     }
 
+    /// The item of enumeration `path` that variant `key` selects, by name
+    /// (the variant may give it by name or by code); `None` if the variant
+    /// leaves it alone.
+    pub fn variant_item(&self, key: &str, path: &str) -> Result<Option<String>, Error> {
+        let (md, v) = self.variable(path)?;
+        let Some((_, value)) = self.spec.variant(key)?.parameters.iter().find(|(p, _)| p == path) else {
+            return Ok(None);
+        };
+        let item = match value {
+            system_spec::Value::Text(t) => md.item_value(v, t).and_then(|code| md.item_of(v, code)),
+            system_spec::Value::Number(x) => md.item_of(v, *x as i32).filter(|_| x.fract() == 0.0),
+            system_spec::Value::Boolean(_) => None,
+        };
+        item.map(|i| Some(i.name.clone()))
+            .ok_or_else(|| Error::Invalid(format!("variant `{key}`: {path} = {value:?} is not one of its items")))
+    }
+
     /// The parameter set chosen for a component: (name, values).
     pub fn set(&self, component: &str) -> Option<&(String, Vec<(String, ParameterValue)>)> {
         let i = self.spec.components.iter().position(|c| c.name == component)?;

@@ -168,6 +168,17 @@ pub fn number_with_unit(s: &str) -> Result<(f64, String), Error> {
     Ok((v, unit.to_owned()))
 }
 
+/// A value as the command line and the system files give it: a number with
+/// an optional unit (`3 bar`), `true` or `false`, or else a name (an
+/// enumeration item such as `pi_ff`, or a String parameter's text).
+pub fn parse_value(s: &str) -> Value {
+    match number_with_unit(s) {
+        Ok((value, unit)) => Value::Number { value, unit },
+        Err(_) if s.trim() == "true" || s.trim() == "false" => Value::Boolean(s.trim() == "true"),
+        Err(_) => Value::Text(s.trim().to_owned()),
+    }
+}
+
 /// "; did you mean `x`?" for a variable name `name` that `md` lacks, with
 /// its closest variable, or "".
 pub fn did_you_mean(md: &ModelDescription, name: &str) -> String {
@@ -275,6 +286,16 @@ impl System {
                 }
                 self.nodes[node].reals.push((vr, si));
             }
+            (Type::Enumeration, Value::Text(t)) => {
+                let md = &self.fmus_md[n];
+                let code = md.item_value(v, t).ok_or_else(|| {
+                    let items = md.items(v).unwrap_or_default();
+                    let names: Vec<String> = items.iter().map(|i| format!("{} ({})", i.name, i.value)).collect();
+                    let hint = suggestion(t, items.iter().map(|i| i.name.as_str()));
+                    Error::Invalid(format!("`{path}` has no item `{t}`{hint} (its items: {})", names.join(", ")))
+                })?;
+                self.nodes[node].integers.push((vr, code))
+            }
             (Type::Integer | Type::Enumeration, Value::Number { value, unit })
                 if value.fract() == 0.0 && unit.is_empty() && value.abs() <= i32::MAX as f64 =>
             {
@@ -285,6 +306,9 @@ impl System {
                 self.nodes[node].booleans.push((vr, *value == 1.0))
             }
             (Type::String, Value::Text(t)) => self.nodes[node].strings.push((vr, t.clone())),
+            (Type::Real | Type::Integer, Value::Text(t)) => {
+                return Err(Error::Invalid(format!("`{path}`: `{t}` is not a number with an optional unit")));
+            }
             _ => return Err(Error::Invalid(format!("`{path}` is of type {kind:?}; cannot set it to {value:?}"))),
         }
         Ok(())

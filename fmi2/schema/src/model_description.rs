@@ -37,6 +37,8 @@ pub struct ModelDescription {
     pub co_simulation: Option<CoSimulation>,
     #[serde(rename = "UnitDefinitions", default, skip_serializing_if = "Option::is_none")]
     pub unit_definitions: Option<UnitDefinitions>,
+    #[serde(rename = "TypeDefinitions", default, skip_serializing_if = "Option::is_none")]
+    pub type_definitions: Option<TypeDefinitions>,
     #[serde(rename = "LogCategories", default, skip_serializing_if = "Option::is_none")]
     pub log_categories: Option<LogCategories>,
     #[serde(rename = "DefaultExperiment", default, skip_serializing_if = "Option::is_none")]
@@ -107,6 +109,41 @@ fn one() -> f64 {
 
 fn is_zero(v: &f64) -> bool {
     *v == 0.0
+}
+
+/// The declared types. Only Enumeration types are written and read here;
+/// a SimpleType of another kind (a Real with a quantity, say) is kept
+/// with no items and ignored.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct TypeDefinitions {
+    #[serde(rename = "SimpleType", default)]
+    pub types: Vec<SimpleType>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SimpleType {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    #[serde(rename = "Enumeration", default, skip_serializing_if = "Option::is_none")]
+    pub enumeration: Option<EnumerationType>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct EnumerationType {
+    #[serde(rename = "Item", default)]
+    pub items: Vec<Item>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Item {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@value")]
+    pub value: i32,
+    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
 }
 
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -229,6 +266,10 @@ pub struct StringAttributes {
 pub struct EnumerationAttributes {
     #[serde(rename = "@declaredType", default)]
     pub declared_type: String,
+    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<i32>,
+    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<i32>,
     #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
     pub start: Option<i32>,
 }
@@ -305,6 +346,24 @@ impl ModelDescription {
 
     pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
         self.model_variables.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The items of an Enumeration variable's type (`None` for any other
+    /// variable, or a type this file does not define).
+    pub fn items(&self, var: &ScalarVariable) -> Option<&[Item]> {
+        let e = var.enumeration.as_ref()?;
+        let t = self.type_definitions.as_ref()?.types.iter().find(|t| t.name == e.declared_type)?;
+        Some(&t.enumeration.as_ref()?.items)
+    }
+
+    /// The code of item `name` of an Enumeration variable.
+    pub fn item_value(&self, var: &ScalarVariable, name: &str) -> Option<i32> {
+        self.items(var)?.iter().find(|i| i.name == name).map(|i| i.value)
+    }
+
+    /// The item of an Enumeration variable that has code `value`.
+    pub fn item_of(&self, var: &ScalarVariable, value: i32) -> Option<&Item> {
+        self.items(var)?.iter().find(|i| i.value == value)
     }
 
     fn unit_definition(&self, name: &str) -> Option<&Unit> {

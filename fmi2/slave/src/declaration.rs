@@ -78,6 +78,7 @@ impl Variable {
             parameters::Kind::Boolean => Variable::boolean(vr, m.name),
         };
         v = v.parameter(start).describe(m.description).source(m.source);
+        v.choices = m.choices;
         if matches!(v.kind, Kind::Boolean) {
             return v; // FMI gives a Boolean no range, unit or nominal
         }

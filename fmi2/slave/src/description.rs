@@ -13,8 +13,24 @@ use crate::units::{self, DisplayUnit, Unit};
 use crate::variables::{Causality, Initial, Kind, Variability, Variable, check_declaration};
 use fmi2_schema::BaseUnit;
 use fmi2_schema::model_description as md;
+use parameters::{Choice, Choices};
 
-fn scalar_variable(v: &Variable) -> md::ScalarVariable {
+/// How selectors (variables with [`Variable::choices`]) are declared.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Selectors {
+    /// As FMI Enumerations of their own types: what the standard offers
+    /// and what tools show by name.
+    Enumeration,
+    /// As plain Integers with their range, for masters that ignore
+    /// Enumeration variables (libcosim 0.x and ecos skip them, so a
+    /// selector could not be set there at all). The binary is the same:
+    /// both are read and written with fmi2Get/SetInteger, and the GUID does
+    /// not depend on the choice.
+    Integer,
+}
+
+fn scalar_variable(v: &Variable, selectors: Selectors) -> md::ScalarVariable {
+    let choices = v.choices.filter(|_| selectors == Selectors::Enumeration);
     let as_int = |x: Option<f64>| x.map(|f| f as i32);
     md::ScalarVariable {
         name: v.name.into(),
@@ -31,15 +47,61 @@ fn scalar_variable(v: &Variable) -> md::ScalarVariable {
             nominal: v.nominal,
             start: v.start,
         }),
-        integer: (v.kind == Kind::Integer).then(|| md::IntegerAttributes {
+        integer: (v.kind == Kind::Integer && choices.is_none()).then(|| md::IntegerAttributes {
             min: as_int(v.min),
             max: as_int(v.max),
             start: as_int(v.start),
         }),
         boolean: (v.kind == Kind::Boolean).then(|| md::BooleanAttributes { start: v.start.map(|s| s != 0.0) }),
         string: (v.kind == Kind::String).then(|| md::StringAttributes { start: v.start_text.map(Into::into) }),
-        enumeration: None,
+        enumeration: choices.map(|c| md::EnumerationAttributes {
+            declared_type: c.type_name.into(),
+            min: as_int(v.min),
+            max: as_int(v.max),
+            start: as_int(v.start),
+        }),
     }
+}
+
+/// One SimpleType per enumeration the variables use, in the order of first
+/// use (`check_declaration` has made sure each name means one type).
+fn type_definitions(vars: &[Variable]) -> Option<md::TypeDefinitions> {
+    let mut used: Vec<&'static Choices> = Vec::new();
+    for c in vars.iter().filter_map(|v| v.choices) {
+        if !used.iter().any(|u| u.type_name == c.type_name) {
+            used.push(c);
+        }
+    }
+    let simple = |c: &Choices| md::SimpleType {
+        name: c.type_name.into(),
+        description: Some(c.description.into()),
+        enumeration: Some(md::EnumerationType {
+            items: c.items.iter().map(|i| md::Item { name: i.name.into(), value: i.value, description: Some(i.label.into()) }).collect(),
+        }),
+    };
+    (!used.is_empty()).then(|| md::TypeDefinitions { types: used.into_iter().map(simple).collect() })
+}
+
+/// The items of a parsed Enumeration type, kept for the life of the process.
+fn choices_of(d: &md::ModelDescription, v: &md::ScalarVariable) -> Result<&'static Choices, String> {
+    let e = v.enumeration.as_ref().ok_or("not an enumeration")?;
+    let t = d
+        .type_definitions
+        .iter()
+        .flat_map(|t| &t.types)
+        .find(|t| t.name == e.declared_type)
+        .ok_or_else(|| format!("variable `{}`: its type `{}` is not defined", v.name, e.declared_type))?;
+    let items = t.enumeration.as_ref().ok_or_else(|| format!("type `{}` is not an Enumeration", t.name))?;
+    let items = items
+        .items
+        .iter()
+        .map(|i| Choice { value: i.value, name: leak(&i.name), label: leak(i.description.as_deref().unwrap_or(&i.name)) })
+        .collect();
+    Ok(crate::boundary::kept::keep(Choices {
+        type_name: leak(&t.name),
+        description: leak(t.description.as_deref().unwrap_or("")),
+        items: crate::boundary::kept::keep_slice(items),
+    }))
 }
 
 fn unit_definition(u: &Unit) -> md::Unit {
@@ -66,6 +128,11 @@ pub fn used_units(info: &ModelInfo) -> Vec<&'static Unit> {
 /// The modelDescription of `info`, as schema types. Fails if the
 /// declaration breaks a rule of the standard or of this layer.
 pub fn describe(info: &ModelInfo) -> Result<md::ModelDescription, String> {
+    describe_as(info, Selectors::Enumeration)
+}
+
+/// [`describe`], with the selectors declared as `selectors` says.
+pub fn describe_as(info: &ModelInfo, selectors: Selectors) -> Result<md::ModelDescription, String> {
     check_declaration(info.variables, info.units)?;
     let vars = info.variables;
     let input_indices: Vec<String> =
@@ -106,6 +173,7 @@ pub fn describe(info: &ModelInfo) -> Result<md::ModelDescription, String> {
             provides_directional_derivative: false,
         }),
         unit_definitions: Some(md::UnitDefinitions { units: used_units(info).into_iter().map(unit_definition).collect() }),
+        type_definitions: if selectors == Selectors::Enumeration { type_definitions(vars) } else { None },
         log_categories: Some(md::LogCategories {
             categories: log::category_names()
                 .map(|(name, description)| md::Category { name: name.into(), description: Some(description.into()) })
@@ -117,7 +185,7 @@ pub fn describe(info: &ModelInfo) -> Result<md::ModelDescription, String> {
             tolerance: None,
             step_size: Some(info.default_step_size),
         }),
-        model_variables: md::ModelVariables { variables: vars.iter().map(scalar_variable).collect() },
+        model_variables: md::ModelVariables { variables: vars.iter().map(|v| scalar_variable(v, selectors)).collect() },
         model_structure: md::ModelStructure {
             outputs: Some(unknowns(&|v| v.causality == Causality::Output, Some(&output_deps))),
             // Outputs and calculated parameters computed during
@@ -186,6 +254,7 @@ pub fn model_info(d: &md::ModelDescription) -> Result<&'static ModelInfo, String
         let mut var = match (&v.real, &v.integer, &v.boolean, &v.string) {
             (Some(_), ..) => Variable::real(v.value_reference, leak(&v.name)),
             (_, Some(_), ..) => Variable::integer(v.value_reference, leak(&v.name)),
+            _ if v.enumeration.is_some() => Variable::enumeration(v.value_reference, leak(&v.name), choices_of(d, v)?),
             (_, _, Some(_), _) => Variable::boolean(v.value_reference, leak(&v.name)),
             (_, _, _, Some(s)) => Variable::string_parameter(v.value_reference, leak(&v.name), leak(s.start.as_deref().unwrap_or(""))),
             _ => return Err(format!("variable `{}` has a type this layer does not support", v.name)),
@@ -206,6 +275,11 @@ pub fn model_info(d: &md::ModelDescription) -> Result<&'static ModelInfo, String
             var.min = i.min.map(f64::from);
             var.max = i.max.map(f64::from);
             var.start = i.start.map(f64::from);
+        }
+        if let Some(e) = &v.enumeration {
+            var.min = e.min.map(f64::from).or(var.min);
+            var.max = e.max.map(f64::from).or(var.max);
+            var.start = e.start.map(f64::from);
         }
         if let Some(b) = &v.boolean {
             var.start = b.start.map(|b| if b { 1.0 } else { 0.0 });

@@ -850,6 +850,9 @@ pub fn range_violation(v: &Variable, x: f64) -> Option<String> {
     if let Some(hi) = v.max.filter(|&hi| x > hi) {
         return Some(format!("`{name}` (vr {vr}) = {shown} is above its maximum {}", Number(hi)));
     }
+    if let Some(c) = v.choices.filter(|c| c.by_value(x as i32).is_none()) {
+        return Some(format!("`{name}` (vr {vr}) = {shown} is not one of its items: {}", c.listing()));
+    }
     if v.causality == Causality::Parameter && x != 0.0 && x.abs() < f64::MIN_POSITIVE {
         return Some(format!("`{name}` (vr {vr}) = {x:e} is subnormal: use 0 or a value of at least {:e}", f64::MIN_POSITIVE));
     }

@@ -7,6 +7,7 @@
 //! causality, variability, initial and start.
 
 use crate::state::State;
+use parameters::Choices;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
@@ -110,6 +111,9 @@ pub struct Variable {
     pub nominal: Option<f64>,
     /// Provenance of the default value (paper, spec section); documentation only.
     pub source: &'static str,
+    /// The items of an Integer selector: declared as an FMI Enumeration of
+    /// this type, read and written with fmi2Get/SetInteger (FMI 2.0 §2.2.3).
+    pub choices: Option<&'static Choices>,
 }
 
 impl Variable {
@@ -130,6 +134,7 @@ impl Variable {
             max: None,
             nominal: None,
             source: "",
+            choices: None,
         }
     }
 
@@ -138,6 +143,14 @@ impl Variable {
     }
     pub const fn integer(vr: u32, name: &'static str) -> Variable {
         Variable::new(vr, name, Kind::Integer).discrete()
+    }
+    /// A selector: an Integer whose values are the codes of `choices`,
+    /// declared as an Enumeration.
+    pub const fn enumeration(vr: u32, name: &'static str, choices: &'static Choices) -> Variable {
+        let (lo, hi) = choices.bounds();
+        let mut v = Variable::integer(vr, name).range(lo as f64, hi as f64);
+        v.choices = Some(choices);
+        v
     }
     pub const fn boolean(vr: u32, name: &'static str) -> Variable {
         Variable::new(vr, name, Kind::Boolean).discrete()
@@ -293,6 +306,24 @@ pub fn check_declaration(vars: &[Variable], units: &[crate::units::Unit]) -> Res
             }
             if v.kind != Kind::Real && s.fract() != 0.0 {
                 return Err(format!("{here}: start {s} is not an integer"));
+            }
+        }
+        if let Some(c) = v.choices {
+            if v.kind != Kind::Integer {
+                return Err(format!("{here}: only an Integer can be an enumeration"));
+            }
+            if let Some(d) = c.defect() {
+                return Err(format!("{here}: {d}"));
+            }
+            if vars.iter().any(|w| w.name == c.type_name) {
+                return Err(format!("{here}: its type `{}` has the name of a variable", c.type_name));
+            }
+            let clash = vars[..i].iter().filter_map(|w| w.choices).any(|d| d.type_name == c.type_name && d != c);
+            if clash {
+                return Err(format!("{here}: another enumeration is also named `{}`", c.type_name));
+            }
+            if let Some(s) = v.start.filter(|&s| c.by_value(s as i32).is_none()) {
+                return Err(format!("{here}: start {s} is not one of its items ({})", c.listing()));
             }
         }
         if v.display_unit.is_some() && v.unit.is_none() {

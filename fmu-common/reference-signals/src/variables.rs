@@ -68,7 +68,7 @@ const fn channel(k: usize) -> [Variable; PER_CHANNEL] {
         real(k, Y).output().describe("Value of the channel's signal (SI, in the unit of the input it drives)"),
         real(k, Y_DER).output().describe("First time derivative of the channel's signal, per second"),
         real(k, Y_DER2).output().describe("Second time derivative of the channel's signal, per second squared"),
-        Variable::integer(vr(k, KIND), n[KIND as usize]).parameter(0.0).range(0.0, 6.0).describe(
+        Variable::enumeration(vr(k, KIND), n[KIND as usize], &signals::shape::KINDS).parameter(0.0).describe(
             "Signal kind: 0 constant (offset), 1 step, 2 smooth step (Eq. 9 of Meller 2018), 3 ramp, 4 sine, 5 chirp, \
                  6 table (CSV file); steps and ramps start at offset and rise by amplitude",
         ),

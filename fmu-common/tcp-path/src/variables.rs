@@ -4,7 +4,7 @@
 //! `q2_neutral`) as parameters.
 
 use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
-use parameters::{Declared, Parameter, find};
+use parameters::{Choice, Choices, Declared, Parameter, find};
 use std::f64::consts::PI;
 use two_link::Links;
 
@@ -17,6 +17,25 @@ pub const DDQ_REF: [Vr; 2] = [4, 5];
 pub const X_REF: Vr = 6;
 pub const Y_REF: Vr = 7;
 pub const PATH: Vr = 8;
+/// The paths of `path`.
+pub const PATHS: Choices = Choices {
+    type_name: "PathKind",
+    description: "The tool centre point's path",
+    items: &[
+        Choice { value: 1, name: "hold", label: "hold (x_a, y_a)" },
+        Choice { value: 2, name: "line", label: "straight line, rest to rest" },
+        Choice { value: 3, name: "circle", label: "circle" },
+    ],
+};
+/// The branches of the inverse kinematics (`elbow`).
+pub const ELBOWS: Choices = Choices {
+    type_name: "ElbowBranch",
+    description: "Branch of the inverse kinematics",
+    items: &[
+        Choice { value: 1, name: "positive", label: "link 2 at 0 to 180 deg against link 1" },
+        Choice { value: -1, name: "mirrored", label: "the mirror image" },
+    ],
+};
 pub const X_A: Vr = 9;
 pub const Y_A: Vr = 10;
 pub const X_B: Vr = 11;
@@ -60,7 +79,7 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
         out(DDQ_REF[1], "ddq2_ref", "rad/s2", "deg/s2", "Second derivative of q2_ref (exact)"),
         out(X_REF, "x_ref", "m", "mm", "x of the TCP on the path (joint 1 at the origin)"),
         out(Y_REF, "y_ref", "m", "mm", "y of the TCP on the path"),
-        Variable::integer(PATH, "path").parameter(1.0).range(1.0, 3.0).describe(
+        Variable::enumeration(PATH, "path", &PATHS).parameter(1.0).describe(
         "Path: 1 = hold (x_a, y_a); 2 = straight line from (x_a, y_a) to (x_b, y_b) over duration from t0, rest to rest \
              (quintic time law); 3 = circle around (x_c, y_c) of radius and frequency from phase, its speed rising smoothly \
              over duration from t0",
@@ -89,9 +108,8 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
         .unit("s")
         .range(0.0, 1e6)
         .describe("Duration of the line's motion; for the circle the time over which its speed rises from 0 (0: at once)"),
-        Variable::integer(ELBOW, "elbow")
+        Variable::enumeration(ELBOW, "elbow", &ELBOWS)
         .parameter(1.0)
-        .range(-1.0, 1.0)
         .describe("Elbow branch of the inverse kinematics: +1 = angle of link 2 against link 1 in [0, 180 deg] (the neutral pose's), -1 = the mirror image"),
         Variable::declared(L1, &find(LINKS, "l1")),
         Variable::declared(L2, &find(LINKS, "l2")),

@@ -7,7 +7,7 @@ use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 use hydraulics::PlantParameters;
 use hydraulics::servovalve::{C_V_DISPLAY, C_V_UNIT};
 use mckibben::MuscleArmGeometry;
-use parameters::{Declared, Parameter, find};
+use parameters::{Choice, Choices, Declared, Parameter, find};
 use std::f64::consts::PI;
 
 const DEG: f64 = PI / 180.0;
@@ -54,7 +54,27 @@ pub const THETA0: Vr = 22;
 pub const C_V: Vr = 23;
 pub const P_S: Vr = 24;
 
+/// The control laws of [M18 3.1-3.3]; the labels are the report's.
+pub const CONTROL_LAWS: Choices = Choices {
+    type_name: "ControlLaw",
+    description: "Control law of the arm (Meller 2018, sections 3.1-3.3)",
+    items: &[
+        Choice { value: 1, name: "pi", label: "PI" },
+        Choice { value: 2, name: "pi_ff", label: "PI+FF" },
+        Choice { value: 3, name: "pi_p_ff", label: "PI-P+FF" },
+    ],
+};
+
 /// Where the feedforward takes the reference derivative from.
+pub const DERIVATIVE_SOURCES: Choices = Choices {
+    type_name: "DerivativeSource",
+    description: "Where the feedforward takes the derivative of theta_ref from",
+    items: &[
+        Choice { value: DER_FROM_INPUT, name: "input", label: "input theta_ref_der" },
+        Choice { value: DER_FROM_INPUT_DERIVATIVES, name: "input_derivatives", label: "fmi2SetRealInputDerivatives" },
+        Choice { value: DER_BACKWARD_DIFFERENCE, name: "backward_difference", label: "backward difference over one sample" },
+    ],
+};
 pub const DER_FROM_INPUT: i32 = 1;
 pub const DER_FROM_INPUT_DERIVATIVES: i32 = 2;
 pub const DER_BACKWARD_DIFFERENCE: i32 = 3;
@@ -107,9 +127,8 @@ pub static VARIABLES: [Variable; 25] = Declaration::new()
             .unit("Pa")
             .display("bar")
             .describe("Pressure reference of the inner loop, clamped to [0, p_s] (mode 3; 0 otherwise)"),
-        Variable::integer(MODE, "mode")
+        Variable::enumeration(MODE, "mode", &CONTROL_LAWS)
             .parameter(1.0)
-            .range(1.0, 3.0)
             .describe("Control law: 1 = PI, 2 = PI + model feedforward, 3 = cascaded PI-P + feedforward")
             .source("[M18 3.1-3.3]"),
         Variable::real(KP, "Kp")
@@ -176,7 +195,7 @@ pub static VARIABLES: [Variable; 25] = Declaration::new()
             .display("ms")
             .describe("Sample period: inputs are sampled and outputs updated at start time + k Ts")
             .source("[M18 p.6] 1 kHz"),
-        Variable::integer(REF_DER_SOURCE, "ref_der_source").parameter(1.0).range(1.0, 3.0).describe(
+        Variable::enumeration(REF_DER_SOURCE, "ref_der_source", &DERIVATIVE_SOURCES).parameter(1.0).describe(
             "Reference derivative for the feedforward: 1 = input theta_ref_der, 2 = derivative of theta_ref given by \
              fmi2SetRealInputDerivatives, 3 = backward difference of theta_ref over one sample",
         ),

@@ -8,7 +8,7 @@
 use fmi2_slave::units::display;
 use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 use muscle_pair::PairParameters;
-use parameters::{Declared, Parameter, find};
+use parameters::{Choice, Choices, Declared, Parameter, find};
 use std::f64::consts::PI;
 
 const DEG: f64 = PI / 180.0;
@@ -56,6 +56,18 @@ pub const R_A: Vr = 26;
 
 /// The Ziegler–Nichols PID (Åström–Hägglund form) of P-CAL's open-loop
 /// identification k = −2.237 rad/V, T = 0.640 s, T0 = 0.110 s.
+/// The control laws; the labels are the report's.
+pub const CONTROL_LAWS: Choices = Choices {
+    type_name: "ControlLaw",
+    description: "Control law of the pair (Takosoglu 2020, sections 3.1 and 4)",
+    items: &[
+        Choice { value: 1, name: "p", label: "P" },
+        Choice { value: 2, name: "pi", label: "PI" },
+        Choice { value: 3, name: "pid", label: "PID" },
+        Choice { value: 4, name: "pressure_pid", label: "2 regulators" },
+    ],
+};
+
 pub const KP_DEFAULT: f64 = -3.124;
 pub const TI_DEFAULT: f64 = 0.22;
 pub const TD_DEFAULT: f64 = 0.055;
@@ -96,9 +108,8 @@ pub static VARIABLES: [Variable; 27] = Declaration::new()
             .display("bar")
             .nominal(1e5)
             .describe("Gauge pressure command of muscle 2's regulator, p_mean - dp/2 (mode 4; p_mean otherwise)"),
-        Variable::integer(MODE, "mode")
+        Variable::enumeration(MODE, "mode", &CONTROL_LAWS)
             .parameter(3.0)
-            .range(1.0, 4.0)
             .describe(
                 "Control law: 1 = P, 2 = PI, 3 = PID on the valve voltage; 4 = PID on the pressure difference of two \
              regulators around p_mean, with the static torque balance as feedforward",

@@ -5,7 +5,7 @@
 
 use fmi2_slave::units::display;
 use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
-use parameters::{Declared, Parameter, find};
+use parameters::{Choice, Choices, Declared, Parameter, find};
 use pneumatic_robot::RobotParameters;
 use pneumatic_robot::drive::Drive;
 use pneumatic_robot::two_link::Links;
@@ -52,6 +52,16 @@ pub const P_D: [Vr; 4] = [18, 19, 20, 21];
 pub const P_MEAN_OUT: [Vr; 2] = [22, 23];
 pub const DQ_EST: [Vr; 2] = [24, 25];
 pub const MODE: Vr = 26;
+/// The position laws and mean pressures of `mode`.
+pub const POSITION_LAWS: Choices = Choices {
+    type_name: "PositionLaw",
+    description: "Position law and mean pressure (Hildebrandt et al. 2005, Fig. 6)",
+    items: &[
+        Choice { value: 1, name: "max_stiffness", label: "computed torque, max. stiffness" },
+        Choice { value: 2, name: "fixed_mean", label: "computed torque, fixed p_mean" },
+        Choice { value: 3, name: "pd_gravity", label: "PD + gravity, max. stiffness" },
+    ],
+};
 pub const TS: Vr = 27;
 pub const OMEGA: Vr = 28;
 pub const ZETA: Vr = 29;
@@ -119,9 +129,8 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
         out(P_MEAN_OUT[1], "p_mean2", "Pa", "Mean pressure reference of joint 2's pair").display("bar").nominal(1e5),
         out(DQ_EST[0], "dq1_est", "rad/s", "Velocity of joint 1 estimated from the encoder").display("deg/s"),
         out(DQ_EST[1], "dq2_est", "rad/s", "Velocity of joint 2 estimated from the encoder").display("deg/s"),
-        Variable::integer(MODE, "mode")
+        Variable::enumeration(MODE, "mode", &POSITION_LAWS)
         .parameter(1.0)
-        .range(1.0, 3.0)
         .describe(
             "Position law and mean pressure: 1 = computed torque, mean pressure of maximum stiffness; 2 = computed torque, \
              fixed mean pressure p_mean; 3 = PD with gravity compensation, mean pressure of maximum stiffness",

@@ -11,7 +11,7 @@ use fmi2_slave::{Declaration, Unit, Variable, Vr, si};
 use hydraulics::PlantParameters;
 use hydraulics::servovalve::{C_V_DISPLAY, C_V_UNIT as C_V_UNIT_NAME};
 use mckibben::MuscleArmGeometry;
-use parameters::{Declared, Parameter};
+use parameters::{Choice, Choices, Declared, Parameter};
 use std::f64::consts::PI;
 
 const DEG: f64 = PI / 180.0;
@@ -64,6 +64,26 @@ pub const H_FIXED: Vr = ENC_COUNTS + 4;
 pub const LOAD: Vr = ENC_COUNTS + 5;
 /// Added after the parameters (value references are never renumbered).
 pub const TAU_LOAD: Vr = LOAD + 1;
+/// The integrators of `solver`.
+pub const SOLVERS: Choices = Choices {
+    type_name: "Integrator",
+    description: "The plant's integrator",
+    items: &[
+        Choice { value: 1, name: "dopri5", label: "Dormand-Prince 5(4), adaptive" },
+        Choice { value: 2, name: "rodas", label: "Rosenbrock RODAS 4(3), adaptive" },
+        Choice { value: 3, name: "rk4_fixed", label: "RK4, fixed step" },
+        Choice { value: 4, name: "rodas_fixed", label: "RODAS, fixed step (real time)" },
+    ],
+};
+/// What the valve feeds (`load`).
+pub const LOADS: Choices = Choices {
+    type_name: "ValveLoad",
+    description: "What the servovalve feeds",
+    items: &[
+        Choice { value: 0, name: "muscles", label: "the muscles (the arm)" },
+        Choice { value: 1, name: "ports_connected", label: "ports A and B connected (no-load flow test)" },
+    ],
+};
 pub const SENSOR_NOISE: Vr = TAU_LOAD + 1;
 pub const NOISE_SEED: Vr = TAU_LOAD + 2;
 pub const SD_THETA_ENC: Vr = TAU_LOAD + 3;
@@ -122,9 +142,8 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
         .describe("Start angle: the arm starts at rest in static equilibrium there")
         .range(-90.0 * DEG, 90.0 * DEG)
         .display("deg"),
-    Variable::integer(SOLVER, "solver")
+    Variable::enumeration(SOLVER, "solver", &SOLVERS)
         .parameter(1.0)
-        .range(1.0, 4.0)
         .describe(
             "Integrator: 1 = Dormand-Prince 5(4) adaptive, 2 = Rosenbrock RODAS 4(3) adaptive (stiff sets such as \
              M-STIFF), 3 = RK4 fixed step, 4 = RODAS fixed step (real time)",
@@ -140,9 +159,8 @@ pub static VARIABLES: [Variable; COUNT] = Declaration::new()
         .describe("Largest substep of the fixed-step integrators")
         .range(1e-7, 1.0)
         .display("ms"),
-    Variable::integer(LOAD, "load")
+    Variable::enumeration(LOAD, "load", &LOADS)
         .parameter(0.0)
-        .range(0.0, 1.0)
         .describe(
             "What the valve feeds: 0 = the muscles (the arm), 1 = ports A and B connected, the muscles shut off \
              (the no-load flow test of [M18 4.2]; the arm holds still and q_v is the flow from A to B)",

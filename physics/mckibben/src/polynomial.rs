@@ -17,6 +17,8 @@
 //! proportional model the paper argues against (its zero-force contraction
 //! does not depend on the pressure).
 
+use parameters::{Choice, Choices};
+
 /// Which force law the muscle follows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ForceModel {
@@ -27,6 +29,16 @@ pub enum ForceModel {
 }
 
 impl ForceModel {
+    /// The codes of the `force_model` parameter.
+    pub const CHOICES: Choices = Choices {
+        type_name: "ForceLaw",
+        description: "The muscle's force law",
+        items: &[
+            Choice { value: 1, name: "area_minus_membrane", label: "F = p A(z) - F(z) (Eq. 5 of Hildebrandt et al. 2005)" },
+            Choice { value: 2, name: "proportional", label: "F = p A(z), proportional to the pressure" },
+        ],
+    };
+
     /// From the interface's Integer `force_model`: 1 or 2.
     pub fn from_parameter(m: i32) -> Option<ForceModel> {
         match m {

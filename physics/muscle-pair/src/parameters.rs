@@ -7,7 +7,7 @@
 use mckibben::ALPHA_NEUTRAL;
 use mckibben::hysteresis::{self, Friction};
 use mckibben::tondu::TonduLopez;
-use parameters::{Declared, Meta, Parameter, field, flag};
+use parameters::{Choice, Choices, Declared, Meta, Parameter, field, flag};
 use std::f64::consts::PI;
 
 /// Which valve feeds the muscles.
@@ -21,6 +21,16 @@ pub enum ValveMode {
 }
 
 impl ValveMode {
+    /// The codes of the `valve` parameter.
+    pub const CHOICES: Choices = Choices {
+        type_name: "ValveKind",
+        description: "What feeds the muscles",
+        items: &[
+            Choice { value: 1, name: "mpye", label: "one 5/3 proportional flow valve (MPYE)" },
+            Choice { value: 2, name: "regulators", label: "two proportional pressure regulators" },
+        ],
+    };
+
     pub fn from_parameter(v: i32) -> Option<ValveMode> {
         match v {
             1 => Some(ValveMode::Mpye),
@@ -273,8 +283,7 @@ impl Declared for PairParameters {
             .of(field!(D, chi)),
         Meta::real("R_air", "J/(kg.K)").range(200.0, 500.0).describe("Specific gas constant of air").source("[EXT]").of(field!(D, r_air)),
         Meta::real("T_air", "K").range(200.0, 400.0).describe("Air temperature").source("[ASSUMED] 20 °C").of(field!(D, t_air)),
-        Meta::integer("valve")
-            .range(1.0, 2.0)
+        Meta::choice("valve", &ValveMode::CHOICES)
             .describe(
                 "Valve: 1 = one 5/3 proportional flow valve (input u), 2 = two proportional pressure regulators (inputs p1_cmd, p2_cmd)",
             )

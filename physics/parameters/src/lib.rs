@@ -18,9 +18,11 @@
 //! proves a table complete and consistent with its struct.
 #![forbid(unsafe_code)]
 
+mod choice;
 mod meta;
 pub mod testing;
 
+pub use choice::{Choice, Choices};
 pub use meta::{Kind, Meta};
 
 /// A parameter bound to the field of `P` it stands for.

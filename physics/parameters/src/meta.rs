@@ -1,5 +1,7 @@
 //! What a parameter is, apart from the field it sets.
 
+use crate::Choices;
+
 /// The FMI type the parameter is declared with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
@@ -33,6 +35,9 @@ pub struct Meta {
     /// Where the value comes from: the paper and place, or `[ASSUMED]`,
     /// `[DERIVED]`, `[CAL]` with the reason.
     pub source: &'static str,
+    /// The alternatives of a selector (an Integer whose codes name laws or
+    /// devices); `None` for a count or a plain number.
+    pub choices: Option<&'static Choices>,
 }
 
 impl Meta {
@@ -49,12 +54,19 @@ impl Meta {
             nominal: None,
             description: "",
             source: "",
+            choices: None,
         }
     }
 
     /// An Integer (no unit).
     pub const fn integer(name: &'static str) -> Meta {
         Meta { kind: Kind::Integer, unit: None, ..Meta::real(name, "") }
+    }
+
+    /// A selector: an Integer whose codes are the items of `choices`.
+    pub const fn choice(name: &'static str, choices: &'static Choices) -> Meta {
+        let (lo, hi) = choices.bounds();
+        Meta { choices: Some(choices), ..Meta::integer(name).range(lo as f64, hi as f64) }
     }
 
     /// A Boolean (no unit), held as 0 or 1; its field is a `bool` (see
@@ -116,7 +128,7 @@ impl Meta {
         } else if self.kind == Kind::Boolean && x != 0.0 && x != 1.0 {
             Some("must be false (0) or true (1)".to_owned())
         } else {
-            None
+            self.choices.filter(|c| c.by_value(x as i32).is_none()).map(|c| format!("must be {}", c.listing()))
         }
     }
 }

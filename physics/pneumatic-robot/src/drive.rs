@@ -151,8 +151,7 @@ impl Declared for Drive {
             .describe("Membrane force: exponent of the power term")
             .source("[ASSUMED]")
             .of(field!(D, muscle.f[4])),
-        Meta::integer("force_model")
-            .range(1.0, 2.0)
+        Meta::choice("force_model", &ForceModel::CHOICES)
             .describe(
                 "Muscle force law: 1 = F = p A(z) - F(z) (Eq. 5 of Hildebrandt et al. 2005), 2 = F = p A(z), proportional to the \
                  pressure (the simpler law that paper argues against); both only pull",

@@ -4,6 +4,7 @@
 //! `amplitude`, ...). [`Waveform`] is either, built and ready to evaluate.
 
 use crate::{Chirp, Constant, Ramp, Signal, Sine, SmoothStep, Step, Table};
+use parameters::{Choice, Choices};
 use serde::{Deserialize, Serialize};
 
 /// A signal as declared. Values are SI.
@@ -58,9 +59,21 @@ pub enum ParameterValue {
     Text(String),
 }
 
-/// The codes of the `kind` parameter of a reference channel.
-pub const KINDS: [(&str, i32); 7] =
-    [("constant", 0), ("step", 1), ("smooth_step", 2), ("ramp", 3), ("sine", 4), ("chirp", 5), ("table", 6)];
+/// The codes of the `kind` parameter of a reference channel; the item
+/// names are those of [`Shape::kind`].
+pub const KINDS: Choices = Choices {
+    type_name: "SignalKind",
+    description: "Shape of a reference channel's signal",
+    items: &[
+        Choice { value: 0, name: "constant", label: "constant (offset)" },
+        Choice { value: 1, name: "step", label: "step" },
+        Choice { value: 2, name: "smooth_step", label: "smooth step (Eq. 9 of Meller 2018)" },
+        Choice { value: 3, name: "ramp", label: "ramp" },
+        Choice { value: 4, name: "sine", label: "sine" },
+        Choice { value: 5, name: "chirp", label: "chirp" },
+        Choice { value: 6, name: "table", label: "table (CSV file)" },
+    ],
+};
 
 impl Shape {
     pub fn kind(&self) -> &'static str {
@@ -86,7 +99,7 @@ impl Shape {
     /// `offset` is the start and `amplitude` the height of steps and ramps.
     pub fn channel_parameters(&self) -> Vec<(&'static str, ParameterValue)> {
         use ParameterValue::{Integer, Real, Text};
-        let code = KINDS.iter().find(|(k, _)| *k == self.kind()).map_or(0, |(_, c)| *c);
+        let code = KINDS.by_name(self.kind()).map_or(0, |c| c.value);
         let mut p = vec![("kind", Integer(code))];
         match self {
             Shape::Constant { value } => p.push(("offset", Real(*value))),

@@ -180,9 +180,8 @@ pub fn nonlinear(setup: &Setup, controller: &str, guess: f64) -> Result<Tuning, 
     Ok(Tuning::tyreus_luyben((lo * hi).sqrt(), period))
 }
 
-/// Whether the variant `controller` is the cascade (mode 3): its outer
-/// gains are Kp_outer and Ki_outer.
+/// Whether the variant `controller` is the cascade (mode `pi_p_ff`): its
+/// outer gains are Kp_outer and Ki_outer.
 pub fn cascade(setup: &Setup, controller: &str) -> Result<bool, Error> {
-    let v = setup.spec.variant(controller)?;
-    Ok(v.parameters.iter().any(|(p, x)| p == "controller.mode" && x.as_f64() == Some(3.0)))
+    Ok(setup.variant_item(controller, "controller.mode")?.as_deref() == Some("pi_p_ff"))
 }

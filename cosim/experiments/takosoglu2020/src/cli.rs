@@ -99,8 +99,7 @@ fn identify(a: IdentifyArgs) -> Result<(), Error> {
                         cosim::system::did_you_mean(&fmu.md, name.trim())
                     )));
                 }
-                let (value, unit) = cosim::system::number_with_unit(value).map_err(|e| Error::Invalid(format!("--param {p}: {e}")))?;
-                values.push((name.trim().to_owned(), cosim::system::Value::Number { value, unit }));
+                values.push((name.trim().to_owned(), cosim::system::parse_value(value)));
             }
             identification::valve_step(&fmu, &values, output, campaign::valve_step(a.from, a.to, 1e-3))?
         }
