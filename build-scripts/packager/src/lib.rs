@@ -25,6 +25,7 @@ mod ssv;
 
 pub use documentation::{display_value, documentation_html, markdown, short};
 pub use error::{Error, Result};
+pub use fmi2_schema::binaries::Platform;
 pub use fmi2_slave::description::Selectors;
 pub use registry::{FMUS, FmuSpec};
 pub use ssv::parameter_file;
@@ -83,24 +84,70 @@ pub fn packaged_model_description(spec: &FmuSpec, generated: &str, selectors: Se
     fmi2_schema::to_xml(&md).map_err(Error::Invalid)
 }
 
-/// Writes `<out_dir>/<modelIdentifier>.fmu` from the library in `lib_dir`
-/// and the page in `docs_dir`, its selectors declared as `selectors` says.
-pub fn package(spec: &FmuSpec, lib_dir: &Path, docs_dir: &Path, out_dir: &Path, selectors: Selectors) -> Result<PathBuf> {
+/// One build of the libraries: the platform it is for and the folder cargo
+/// wrote them to (`target/release`, or `target/<triple>/release` for a
+/// `--target` build).
+#[derive(Clone, Debug)]
+pub struct Build {
+    pub platform: Platform,
+    pub lib_dir: PathBuf,
+}
+
+impl Build {
+    /// The build for this machine, in `lib_dir`.
+    pub fn host(lib_dir: &Path) -> Build {
+        Build { platform: Platform::host(), lib_dir: lib_dir.to_owned() }
+    }
+
+    /// The build `cargo build --release --target <triple>` writes beside
+    /// the host build in `host_lib_dir` (`target/release` gives
+    /// `target/<triple>/release`).
+    pub fn for_target(triple: &str, host_lib_dir: &Path) -> Result<Build> {
+        let platform = Platform::of_target(triple).map_err(Error::Invalid)?;
+        let root = host_lib_dir.parent().unwrap_or(Path::new("."));
+        Ok(Build { platform, lib_dir: root.join(triple).join("release") })
+    }
+}
+
+/// Refuses two builds for one platform folder: an FMU has one binary per
+/// folder.
+pub fn check_builds(builds: &[Build]) -> Result<()> {
+    for (i, b) in builds.iter().enumerate() {
+        if let Some(a) = builds[..i].iter().find(|a| a.platform.folder == b.platform.folder) {
+            return Err(Error::Invalid(format!(
+                "{} and {} are both builds for binaries/{}: give one of them",
+                a.lib_dir.display(),
+                b.lib_dir.display(),
+                b.platform.folder
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Writes `<out_dir>/<modelIdentifier>.fmu` with the library of each of
+/// `builds` under its platform folder and the page in `docs_dir`, its
+/// selectors declared as `selectors` says.
+pub fn package(spec: &FmuSpec, builds: &[Build], docs_dir: &Path, out_dir: &Path, selectors: Selectors) -> Result<PathBuf> {
     let id = spec.info.model_identifier;
-    let lib = lib_dir.join(fmi2_host_library_file(spec.library));
-    let binary =
-        std::fs::read(&lib).map_err(|e| Error::Invalid(format!("{}: {e} (build it with cargo build --release)", lib.display())))?;
+    check_builds(builds)?;
+    let mut binaries = Vec::new();
+    for b in builds {
+        let lib = b.lib_dir.join(b.platform.cargo_file(spec.library));
+        let binary = std::fs::read(&lib).map_err(|e| {
+            Error::Invalid(format!("{}: {e} (build it with cargo build --release for binaries/{})", lib.display(), b.platform.folder))
+        })?;
+        binaries.push((b.platform.path_in_fmu(id), binary));
+    }
     let xml = packaged_model_description(spec, &generation_time()?, selectors)?;
     let page_path = docs_dir.join(spec.docs);
     let page = std::fs::read_to_string(&page_path).map_err(|e| Error::io(&page_path, e))?;
     let html = documentation_html(spec.info, &page);
     std::fs::create_dir_all(out_dir).map_err(|e| Error::io(out_dir, e))?;
-    let mut entries: Vec<(String, Vec<u8>)> = vec![
-        ("modelDescription.xml".into(), xml.into_bytes()),
-        (fmi2_schema::binaries::path_in_fmu(id), binary),
-        ("documentation/index.html".into(), html.into_bytes()),
-        ("model.png".into(), icons::png(spec.icon)?),
-    ];
+    let mut entries: Vec<(String, Vec<u8>)> = vec![("modelDescription.xml".into(), xml.into_bytes())];
+    entries.extend(binaries);
+    entries.push(("documentation/index.html".into(), html.into_bytes()));
+    entries.push(("model.png".into(), icons::png(spec.icon)?));
     // The licence texts travel with the FMU (the folder FMI 3.0 names for
     // them; FMI 2.0 leaves documentation/ to the exporter).
     let root = docs_dir.parent().unwrap_or(docs_dir);
@@ -122,11 +169,6 @@ pub fn package(spec: &FmuSpec, lib_dir: &Path, docs_dir: &Path, out_dir: &Path, 
 
 /// The licence texts at the root of the source, copied into every FMU.
 pub const LICENCE_FILES: [&str; 3] = ["LICENSE", "LICENSE-MIT", "LICENSE-APACHE"];
-
-/// The file name cargo gives the shared library of crate `lib_name`.
-fn fmi2_host_library_file(lib_name: &str) -> String {
-    format!("{}{lib_name}{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX)
-}
 
 /// A zip archive of (name, bytes), deflated.
 pub fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<()> {

@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! fmu-packager [--lib-dir DIR] [--out DIR] [--docs DIR] [--systems DIR] [--model-descriptions DIR]
-//!              [--integer-selectors]
+//!              [--integer-selectors] [--target TRIPLE]...
 //! ```
 //! Packs every FMU of the registry and a proxy for each plant from the
 //! libraries in `--lib-dir` (default target/release) into `--out` (default
@@ -12,10 +12,13 @@
 //! committed copies the drift test compares against. `--integer-selectors`
 //! declares the selectors as Integers instead of Enumerations, for masters
 //! that ignore Enumeration variables (the same binaries; see
-//! [`fmu_packager::Selectors`]).
+//! [`fmu_packager::Selectors`]). Each `--target TRIPLE` adds the libraries
+//! of `cargo build --release --target TRIPLE` (in `<lib-dir>/../TRIPLE/release`)
+//! under that platform's folder, beside the host's: one FMU for several
+//! platforms.
 #![forbid(unsafe_code)]
 
-use fmu_packager::{Error, Selectors, all_fmus, model_description, package, ssp};
+use fmu_packager::{Build, Error, Selectors, all_fmus, model_description, package, ssp};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use system_spec::SystemSpec;
@@ -41,6 +44,7 @@ fn main() -> ExitCode {
         (PathBuf::from("target/release"), PathBuf::from("dist"), PathBuf::from("docs"), PathBuf::from("systems"));
     let mut descriptions: Option<PathBuf> = None;
     let mut selectors = Selectors::Enumeration;
+    let mut targets: Vec<String> = Vec::new();
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut value = |flag: &str| args.next().map(PathBuf::from).ok_or_else(|| Error::Invalid(format!("{flag} needs a value")));
@@ -50,6 +54,7 @@ fn main() -> ExitCode {
             "--docs" => value("--docs").map(|v| docs = v),
             "--systems" => value("--systems").map(|v| system_dir = v),
             "--model-descriptions" => value("--model-descriptions").map(|v| descriptions = Some(v)),
+            "--target" => value("--target").map(|v| targets.push(v.display().to_string())),
             "--integer-selectors" => {
                 selectors = Selectors::Integer;
                 Ok(())
@@ -57,7 +62,7 @@ fn main() -> ExitCode {
             "-h" | "--help" => {
                 println!(
                     "usage: fmu-packager [--lib-dir DIR] [--out DIR] [--docs DIR] [--systems DIR] [--model-descriptions DIR] \
-                     [--integer-selectors]"
+                     [--integer-selectors] [--target TRIPLE]..."
                 );
                 return ExitCode::SUCCESS;
             }
@@ -69,6 +74,11 @@ fn main() -> ExitCode {
         }
     }
     let result = (|| -> Result<(), Error> {
+        let mut builds = vec![Build::host(&lib_dir)];
+        for t in &targets {
+            builds.push(Build::for_target(t, &lib_dir)?);
+        }
+        fmu_packager::check_builds(&builds)?;
         let fmus = all_fmus()?;
         for spec in &fmus {
             let id = spec.info.model_identifier;
@@ -78,7 +88,7 @@ fn main() -> ExitCode {
                     .and_then(|_| std::fs::write(dir.join(format!("{id}.xml")), xml))
                     .map_err(|e| Error::Invalid(format!("{id}: {e}")))?;
             }
-            println!("wrote {}", package(spec, &lib_dir, &docs, &out, selectors).map_err(|e| e.within(id))?.display());
+            println!("wrote {}", package(spec, &builds, &docs, &out, selectors).map_err(|e| e.within(id))?.display());
         }
         for system in systems(&system_dir)? {
             for p in ssp::package(&system, &fmus, &out).map_err(|e| e.within(system.name.clone()))? {

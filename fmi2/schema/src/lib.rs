@@ -59,27 +59,113 @@ fn is_zero(v: &i32) -> bool {
     *v == 0
 }
 
-/// Where an FMU keeps the binary for the platform this is built for:
+/// Where an FMU keeps each platform's binary:
 /// `binaries/<folder>/<modelIdentifier>.<ext>` (FMI 2.0 §2.4).
 pub mod binaries {
-    /// The platform folder of FMI 2.0 for this build.
-    pub fn platform_folder() -> &'static str {
-        match (std::env::consts::OS, std::env::consts::ARCH) {
-            ("linux", "x86") => "linux32",
-            ("windows", "x86_64") => "win64",
-            ("windows", "x86") => "win32",
-            ("macos", _) => "darwin64",
-            _ => "linux64",
+    /// Where a platform's shared library goes in an FMU, and what cargo
+    /// names it.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct Platform {
+        /// The FMI 2.0 platform folder: win32, win64, linux32, linux64,
+        /// darwin64.
+        pub folder: &'static str,
+        /// What cargo puts before and after a library's name (`lib`, `.so`).
+        pub prefix: &'static str,
+        pub suffix: &'static str,
+    }
+
+    const fn platform(folder: &'static str, prefix: &'static str, suffix: &'static str) -> Platform {
+        Platform { folder, prefix, suffix }
+    }
+
+    impl Platform {
+        /// The platform this program was built for.
+        pub fn host() -> Platform {
+            let (prefix, suffix) = (std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX);
+            let folder = match (std::env::consts::OS, std::env::consts::ARCH) {
+                ("linux", "x86") => "linux32",
+                ("windows", "x86_64") => "win64",
+                ("windows", "x86") => "win32",
+                ("macos", _) => "darwin64",
+                _ => "linux64",
+            };
+            platform(folder, prefix, suffix)
+        }
+
+        /// The platform of a Rust target triple (`x86_64-pc-windows-gnu`),
+        /// or why FMI 2.0 has no folder for it.
+        pub fn of_target(triple: &str) -> Result<Platform, String> {
+            let arch = triple.split('-').next().unwrap_or("");
+            let bits64 = matches!(arch, "x86_64" | "aarch64");
+            let bits32 = matches!(arch, "i686" | "i586" | "i386");
+            Ok(match () {
+                _ if triple.contains("-windows") && arch == "x86_64" => platform("win64", "", ".dll"),
+                _ if triple.contains("-windows") && bits32 => platform("win32", "", ".dll"),
+                _ if triple.contains("-linux") && arch == "x86_64" => platform("linux64", "lib", ".so"),
+                _ if triple.contains("-linux") && bits32 => platform("linux32", "lib", ".so"),
+                // FMI 2.0 has one folder for 64-bit macOS; an FMU that
+                // needs both Intel and Apple silicon carries a universal
+                // binary there.
+                _ if triple.contains("-apple-darwin") && bits64 => platform("darwin64", "lib", ".dylib"),
+                _ => {
+                    return Err(format!(
+                        "FMI 2.0 defines no platform folder for `{triple}` (only win32, win64, linux32, linux64 and darwin64: \
+                         x86 Windows and Linux, 64-bit macOS)"
+                    ));
+                }
+            })
+        }
+
+        /// `<modelIdentifier>.so`, `.dll` or `.dylib`.
+        pub fn file_name(&self, model_identifier: &str) -> String {
+            format!("{model_identifier}{}", self.suffix)
+        }
+
+        /// The path of the binary inside the FMU archive.
+        pub fn path_in_fmu(&self, model_identifier: &str) -> String {
+            format!("binaries/{}/{}", self.folder, self.file_name(model_identifier))
+        }
+
+        /// The file cargo writes for library crate `lib_name`.
+        pub fn cargo_file(&self, lib_name: &str) -> String {
+            format!("{}{lib_name}{}", self.prefix, self.suffix)
         }
     }
 
-    /// `<modelIdentifier>.so`, `.dll` or `.dylib`.
-    pub fn file_name(model_identifier: &str) -> String {
-        format!("{model_identifier}{}", std::env::consts::DLL_SUFFIX)
+    /// The platform folder of FMI 2.0 for this build.
+    pub fn platform_folder() -> &'static str {
+        Platform::host().folder
     }
 
-    /// The path of the binary inside the FMU archive.
+    /// The path of this build's binary inside the FMU archive.
     pub fn path_in_fmu(model_identifier: &str) -> String {
-        format!("binaries/{}/{}", platform_folder(), file_name(model_identifier))
+        Platform::host().path_in_fmu(model_identifier)
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::Platform;
+
+        #[test]
+        fn target_triples_map_to_their_fmi_folders_and_file_names() {
+            let cases = [
+                ("x86_64-pc-windows-gnu", "binaries/win64/M.dll", "lib.dll"),
+                ("x86_64-pc-windows-msvc", "binaries/win64/M.dll", "lib.dll"),
+                ("i686-pc-windows-msvc", "binaries/win32/M.dll", "lib.dll"),
+                ("x86_64-unknown-linux-gnu", "binaries/linux64/M.so", "liblib.so"),
+                ("x86_64-unknown-linux-musl", "binaries/linux64/M.so", "liblib.so"),
+                ("i686-unknown-linux-gnu", "binaries/linux32/M.so", "liblib.so"),
+                ("aarch64-apple-darwin", "binaries/darwin64/M.dylib", "liblib.dylib"),
+                ("x86_64-apple-darwin", "binaries/darwin64/M.dylib", "liblib.dylib"),
+            ];
+            for (triple, in_fmu, cargo) in cases {
+                let p = Platform::of_target(triple).unwrap();
+                assert_eq!((p.path_in_fmu("M").as_str(), p.cargo_file("lib").as_str()), (in_fmu, cargo), "{triple}");
+            }
+            for triple in ["aarch64-unknown-linux-gnu", "wasm32-unknown-unknown", "thumbv7em-none-eabihf"] {
+                assert!(Platform::of_target(triple).unwrap_err().contains("no platform folder"), "{triple}");
+            }
+            assert_eq!(Platform::of_target("x86_64-unknown-linux-gnu").unwrap(), Platform::host());
+        }
     }
 }
