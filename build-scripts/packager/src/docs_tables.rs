@@ -52,9 +52,49 @@ pub fn parameter_table(spec: &FmuSpec) -> String {
     out
 }
 
-/// `page` with every generated table replaced by the current one; an
-/// unknown FMU or a missing end marker is an error naming it.
+/// The marker of the list of parameter sets a page names, and its end.
+pub const SETS_BEGIN: &str = "<!-- parameter sets named on this page (generated from the declaration) -->";
+const SETS_END: &str = "<!-- end of generated parameter sets -->";
+
+/// The parameter sets `page` names outside its generated list, each with
+/// its gloss, as Markdown list items.
+fn sets_list(page: &str, glossary: &[(&str, &str)]) -> String {
+    let outside = match (page.find(SETS_BEGIN), page.find(SETS_END)) {
+        (Some(a), Some(b)) if a < b => format!("{}{}", &page[..a], &page[b..]),
+        _ => page.to_owned(),
+    };
+    let named = crate::glossary::named_in(&outside, glossary);
+    let mut out = String::from("Parameter sets named on this page:\n\n");
+    for (n, g) in named {
+        out.push_str(&format!("- **{n}**: {g}\n"));
+    }
+    out
+}
+
+/// The parameter sets `page` names and, if it names any, whether it has
+/// the generated list that explains them.
+pub fn unexplained_sets(page: &str, glossary: &[(&str, &str)]) -> Vec<String> {
+    if page.contains(SETS_BEGIN) {
+        return Vec::new();
+    }
+    crate::glossary::named_in(page, glossary).into_iter().map(|(n, _)| n.to_owned()).collect()
+}
+
+/// `page` with every generated table and its list of parameter sets
+/// replaced by the current ones; an unknown FMU or a missing end marker is
+/// an error naming it.
 pub fn refresh(page: &str, fmus: &[FmuSpec]) -> Result<String, String> {
+    let page = &refresh_tables(page, fmus)?;
+    let Some(at) = page.find(SETS_BEGIN) else {
+        return Ok(page.clone());
+    };
+    let glossary = crate::glossary::sets().map_err(|e| e.to_string())?;
+    let after = at + SETS_BEGIN.len();
+    let end = page[after..].find(SETS_END).map(|k| after + k).ok_or_else(|| format!("`{SETS_BEGIN}` has no `{SETS_END}`"))?;
+    Ok(format!("{}\n{}{}", &page[..after], sets_list(page, &glossary), &page[end..]))
+}
+
+fn refresh_tables(page: &str, fmus: &[FmuSpec]) -> Result<String, String> {
     let mut out = String::new();
     let mut rest = page;
     while let Some(at) = rest.find(BEGIN) {

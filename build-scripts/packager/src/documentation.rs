@@ -2,6 +2,7 @@
 //! rendered with pulldown-cmark) and tables of its variables generated from
 //! the declaration, in one self-contained page.
 
+use fmi2_schema::binaries::Platform;
 use fmi2_slave::variables::{Causality, Kind};
 use fmi2_slave::{ModelInfo, Variable, units};
 use pulldown_cmark::{Options, Parser, html};
@@ -103,9 +104,33 @@ fn tables(info: &ModelInfo) -> (String, String) {
     (rows_io, rows_par)
 }
 
-/// The page: header, the variables, then the docs page.
-pub fn documentation_html(info: &ModelInfo, docs_page: &str) -> String {
+/// The platform sentence of a page: what the archive ships.
+fn platforms_text(platforms: &[Platform]) -> String {
+    let folders: Vec<String> = platforms.iter().map(|p| format!("<code>binaries/{}</code>", p.folder)).collect();
+    let only = if platforms.len() == 1 { " only" } else { "" };
+    format!(
+        "Platforms: this archive ships {}{only}. For another platform, build the FMU from the project's source on that \
+         platform, or cross-build it with <code>build-fmus.sh --target</code> (the README's \"Other platforms\").",
+        folders.join(", ")
+    )
+}
+
+/// The glossary of the parameter sets `text` names: each with its gloss.
+fn sets_section(text: &str, glossary: &[(&str, &str)]) -> String {
+    let named = crate::glossary::named_in(text, glossary);
+    if named.is_empty() {
+        return String::new();
+    }
+    let items: String = named.iter().map(|(n, g)| format!("<li><code>{n}</code>: {}</li>\n", escape(g))).collect();
+    format!("<h2>Parameter sets named on this page</h2>\n<ul class=\"sets\">\n{items}</ul>\n")
+}
+
+/// The page: header, the parameter sets it names, the variables, then the
+/// docs page. `platforms`: the binaries the archive carries.
+pub fn documentation_html(info: &ModelInfo, docs_page: &str, platforms: &[Platform], glossary: &[(&str, &str)]) -> String {
     let (rows_io, rows_par) = tables(info);
+    let page = markdown(docs_page);
+    let sets = sets_section(&format!("{}{rows_io}{rows_par}{page}", info.description), glossary);
     format!(
         r#"<!DOCTYPE html>
 <html lang="en">
@@ -127,9 +152,8 @@ code {{ overflow-wrap: anywhere; }}
 <p>FMI 2.0 co-simulation, GUID <code>{guid}</code>, default communication step {step} s.
 All values inside the FMU are SI; display units are declared in modelDescription.xml. The tables show six
 significant digits at most; modelDescription.xml holds every digit.</p>
-<p>Platforms: this archive ships <code>binaries/linux64</code> (x86-64 Linux) only. For another platform, build
-the FMU from the project's source on that platform (the README's "Other platforms").</p>
-<h2>Inputs and outputs</h2>
+<p>{platforms}</p>
+{sets}<h2>Inputs and outputs</h2>
 <table>
 <tr><th>name</th><th>causality</th><th>variability</th><th>unit</th><th>display unit</th><th>start</th><th>range</th><th>description</th></tr>
 {rows_io}</table>
@@ -146,7 +170,7 @@ the FMU from the project's source on that platform (the README's "Other platform
         description = escape(info.description),
         guid = fmi2_slave::guid::guid(info),
         step = info.default_step_size,
-        page = markdown(docs_page),
+        platforms = platforms_text(platforms),
     )
 }
 

@@ -18,6 +18,7 @@ use std::path::{Path, PathBuf};
 pub mod docs_tables;
 mod documentation;
 mod error;
+pub mod glossary;
 pub mod icons;
 pub mod registry;
 pub mod ssp;
@@ -59,7 +60,25 @@ pub fn all_fmus() -> Result<Vec<FmuSpec>> {
 /// The modelDescription.xml generated from the declaration: what
 /// `modelDescription/` holds, without a generation time.
 pub fn model_description(spec: &FmuSpec) -> Result<String> {
-    fmi2_slave::description::model_description(spec.info).map_err(Error::Invalid)
+    fmi2_schema::to_xml(&described(spec, Selectors::Enumeration)?).map_err(Error::Invalid)
+}
+
+/// The declaration's modelDescription, its description extended by the
+/// gloss of every parameter set it names (a variable's start value "at the
+/// M-CAL holding pressure" says what M-CAL is in the same file).
+fn described(spec: &FmuSpec, selectors: Selectors) -> Result<fmi2_schema::model_description::ModelDescription> {
+    let mut md = fmi2_slave::description::describe_as(spec.info, selectors).map_err(Error::Invalid)?;
+    let text = fmi2_schema::to_xml(&md).map_err(Error::Invalid)?;
+    let named = glossary::named_in(&text, &glossary::sets()?);
+    if !named.is_empty() {
+        let each: Vec<String> = named.iter().map(|(n, g)| format!("{n}: {g}")).collect();
+        let d = md.description.get_or_insert_with(String::new);
+        if !d.is_empty() && !d.ends_with('.') {
+            d.push('.');
+        }
+        d.push_str(&format!(" Parameter sets named here: {}.", each.join("; ")));
+    }
+    Ok(md)
 }
 
 /// The generation time of this build, ISO 8601 in UTC: the time given by
@@ -79,7 +98,7 @@ pub fn generation_time() -> Result<String> {
 /// The modelDescription.xml that goes into the .fmu: the declaration's,
 /// with `generationDateAndTime`.
 pub fn packaged_model_description(spec: &FmuSpec, generated: &str, selectors: Selectors) -> Result<String> {
-    let mut md = fmi2_slave::description::describe_as(spec.info, selectors).map_err(Error::Invalid)?;
+    let mut md = described(spec, selectors)?;
     md.generation_date_and_time = Some(generated.to_owned());
     fmi2_schema::to_xml(&md).map_err(Error::Invalid)
 }
@@ -142,7 +161,8 @@ pub fn package(spec: &FmuSpec, builds: &[Build], docs_dir: &Path, out_dir: &Path
     let xml = packaged_model_description(spec, &generation_time()?, selectors)?;
     let page_path = docs_dir.join(spec.docs);
     let page = std::fs::read_to_string(&page_path).map_err(|e| Error::io(&page_path, e))?;
-    let html = documentation_html(spec.info, &page);
+    let platforms: Vec<Platform> = builds.iter().map(|b| b.platform).collect();
+    let html = documentation_html(spec.info, &page, &platforms, &glossary::sets()?);
     std::fs::create_dir_all(out_dir).map_err(|e| Error::io(out_dir, e))?;
     let mut entries: Vec<(String, Vec<u8>)> = vec![("modelDescription.xml".into(), xml.into_bytes())];
     entries.extend(binaries);
@@ -157,7 +177,7 @@ pub fn package(spec: &FmuSpec, builds: &[Build], docs_dir: &Path, out_dir: &Path
         entries.push((format!("documentation/licenses/{name}"), text));
     }
     for set in spec.parameter_sets {
-        let text = parameter_file(spec.info, set.name, set.description, &ssv::set_values(set), "")?;
+        let text = parameter_file(spec.info, set.name, &set.explained(), &ssv::set_values(set), "")?;
         let loose = out_dir.join(format!("{id}.{}.ssv", set.name));
         std::fs::write(&loose, &text).map_err(|e| Error::io(&loose, e))?;
         entries.push((format!("resources/{}.ssv", set.name), text.into_bytes()));

@@ -153,7 +153,7 @@ fn files(spec: &SystemSpec, fmus: &[FmuSpec]) -> Result<Vec<(String, File)>, Err
         for set_name in &c.parameter_sets {
             let set = f.parameter_sets.iter().find(|s| s.name == set_name).ok_or_else(|| Error::Invalid(format!("no set {set_name}")))?;
             let base: Vec<(String, Value)> = set.values().into_iter().map(|(n, v)| (n.to_owned(), Value::Number(v))).collect();
-            out.push((c.name.clone(), (format!("{}.{set_name}", c.name), set_name.clone(), set.description.into(), base.clone())));
+            out.push((c.name.clone(), (format!("{}.{set_name}", c.name), set_name.clone(), set.explained(), base.clone())));
             for e in &spec.experiments {
                 let mut v = base.clone();
                 v.extend(experiment_values(e, &c.name));
@@ -162,7 +162,7 @@ fn files(spec: &SystemSpec, fmus: &[FmuSpec]) -> Result<Vec<(String, File)>, Err
                     (
                         format!("{}.{set_name}.{}", c.name, e.name),
                         format!("{set_name}.{}", e.name),
-                        format!("{} {}", set.description, e.description),
+                        format!("{} {}", set.explained(), e.description),
                         v,
                     ),
                 ));

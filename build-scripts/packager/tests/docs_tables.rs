@@ -23,19 +23,29 @@ fn the_parameter_tables_of_the_docs_are_generated_from_the_declaration() {
             spec.info.model_identifier
         );
     }
-    for entry in std::fs::read_dir(&dir).unwrap() {
-        let path = entry.unwrap().path();
+    let glossary = fmu_packager::glossary::sets().unwrap();
+    let mut pages: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
+    pages.push(dir.join("../README.md"));
+    for path in pages {
         if path.extension().is_none_or(|e| e != "md") {
             continue;
         }
         let page = std::fs::read_to_string(&path).unwrap();
+        let unexplained = fmu_packager::docs_tables::unexplained_sets(&page, &glossary);
+        assert!(
+            unexplained.is_empty(),
+            "{} names the parameter sets {unexplained:?} but does not explain them: add the line `{}` and the end line \
+             `<!-- end of generated parameter sets -->`, then run this test with UPDATE_DOCS=1",
+            path.display(),
+            fmu_packager::docs_tables::SETS_BEGIN
+        );
         let fresh = refresh(&page, &fmus).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         if update {
             std::fs::write(&path, &fresh).unwrap();
         } else {
             assert!(
                 fresh == page,
-                "{}: a generated parameter table differs from the declaration; rerun this test with UPDATE_DOCS=1",
+                "{}: a generated parameter table or set list differs from the declaration; rerun this test with UPDATE_DOCS=1",
                 path.display()
             );
         }

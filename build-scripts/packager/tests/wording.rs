@@ -46,7 +46,8 @@ fn no_generated_file_calls_a_paper_the_seed() {
         let xml = fmu_packager::model_description(&spec).unwrap();
         assert_eq!(any_seed(&xml), None, "{id}: modelDescription.xml");
         let page = std::fs::read_to_string(root.join("docs").join(spec.docs)).unwrap();
-        let html = fmu_packager::documentation_html(spec.info, &page);
+        let html =
+            fmu_packager::documentation_html(spec.info, &page, &[fmu_packager::Platform::host()], &fmu_packager::glossary::sets().unwrap());
         assert_eq!(paper_sense(&html), None, "{id}: documentation/index.html");
     }
     let mut pages = vec![root.join("README.md")];
@@ -66,4 +67,31 @@ fn the_check_sees_the_paper_sense_and_only_that() {
     assert!(paper_sense("cosim relay --seed N; seed 11; a seeded generator").is_none());
     assert!(any_seed("the seed").is_some());
     assert!(any_seed("noise_seed, seeded, seeds_txt").is_none());
+}
+
+/// Every model description and FMU page that names a parameter set (M-CAL,
+/// P-NOM, ...) says what the set is, in the same file.
+#[test]
+fn every_generated_file_explains_the_parameter_sets_it_names() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let glossary = fmu_packager::glossary::sets().unwrap();
+    let mut named_somewhere = 0;
+    for spec in fmu_packager::all_fmus().unwrap() {
+        let id = spec.info.model_identifier;
+        let xml = fmu_packager::model_description(&spec).unwrap();
+        let page = std::fs::read_to_string(root.join("docs").join(spec.docs)).unwrap();
+        let html = fmu_packager::documentation_html(spec.info, &page, &[fmu_packager::Platform::host()], &glossary);
+        let description = fmi2_schema::model_description::ModelDescription::parse(&xml).unwrap().description.unwrap_or_default();
+        for (name, gloss) in fmu_packager::glossary::named_in(&xml, &glossary) {
+            named_somewhere += 1;
+            let explained = format!("{name}: {gloss}");
+            assert!(description.contains(&explained), "{id}: modelDescription.xml names {name}; its description lacks `{explained}`");
+        }
+        for (name, gloss) in fmu_packager::glossary::named_in(&html, &glossary) {
+            named_somewhere += 1;
+            let explained = format!("<code>{name}</code>: {gloss}");
+            assert!(html.contains(&explained), "{id}: documentation/index.html names {name} without `{explained}`");
+        }
+    }
+    assert!(named_somewhere > 10, "the files name the sets; the check must see them");
 }

@@ -34,6 +34,9 @@ pub fn escape(s: &str) -> String {
 pub struct Page {
     title: String,
     body: String,
+    /// (name, description) of the parameter sets the report may name: the
+    /// finished page explains each one it does name.
+    sets: Vec<(String, String)>,
 }
 
 const STYLE: &str = "body{font-family:sans-serif;max-width:1000px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}\
@@ -45,7 +48,7 @@ pre{background:#f6f6f6;padding:.6em;overflow-x:auto}.note{color:#555}";
 
 impl Page {
     pub fn new(title: &str) -> Page {
-        let mut p = Page { title: title.to_owned(), body: String::new() };
+        let mut p = Page { title: title.to_owned(), body: String::new(), sets: Vec::new() };
         let _ = writeln!(p.body, "<h1>{}</h1>", escape(title));
         p
     }
@@ -115,8 +118,26 @@ impl Page {
         Ok(())
     }
 
+    /// The parameter sets of `setup` (each with its .ssv's description):
+    /// the finished page explains, under its title, every one it names.
+    pub fn explain_sets(&mut self, setup: &crate::Setup) -> Result<(), Error> {
+        self.sets.extend(setup.set_descriptions()?);
+        Ok(())
+    }
+
     /// The whole document.
-    pub fn finish(self) -> String {
+    pub fn finish(mut self) -> String {
+        let named: Vec<String> = self
+            .sets
+            .iter()
+            .filter(|(n, _)| system_spec::names::names_word(&self.body, n))
+            .map(|(n, d)| format!("<li><b>{}</b>: {}</li>", escape(n), escape(d)))
+            .collect();
+        if !named.is_empty() {
+            let at = self.body.find("</h1>\n").map_or(0, |k| k + 6);
+            let list = format!("<p class=\"sets\">Parameter sets named in this report:</p><ul class=\"sets\">{}</ul>\n", named.join(""));
+            self.body.insert_str(at, &list);
+        }
         format!(
             "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
              <title>{}</title><style>{STYLE}</style></head><body>\n{}</body></html>\n",

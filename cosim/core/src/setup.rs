@@ -146,6 +146,24 @@ impl Setup {
             .ok_or_else(|| Error::Invalid(format!("variant `{key}`: {path} = {value:?} is not one of its items")))
     }
 
+    /// (name, description) of every parameter set the system's components
+    /// offer, as their .ssv files describe them.
+    pub fn set_descriptions(&self) -> Result<Vec<(String, String)>, Error> {
+        let mut out: Vec<(String, String)> = Vec::new();
+        for c in &self.spec.components {
+            for set in &c.parameter_sets {
+                if out.iter().any(|(n, _)| n == set) {
+                    continue;
+                }
+                let path = self.dist.join(format!("{}.{set}.ssv", c.fmu));
+                let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
+                let parsed = ParameterSet::parse(&text, &path.display().to_string()).map_err(Error::Invalid)?;
+                out.push((set.clone(), parsed.description.unwrap_or_default()));
+            }
+        }
+        Ok(out)
+    }
+
     /// The parameter set chosen for a component: (name, values).
     pub fn set(&self, component: &str) -> Option<&(String, Vec<(String, ParameterValue)>)> {
         let i = self.spec.components.iter().position(|c| c.name == component)?;

@@ -131,6 +131,10 @@ pub struct Experiment {
 #[derive(Debug)]
 pub struct ParameterSet {
     pub name: &'static str,
+    /// What the name means, in a phrase that names the paper (no full stop): every
+    /// page, report and model description that names the set explains it
+    /// with this. The .ssv's description is the gloss, then `description`.
+    pub gloss: &'static str,
     pub description: &'static str,
     /// The physical parameters of the set, from their declaration
     /// (`parameters::Declared::values` of the set's constant), or
@@ -141,6 +145,12 @@ pub struct ParameterSet {
 }
 
 impl ParameterSet {
+    /// The set's description as its .ssv carries it: the gloss, then the
+    /// details ("the calibrated set ... . Calibrated nominal set ...").
+    pub fn explained(&self) -> String {
+        format!("{}. {}", self.gloss, self.description)
+    }
+
     /// (variable name, value) of every parameter of the set; Integer
     /// parameters take integral values.
     pub fn values(&self) -> Vec<(&'static str, f64)> {

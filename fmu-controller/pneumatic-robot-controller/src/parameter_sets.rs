@@ -9,6 +9,7 @@ use pneumatic_robot::RobotParameters;
 /// H-SPEC: the plant model the controller assumes, as the plant's defaults.
 pub const H_SPEC: ParameterSet = ParameterSet {
     name: "H-SPEC",
+    gloss: "Hildebrandt et al. 2005, the paper's robot completed where the paper is silent (the defaults)",
     description: "The plant model of the set H-SPEC (docs/hildebrandt2005.md), the controller's defaults: links, \
                   muscles, valves and air as in PneumaticRobotArm.",
     physics: || {

@@ -9,6 +9,7 @@ use pneumatic_robot::RobotParameters;
 /// changing the plant (every link, joint, muscle, valve and air value).
 pub const H_SPEC: ParameterSet = ParameterSet {
     name: "H-SPEC",
+    gloss: "Hildebrandt et al. 2005, the paper's robot completed where the paper is silent (the defaults)",
     description: "Hildebrandt et al. 2005 as docs/hildebrandt2005.md completes it (the FMU's defaults): Festo-class \
                   20 mm muscles of 0.4 m on 0.1 m pulleys, 6 bar supply, links 0.5/0.4 m in a horizontal plane.",
     physics: || RobotParameters::H_SPEC.values(),

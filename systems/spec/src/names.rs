@@ -22,6 +22,17 @@ pub fn suggestion<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>)
     closest(name, candidates).map_or(String::new(), |c| format!("; did you mean `{c}`?"))
 }
 
+/// Whether `text` contains `name` as a word: not inside a longer name
+/// (`M-CAL` is in "the M-CAL set", not in "M-CAL2" or "XM-CAL").
+pub fn names_word(text: &str, name: &str) -> bool {
+    let word = |c: char| c.is_alphanumeric() || c == '-' || c == '_';
+    text.match_indices(name).any(|(at, _)| {
+        let before = text[..at].chars().next_back().is_some_and(word);
+        let after = text[at + name.len()..].chars().next().is_some_and(word);
+        !before && !after
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -23,6 +23,7 @@ pub fn write(
     loops: &cosim::hysteresis::Loops,
 ) -> Result<std::path::PathBuf, Error> {
     let mut page = Page::new("Hildebrandt 2005: a two-axis robot on four pneumatic muscles, cascaded torque control");
+    page.explain_sets(&study.tcp)?;
     page.paragraph(&format!(
         "{}. Paper: {}.",
         study.tcp.spec.description,

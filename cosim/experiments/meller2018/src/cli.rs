@@ -359,7 +359,7 @@ fn identify(a: IdentifyArgs) -> Result<(), Error> {
         r.cv = Some((fit, tests, from));
     }
     std::fs::write(a.out.join("identification.csv"), idreport::summary_csv(&r)).map_err(|e| Error::io(&a.out, e))?;
-    let page = idreport::page(&r, &a.out)?;
+    let page = idreport::page(&r, &setup, &a.out)?;
     println!("Wrote CSV files, SVG plots and {} to {}", page.file_name().map_or("".into(), |f| f.to_string_lossy()), a.out.display());
     Ok(())
 }

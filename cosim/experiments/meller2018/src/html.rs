@@ -35,6 +35,7 @@ fn percent(ours: &str, paper: f64) -> String {
 pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<std::path::PathBuf, Error> {
     let set = setup.set("plant").map_or("defaults".to_owned(), |(n, _)| n.clone());
     let mut page = Page::new(&format!("Meller et al. 2018: the hydraulic McKibben arm in closed loop ({set})"));
+    page.explain_sets(setup)?;
     page.paragraph(&format!("{}. Paper: {}.", setup.spec.description, setup.spec.paper));
     page.note(&format!(
         "Made by the command {} in {:.2} s of wall time; {} closed-loop co-simulations of the packaged FMUs at a {} ms communication step.",

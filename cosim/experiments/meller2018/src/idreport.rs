@@ -171,8 +171,9 @@ pub fn summary_csv(r: &Results) -> String {
     s
 }
 
-pub fn page(r: &Results, out: &Path) -> Result<std::path::PathBuf, Error> {
+pub fn page(r: &Results, setup: &cosim::Setup, out: &Path) -> Result<std::path::PathBuf, Error> {
     let mut p = Page::new(&format!("Meller et al. 2018: identification of alpha0 and c_v ({})", r.set));
+    p.explain_sets(setup)?;
     p.paragraph("The two identifications of the paper's section 4, as virtual experiments on the plant FMU or on a user's measurements, fitted by Levenberg-Marquardt least squares (cosim::fit); the intervals are 95 % confidence intervals from the Jacobian, sigma^2 (J^T J)^-1 with Student's t.");
     p.note(&format!("Made by the command {}.", command_line()));
     let header = ["quantity", "identified", "± 95 %", "unit", "the FMU's value", "paper", "data"];

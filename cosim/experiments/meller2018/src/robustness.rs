@@ -235,6 +235,7 @@ fn page(
 ) -> Result<(), Error> {
     let set = setup.set("plant").map_or("defaults".to_owned(), |(n, _)| n.clone());
     let mut p = Page::new(&format!("Meller et al. 2018: robustness of the three controllers ({} plants around {set})", a.runs));
+    p.explain_sets(setup)?;
     p.paragraph(&format!(
         "Each controller, with its gains unchanged, on the same {} plants drawn at random (Monte Carlo, {}): the Eq. 9 step (20 s) and the 1 Hz sine (40 s) per plant and controller, {} closed-loop co-simulations in all, measured by the suite's metrics.",
         a.runs,

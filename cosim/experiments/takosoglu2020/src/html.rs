@@ -13,6 +13,9 @@ use std::path::Path;
 
 pub fn write(study: &Study, out: &Path, wall: f64, loops: &cosim::hysteresis::Loops) -> Result<std::path::PathBuf, Error> {
     let mut page = Page::new("Takosoglu 2020: the antagonistic pneumatic muscle pair, identified and tuned by Ziegler and Nichols");
+    if let Some(setup) = study.setups.first() {
+        page.explain_sets(setup)?;
+    }
     page.paragraph(&format!("{}. Paper: {}.", study.spec().description, study.spec().paper));
     page.note(&format!("Made by the command {} in {wall:.2} s of wall time, at a 1 ms communication step.", command_line()));
 
