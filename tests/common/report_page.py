@@ -1,7 +1,9 @@
 """Reading a project report (report.html) in the browser fixture: it loads
-without console errors, fetches nothing from outside the file, and
-explains every parameter set it names; its tables as lists of cell texts;
-its images with their sizes."""
+without console errors, fetches nothing from outside the file, explains
+every parameter set it names, and every plot in it shows its text at 12 px
+or more and a visible sample, unlike any other, for each legend entry; its
+tables as lists of cell texts; its images with their sizes."""
+import base64
 import re
 import xml.etree.ElementTree as ET
 
@@ -14,6 +16,92 @@ def set_descriptions():
     for path in DIST.glob("*.ssv"):
         out[path.stem.split(".", 1)[1]] = ET.parse(path).getroot().get("description")
     return out
+
+
+SVG = "{http://www.w3.org/2000/svg}"
+# The grey frame cosim's plots draw around each legend (cosim::plot::LEGEND_FRAME).
+LEGEND_FRAME = "#C9C9C9"
+INVISIBLE = {None, "none", "#FFFFFF", "white"}
+
+
+def _points(e):
+    """The (x, y) points of an SVG element as cosim's plots write them."""
+    tag = e.tag.removeprefix(SVG)
+    if tag == "polyline":
+        return [tuple(float(v) for v in p.split(",")) for p in e.get("points").split()]
+    if tag == "circle":
+        return [(float(e.get("cx")), float(e.get("cy")))]
+    if tag in ("rect", "text"):
+        x, y = float(e.get("x")), float(e.get("y"))
+        return [(x, y), (x + float(e.get("width", 0)), y + float(e.get("height", 0)))]
+    if tag == "line":
+        return [(float(e.get("x1")), float(e.get("y1"))), (float(e.get("x2")), float(e.get("y2")))]
+    return []
+
+
+def _centre_y(e):
+    ys = [y for _, y in _points(e)]
+    return (min(ys) + max(ys)) / 2
+
+
+def legends(svg_text):
+    """Every legend of a plot: [[(label, sample signature, visible)]]. A
+    legend is what lies inside a grey frame; each label's sample is what is
+    drawn left of it on its row, described relative to the row so that two
+    entries drawn alike have equal signatures."""
+    root = ET.fromstring(svg_text)
+    elements = list(root.iter())
+    frames = [e for e in elements if e.tag == SVG + "rect" and e.get("stroke") == LEGEND_FRAME]
+    found = []
+    for f in frames:
+        fx, fy, fw, fh = (float(f.get(k)) for k in ("x", "y", "width", "height"))
+        inside = [e for e in elements if e is not f and e.tag != SVG + "svg" and _points(e)
+                  and all(fx <= x <= fx + fw and fy <= y <= fy + fh for x, y in _points(e))]
+        texts = [e for e in inside if e.tag == SVG + "text"]
+        entries = []
+        for t in texts:
+            ty = float(t.get("y"))
+            # A sample is centred on its label's middle (8 px below the
+            # text's top); rows are 20 px apart.
+            row = [e for e in inside if e.tag != SVG + "text" and abs(_centre_y(e) - (ty + 8)) < 10]
+            signature = tuple(sorted(
+                (e.tag.removeprefix(SVG), e.get("stroke"), e.get("fill"), e.get("stroke-width"),
+                 tuple((round(x - fx), round(y - ty)) for x, y in _points(e)))
+                for e in row))
+            visible = any((e.get("stroke") not in INVISIBLE or e.get("fill") not in INVISIBLE)
+                          and e.get("opacity", "1") != "0" for e in row)
+            entries.append(((t.text or "").strip(), signature, visible))
+        found.append(entries)
+    return found
+
+
+def check_plot(svg_text, scale, name):
+    """Fails unless every text of the plot shows at 12 px or more at `scale`
+    (shown width / the SVG's width), and every legend entry has a visible
+    sample that no other entry of its legend shares."""
+    root = ET.fromstring(svg_text)
+    small = sorted({float(t.get("font-size")) * scale for t in root.iter(SVG + "text") if t.get("font-size")})
+    assert not small or small[0] >= 12, f"{name}: text at {small[0]:.1f} px"
+    for entries in legends(svg_text):
+        assert entries, f"{name}: a legend frame without entries"
+        for label, signature, visible in entries:
+            assert label and signature and visible, f"{name}: legend entry `{label}` has no visible sample"
+        seen = {}
+        for label, signature, _ in entries:
+            assert signature not in seen, f"{name}: legend entries `{seen.get(signature)}` and `{label}` look alike"
+            seen[signature] = label
+
+
+def check_plots(driver, report):
+    """check_plot on every SVG image of the loaded page, at its shown size."""
+    shown = driver.execute_script(
+        "return [...document.images].filter(i => i.src.startsWith('data:image/svg+xml;base64,'))"
+        ".map(i => [i.alt, i.src, i.getBoundingClientRect().width])")
+    for alt, src, width in shown:
+        svg = base64.b64decode(src.split(",", 1)[1]).decode()
+        natural = float(ET.fromstring(svg).get("width"))
+        check_plot(svg, width / natural, f"{report.name}: {alt}")
+    return len(shown)
 
 
 def open_offline(driver, report):
@@ -34,6 +122,7 @@ def open_offline(driver, report):
             full = f"{name}: {description}"
             assert any(full.startswith(e) and len(e) > len(name) + 20 for e in explained), \
                 f"{report} names {name} but does not explain it: {explained}"
+    check_plots(driver, report)
 
 
 def table(driver, selector):

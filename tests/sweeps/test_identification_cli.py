@@ -6,6 +6,7 @@ import math
 
 from fmpy import read_model_description
 
+from report_page import check_plot
 from sweep_helpers import ROOT, cosim, one_line_error, rows
 
 PLANT = ROOT / "dist" / "HydraulicMuscleArm.fmu"
@@ -49,6 +50,8 @@ def test_identify_recovers_the_fmu_s_alpha0_and_c_v(tmp_path):
         assert abs(float(v["volume [ml]"]) - (volume(t) - volume(first)) * 1e6) < 1e-6
     for f in ("alpha0.svg", "cv.svg", "report.html", "cv_no_load_flow.csv"):
         assert (out / f).stat().st_size > 1000
+    for f in ("alpha0.svg", "cv.svg"):  # shown unscaled: no plot is wider than the page
+        check_plot((out / f).read_text(), 1.0, f)
 
 
 def test_user_tables_are_read_and_bad_ones_refused(tmp_path):

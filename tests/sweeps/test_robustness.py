@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 
+from report_page import check_plot
 from sweep_helpers import ROOT, cosim
 
 RUNS = 10
@@ -58,6 +59,8 @@ def test_the_campaign_s_statistics_are_numpy_s(tmp_path):
         best = min(labels, key=lambda c: p95[(c, m)])
         assert re.search(re.escape(f"{title}: {labels[best]} (") , done.stdout), (m, best)
     assert html.count("<img") == 2 and 'id="robustness"' in html
+    for svg in out.glob("*.svg"):  # shown unscaled: no plot is wider than the page
+        check_plot(svg.read_text(), 1.0, svg.name)
     check_the_tail(out, table, done.stdout, labels)
 
 

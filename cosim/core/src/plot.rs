@@ -3,6 +3,13 @@
 //! labels with units, the legend beside the plot (it never hides data),
 //! and optionally a logarithmic x axis with markers and ticks at the data
 //! points (Bode plots at measured frequencies).
+//!
+//! Nothing hides: the k-th series of a panel is drawn with its own
+//! [`Look`] (a dash pattern, and past the fourth series a marker), whatever
+//! colour the caller gave it, so two curves that coincide stay visible (a
+//! dashed one over a solid one) and no two legend entries look alike. The
+//! axes hold every point with room to spare, and the text is at least
+//! 12 px on a canvas of at most 1000 px (the reports show it unscaled).
 
 use crate::Error;
 use plotters::coord::Shift;
@@ -52,13 +59,85 @@ pub struct Style {
     pub points_only: usize,
 }
 
+/// A series' marker shape.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Marker {
+    None,
+    Circle,
+    Square,
+    Triangle,
+    Diamond,
+    Cross,
+    Plus,
+}
+
+/// A series' line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Line {
+    /// Markers only (measured points beside a model's lines).
+    None,
+    Solid,
+    /// Dashes and gaps of these lengths in pixels.
+    Dashed(u32, u32),
+}
+
+/// How a series is drawn: its line and its marker.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Look {
+    pub line: Line,
+    pub marker: Marker,
+}
+
+const LINES: [Line; 4] = [Line::Solid, Line::Dashed(10, 5), Line::Dashed(3, 3), Line::Dashed(18, 5)];
+/// Each later line is thinner, so a line drawn over an earlier one that it
+/// coincides with leaves that one's edges and gaps in sight.
+const WIDTHS: [u32; 4] = [3, 2, 2, 1];
+const SHAPES: [Marker; 6] = [Marker::Circle, Marker::Square, Marker::Triangle, Marker::Diamond, Marker::Cross, Marker::Plus];
+
+/// The look of the `k`-th series of a panel drawn in `style`: unique for
+/// the first twelve series. The lines (counted from the first series with
+/// a line) cycle solid and three dash patterns;
+/// markers at every point (Bode data) cycle the shapes every four series,
+/// and a plain trace gets sparse markers from its fifth series on. The
+/// points-only series come first, one shape each, without a line.
+pub fn look(k: usize, style: Style) -> Look {
+    if k < style.points_only {
+        return Look { line: Line::None, marker: SHAPES[k % SHAPES.len()] };
+    }
+    let j = k - style.points_only;
+    let line = LINES[j % LINES.len()];
+    let round = j / LINES.len();
+    let marker = if style.markers {
+        // A shape of its own for each of the first six series (so that
+        // coinciding points stay apart), and with four lines every
+        // (line, shape) pair of the first twelve differs.
+        SHAPES[j % SHAPES.len()]
+    } else if round == 0 {
+        Marker::None
+    } else {
+        SHAPES[(round - 1) % SHAPES.len()]
+    };
+    Look { line, marker }
+}
+
+// Font sizes as plotters takes them: its SVG backend writes 1/1.24 of
+// them as pixels, so ticks come out at 12.9 px, labels at 13.7 px.
+/// The stroke width of the `k`-th series' line.
+fn width(k: usize, style: Style) -> u32 {
+    WIDTHS[k.saturating_sub(style.points_only) % WIDTHS.len()]
+}
+
+const TICK_FONT: u32 = 16;
+const LABEL_FONT: u32 = 17;
+const TITLE_FONT: u32 = 19;
+
 /// One panel with several line series, linear axes.
 pub fn panel(area: &Area<'_>, title: &str, x_label: &str, y_label: &str, series: &[Series]) -> Result<(), Error> {
     panel_styled(area, title, x_label, y_label, series, Style::default())
 }
 
 /// The range of the points, with room above and below.
-fn bounds(series: &[Series], log_x: bool) -> ((f64, f64), (f64, f64)) {
+fn bounds(series: &[Series], log_x: bool, markers: bool) -> ((f64, f64), (f64, f64)) {
     let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
     for &(x, y) in series.iter().flat_map(|s| s.2.iter()) {
         if !x.is_finite() || !y.is_finite() || (log_x && x <= 0.0) {
@@ -78,6 +157,10 @@ fn bounds(series: &[Series], log_x: bool) -> ((f64, f64), (f64, f64)) {
     if log_x {
         // A little room left and right of the first and last markers.
         (x0, x1) = (x0 / 1.15, x1 * 1.15);
+    } else if markers {
+        // Room for the markers at the first and last points.
+        let pad = (x1 - x0) * 0.04;
+        (x0, x1) = (x0 - pad, x1 + pad);
     }
     let pad = ((y1 - y0) * 0.06).max(1e-9 * y1.abs().max(1.0));
     ((x0, x1), (y0 - pad, y1 + pad))
@@ -106,12 +189,66 @@ fn log_ticks(series: &[Series], x0: f64, x1: f64) -> Vec<f64> {
     ticks
 }
 
-/// The legend, beside the plot so that it hides no data.
-fn legend(area: &Area<'_>, series: &[Series]) -> Result<(), Error> {
+/// The grey of the legend's frame: a test finds each legend by it.
+pub const LEGEND_FRAME: RGBColor = RGBColor(201, 201, 201);
+
+/// The marker of `look` at `p` (in `area`'s coordinates), its size in
+/// pixels whatever the axes.
+fn draw_marker<DB, CT>(area: &DrawingArea<DB, CT>, p: CT::From, look: Look, c: RGBColor) -> Result<(), Error>
+where
+    DB: DrawingBackend,
+    CT: plotters::coord::CoordTranslate,
+    CT::From: Clone,
+{
+    // A filled circle inside open outlines of different sizes and strokes:
+    // where markers of different series fall on one point, each stays
+    // visible.
+    let at = EmptyElement::at(p.clone());
+    let outline = c.stroke_width(2);
+    match look.marker {
+        Marker::None => Ok(()),
+        Marker::Circle => area.draw(&(at + Circle::new((0, 0), 4, c.filled()))).map_err(err),
+        Marker::Square => area.draw(&(at + Rectangle::new([(-6, -6), (6, 6)], outline))).map_err(err),
+        Marker::Triangle => area.draw(&(at + PathElement::new(vec![(0, -10), (-9, 6), (9, 6), (0, -10)], outline))).map_err(err),
+        Marker::Diamond => area.draw(&(at + PathElement::new(vec![(0, -9), (9, 0), (0, 9), (-9, 0), (0, -9)], outline))).map_err(err),
+        Marker::Cross => {
+            area.draw(&(EmptyElement::at(p.clone()) + PathElement::new(vec![(-7, -7), (7, 7)], outline))).map_err(err)?;
+            area.draw(&(at + PathElement::new(vec![(-7, 7), (7, -7)], outline))).map_err(err)
+        }
+        Marker::Plus => {
+            area.draw(&(EmptyElement::at(p.clone()) + PathElement::new(vec![(0, -12), (0, 12)], outline))).map_err(err)?;
+            area.draw(&(at + PathElement::new(vec![(-12, 0), (12, 0)], outline))).map_err(err)
+        }
+    }
+}
+
+/// The legend, beside the plot so that it hides no data: a frame, then per
+/// series a 32 px sample of its line (its dashes drawn as the plot draws
+/// them) and marker, and its label.
+fn legend(area: &Area<'_>, series: &[Series], style: Style) -> Result<(), Error> {
+    if series.is_empty() {
+        return Ok(());
+    }
+    let (w, _) = area.dim_in_pixel();
+    let bottom = 34 + 20 * series.len() as i32;
+    area.draw(&Rectangle::new([(2, 30), (w as i32 - 2, bottom)], LEGEND_FRAME.stroke_width(1))).map_err(err)?;
     for (k, (label, c, _)) in series.iter().enumerate() {
-        let y = 44 + 18 * k as i32;
-        area.draw(&PathElement::new(vec![(4, y), (24, y)], c.stroke_width(2))).map_err(err)?;
-        area.draw(&Text::new(label.clone(), (30, y - 7), ("sans-serif", 13).into_font().color(&BLACK))).map_err(err)?;
+        let y = 44 + 20 * k as i32;
+        let look = look(k, style);
+        match look.line {
+            Line::None => {}
+            Line::Solid => area.draw(&PathElement::new(vec![(6, y), (38, y)], c.stroke_width(width(k, style)))).map_err(err)?,
+            Line::Dashed(dash, gap) => {
+                let mut x = 6;
+                while x < 38 {
+                    let end = (x + dash as i32).min(38);
+                    area.draw(&PathElement::new(vec![(x, y), (end, y)], c.stroke_width(width(k, style)))).map_err(err)?;
+                    x = end + gap as i32;
+                }
+            }
+        }
+        draw_marker(area, (22, y), look, *c)?;
+        area.draw(&Text::new(label.clone(), (44, y - 8), ("sans-serif", LABEL_FONT).into_font().color(&BLACK))).map_err(err)?;
     }
     Ok(())
 }
@@ -121,17 +258,17 @@ fn legend(area: &Area<'_>, series: &[Series]) -> Result<(), Error> {
 /// panels of a figure line up).
 fn legend_width(series: &[Series]) -> u32 {
     let longest = series.iter().map(|s| s.0.chars().count()).max().unwrap_or(0) as u32;
-    (40 + 7 * longest).clamp(130, 260)
+    (56 + 9 * longest).clamp(160, 320)
 }
 
 /// One panel with several line series in `style`; the legend stands on
 /// the right of the plot.
 pub fn panel_styled(area: &Area<'_>, title: &str, x_label: &str, y_label: &str, series: &[Series], style: Style) -> Result<(), Error> {
-    let ((x0, x1), (y0, y1)) = bounds(series, style.log_x);
+    let ((x0, x1), (y0, y1)) = bounds(series, style.log_x, style.markers || style.points_only > 0);
     let width = area.dim_in_pixel().0;
     let (plot, side) = area.split_horizontally(width.saturating_sub(legend_width(series)));
     let mut builder = ChartBuilder::on(&plot);
-    builder.caption(title, ("sans-serif", 16)).margin(8).x_label_area_size(36).y_label_area_size(60);
+    builder.caption(title, ("sans-serif", TITLE_FONT)).margin(8).x_label_area_size(44).y_label_area_size(70);
     if style.log_x {
         let axis = (x0..x1).log_scale().with_key_points(log_ticks(series, x0, x1));
         let chart = builder.build_cartesian_2d(axis, y0..y1).map_err(err)?;
@@ -140,7 +277,7 @@ pub fn panel_styled(area: &Area<'_>, title: &str, x_label: &str, y_label: &str, 
         let chart = builder.build_cartesian_2d(x0..x1, y0..y1).map_err(err)?;
         draw(chart, x_label, y_label, series, style)?;
     }
-    legend(&side, series)
+    legend(&side, series, style)
 }
 
 fn draw<'a, 'b, X>(
@@ -160,20 +297,33 @@ where
         .y_desc(y_label)
         .x_label_formatter(&|x| crate::format::sig(*x, 4))
         .y_label_formatter(&|y| crate::format::sig(*y, 4))
+        .label_style(("sans-serif", TICK_FONT))
+        .axis_desc_style(("sans-serif", LABEL_FONT))
         .light_line_style(WHITE.mix(0.0))
         .bold_line_style(BLACK.mix(0.12))
         .draw()
         .map_err(err)?;
     for (k, (_, c, data)) in series.iter().enumerate() {
         let c = *c;
+        let look = look(k, style);
         let finite: Vec<(f64, f64)> =
             data.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite() && (!style.log_x || p.0 > 0.0)).collect();
-        let points = k < style.points_only;
-        if !points {
-            chart.draw_series(LineSeries::new(finite.iter().copied(), c.stroke_width(2))).map_err(err)?;
+        match look.line {
+            Line::None => {}
+            Line::Solid => {
+                chart.draw_series(LineSeries::new(finite.iter().copied(), c.stroke_width(width(k, style)))).map_err(err)?;
+            }
+            Line::Dashed(dash, gap) => {
+                chart
+                    .draw_series(DashedLineSeries::new(finite.iter().copied(), dash, gap, c.stroke_width(width(k, style))))
+                    .map_err(err)?;
+            }
         }
-        if style.markers || points {
-            chart.draw_series(finite.iter().map(|&p| Circle::new(p, 3, c.filled()))).map_err(err)?;
+        // Markers at every point of measured data; on a trace, about a
+        // dozen along it.
+        let every = if style.markers || k < style.points_only { 1 } else { (finite.len() / 12).max(1) };
+        for &p in finite.iter().skip(every / 2).step_by(every) {
+            draw_marker(chart.plotting_area(), p, look, c)?;
         }
     }
     Ok(())
@@ -203,10 +353,10 @@ pub fn box_panel(area: &Area<'_>, title: &str, y_label: &str, boxes: &[BoxSeries
     let n = boxes.len().max(1);
     let labels: Vec<String> = boxes.iter().map(|b| b.0.clone()).collect();
     let mut chart = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", 16))
+        .caption(title, ("sans-serif", TITLE_FONT))
         .margin(8)
-        .x_label_area_size(36)
-        .y_label_area_size(60)
+        .x_label_area_size(44)
+        .y_label_area_size(70)
         .build_cartesian_2d(-0.5..(n as f64 - 0.5), (y0 - pad)..(y1 + pad))
         .map_err(err)?;
     chart
@@ -214,6 +364,8 @@ pub fn box_panel(area: &Area<'_>, title: &str, y_label: &str, boxes: &[BoxSeries
         .y_desc(y_label)
         .x_label_formatter(&|_| String::new())
         .y_label_formatter(&|y| crate::format::sig(*y, 4))
+        .label_style(("sans-serif", TICK_FONT))
+        .axis_desc_style(("sans-serif", LABEL_FONT))
         .light_line_style(WHITE.mix(0.0))
         .bold_line_style(BLACK.mix(0.12))
         .disable_x_mesh()
@@ -239,8 +391,8 @@ pub fn box_panel(area: &Area<'_>, title: &str, y_label: &str, boxes: &[BoxSeries
     let base = area.get_base_pixel();
     for (k, label) in labels.iter().enumerate() {
         let (px, py) = chart.backend_coord(&(k as f64, y0 - pad));
-        let x = px - base.0 - 3 * label.chars().count() as i32;
-        area.draw(&Text::new(label.clone(), (x, py - base.1 + 8), ("sans-serif", 13).into_font().color(&BLACK))).map_err(err)?;
+        let x = px - base.0 - 4 * label.chars().count() as i32;
+        area.draw(&Text::new(label.clone(), (x, py - base.1 + 8), ("sans-serif", LABEL_FONT).into_font().color(&BLACK))).map_err(err)?;
     }
     Ok(())
 }
@@ -291,6 +443,33 @@ pub fn histogram_panel(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_first_twelve_series_of_a_panel_never_look_alike() {
+        for style in [
+            Style::default(),
+            Style { markers: true, ..Style::default() },
+            Style { points_only: 2, ..Style::default() },
+            Style { log_x: true, markers: true, points_only: 1 },
+        ] {
+            let looks: Vec<Look> = (0..12).map(|k| look(k, style)).collect();
+            for (i, a) in looks.iter().enumerate() {
+                assert!(looks[..i].iter().all(|b| b != a), "{style:?}: series {i} looks like an earlier one: {a:?}");
+            }
+            // The first line is solid; the second, drawn over it, is not.
+            let lines: Vec<Line> = looks.iter().map(|l| l.line).filter(|l| *l != Line::None).collect();
+            assert!(lines[0] == Line::Solid && matches!(lines[1], Line::Dashed(..)), "{style:?}");
+        }
+    }
+
+    #[test]
+    fn markers_at_the_ends_stay_inside_the_axes() {
+        let s: Series = ("m".into(), BLACK, vec![(0.0, 1.0), (10.0, 2.0)]);
+        let ((x0, x1), (y0, y1)) = bounds(std::slice::from_ref(&s), false, true);
+        assert!(x0 < 0.0 && x1 > 10.0 && y0 < 1.0 && y1 > 2.0);
+        // A trace without markers keeps its x range (time axes start at 0).
+        assert_eq!(bounds(&[s], false, false).0, (0.0, 10.0));
+    }
 
     #[test]
     fn a_log_axis_has_its_ticks_at_the_measured_points() {
