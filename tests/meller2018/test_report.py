@@ -60,3 +60,38 @@ def test_the_study_csvs_are_the_recorded_bytes(rust_suite):
     """Every CSV of `cosim meller` is byte for byte the recorded one
     (tests/golden/study-csv.sha256): the master's speed-ups change nothing."""
     golden.assert_same(rust_suite[3], "meller")
+
+
+def test_the_frequency_verdicts_follow_from_the_csv(rust_suite, browser):
+    """Each of the paper's statements on the frequency responses is judged
+    again here from frequency_response.csv, with the criteria the table
+    prints; the table's verdicts must agree."""
+    _, _, _, out = rust_suite
+    open_offline(browser, out / "report.html")
+    with open(out / "frequency_response.csv") as f:
+        rows = list(csv.DictReader(f))
+    by = {k: sorted(((float(r["frequency [Hz]"]), float(r["magnitude [dB]"]), -float(r["phase [deg]"]),
+                      float(r["rms_error [deg]"])) for r in rows if r["controller"] == k)) for k in ("pi", "piff", "pipff")}
+
+    def at(k, hz):
+        return next(p for p in by[k] if abs(p[0] - hz) < 1e-9)
+
+    pi, ff, pp = by["pi"], by["piff"], by["pipff"]
+    crossing = next(a[0] + (b[0] - a[0]) * (-3 - a[1]) / (b[1] - a[1]) for a, b in zip(pi, pi[1:]) if a[1] > -3 >= b[1])
+    mean = lambda ps: sum(abs(p[1]) for p in ps) / len(ps)
+    expected = [
+        0.25 <= crossing <= 0.5,
+        abs(at("pi", 1.0)[1] + 11) <= 3,
+        abs(at("pi", 0.25)[2] - 67) <= 15,
+        any(p[3] > 4 for p in pi if p[0] <= 1),
+        all(abs(p[1]) <= 3 for p in ff),
+        all(p[2] < 20 for p in ff),
+        2 * sum(p[3] < 1 for p in ff) > len(ff),
+        all(abs(p[1]) <= 3 for p in pp),
+        mean(pp) < mean(ff),
+        2 * sum(p[3] < 1 for p in pp) > len(pp),
+    ]
+    shown = table(browser, "#frequency-verdicts")
+    assert shown[0] == ["controller", "paper", "ours", "criterion", "verdict"]
+    assert [r[4] for r in shown[1:]] == ["reproduced" if e else "not reproduced" for e in expected]
+    assert [r[0] for r in shown[1:]] == ["PI"] * 4 + ["PI+FF"] * 3 + ["PI-P+FF"] * 3

@@ -21,7 +21,12 @@ def test_the_report_shows_every_plot_and_the_csv_tables(study, browser):
     for name in TABLES:
         with open(out / f"{name.replace('-', '_')}.csv") as f:
             rows = list(csv.reader(f))
-        assert table(browser, f"#{name}") == rows, name
+        # An index that does not apply is n/a on the page, empty in the CSV.
+        page = table(browser, f"#{name}")
+        assert [len(r) for r in page] == [len(r) for r in rows], name
+        assert all(p == c or (c == "" and p == "n/a") for pr, cr in zip(page, rows) for p, c in zip(pr, cr)), name
+        if name == "indices":
+            assert any(p == "n/a" for r in page for p in r), "the regulators' u range is n/a"
     fmus = table(browser, "#fmus")
     assert {r[1] for r in fmus[1:]} == {"PneumaticPairController", "PneumaticMusclePair"}
     assert all(len(r[3]) == 38 and r[3].startswith("{") for r in fmus[1:])

@@ -44,9 +44,15 @@ def test_pid_beats_p_on_the_ramp_and_every_command_stays_in_0_to_10_v(study):
     assert float(rows[("PID", "ramp")]["IAE [deg s]"]) < float(rows[("P", "ramp")]["IAE [deg s]"])
     assert float(rows[("PID", "ramp")]["ISE [deg2 s]"]) < float(rows[("P", "ramp")]["ISE [deg2 s]"])
     for key, r in rows.items():
+        assert r["hold amplitude [deg]"] not in ("", "n/a"), key
+        if key[0] == "2 regulators":
+            # They command pressures: the valve's voltage range does not apply.
+            assert r["u range [V]"] == r["ISC (u - 5 V) [V2 s]"] == "", key
+            continue
         lo, hi = (float(x) for x in r["u range [V]"].split(" - "))
         assert 0.0 <= lo <= hi <= 10.0, (key, lo, hi)
-        assert r["hold amplitude [deg]"] not in ("", "n/a"), key
+    # A ramp has no settling time.
+    assert all(r["t_R (0.5 deg) [s]"] == "" for (_, test), r in rows.items() if test == "ramp")
     # The integrating controllers remove the steady-state error, P keeps one.
     assert abs(float(rows[("PID", "step")]["e_st [deg]"])) < 0.01
     assert abs(float(rows[("P", "step")]["e_st [deg]"])) > 0.5

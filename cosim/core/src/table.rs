@@ -6,6 +6,11 @@ use crate::format::column;
 use crate::report::{Cell, Page};
 use std::fmt::Write;
 
+/// The cell of an index that does not apply to the row (a voltage range
+/// of a controller that commands pressures, a rise time on a ramp): "n/a"
+/// on a page and in a terminal, empty in the CSV.
+pub const NA: &str = "n/a";
+
 pub struct Table {
     /// The table's id in the page and its CSV file's stem.
     pub id: String,
@@ -45,7 +50,12 @@ impl Table {
         let mut s = self.heads(true).join(",");
         s.push('\n');
         for r in &self.rows {
-            s.push_str(&r.iter().map(|c| if c.contains(',') { format!("\"{c}\"") } else { c.clone() }).collect::<Vec<_>>().join(","));
+            let cell = |c: &String| match c.as_str() {
+                NA => String::new(),
+                c if c.contains(',') => format!("\"{c}\""),
+                c => c.to_owned(),
+            };
+            s.push_str(&r.iter().map(cell).collect::<Vec<_>>().join(","));
             s.push('\n');
         }
         s
@@ -95,6 +105,8 @@ mod tests {
         let mut t = Table::new("t", "a table", &[("case", ""), ("error", "mm")]);
         t.rows.push(vec!["a, b".into(), "1.5".into()]);
         assert_eq!(t.csv(), "case,error [mm]\n\"a, b\",1.5\n");
+        t.rows.push(vec!["ramp".into(), super::NA.into()]);
+        assert!(t.csv().ends_with("\nramp,\n") && t.text().contains("n/a"));
         let text = t.text();
         assert!(text.starts_with("a table\n") && text.contains("error [mm]") && text.contains("1.5"), "{text}");
     }

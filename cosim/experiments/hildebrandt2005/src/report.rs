@@ -13,7 +13,7 @@ use cosim::table::Table;
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 fn opt(v: Option<f64>, decimals: usize) -> String {
-    v.map_or("n/a".into(), |x| fixed(x, decimals))
+    v.map_or(cosim::table::NA.into(), |x| fixed(x, decimals))
 }
 
 pub fn bandwidth(study: &Study) -> Table {

@@ -26,8 +26,21 @@ pub struct Context<'a> {
     pub loops: Option<&'a cosim::hysteresis::Loops>,
 }
 
-fn percent(ours: &str, paper: f64) -> String {
-    ours.parse::<f64>().map_or(String::new(), |x| format!("{:+.0} %", (x - paper) / paper * 100.0))
+/// The band within which a Table 2 value counts as reproduced: this
+/// project's reading, for a rig whose metrics the paper gives to two digits.
+const TABLE2_BAND: f64 = 25.0;
+
+/// Our value against the paper's: the difference and the verdict; n/a
+/// where ours is missing (a step that never settles).
+fn percent(ours: &str, paper: f64) -> (String, bool) {
+    match ours.parse::<f64>() {
+        Ok(x) => {
+            let d = (x - paper) / paper * 100.0;
+            let ok = d.abs() <= TABLE2_BAND;
+            (format!("{d:+.0} %, {}", if ok { "reproduced" } else { "not reproduced" }), ok)
+        }
+        Err(_) => (cosim::table::NA.to_owned(), false),
+    }
 }
 
 /// Every parameter of a component with its value in display units: the
@@ -55,15 +68,21 @@ pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<s
         }
         let cells: Vec<[String; 6]> = steps.iter().map(|r| step_cells(r)).collect();
         let mut rows = Vec::new();
+        let (mut held, mut all) = (0, 0);
         for (k, (label, col)) in TABLE2_ROWS.iter().enumerate() {
             let mut row = vec![Cell::text(*label)];
             for (r, c) in steps.iter().zip(&cells) {
                 let p = paper::TABLE2[controller(setup, &r.controller).1][k];
-                row.extend([Cell::number(c[*col].clone()), Cell::number(format!("{p:.2}")), Cell::number(percent(&c[*col], p))]);
+                let (difference, ok) = percent(&c[*col], p);
+                (held, all) = (held + usize::from(ok), all + 1);
+                row.extend([Cell::number(c[*col].clone()), Cell::number(format!("{p:.2}")), Cell::number(difference)]);
             }
             rows.push(row);
         }
         page.table("table2", "Eq. 9 step, -15 to -5 deg, times from t0 = 5 s (5 % band)", &header, &rows);
+        page.paragraph(&format!(
+            "Verdict: {held} of {all} values of Table 2 reproduced within {TABLE2_BAND} % (this project's band); the deviations and why are below."
+        ));
         let extra_header: Vec<&str> = std::iter::once("controller").chain(report::STEP_COLUMNS.iter().map(|(n, _)| *n)).collect();
         let extra: Vec<Vec<Cell>> = steps
             .iter()
@@ -102,6 +121,32 @@ pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<s
                 &rows,
             );
         }
+    }
+
+    if any_sine {
+        let points = report::frequency_points(setup, results);
+        let labels = ["PI", "PI+FF", "PI-P+FF"];
+        let rows: Vec<Vec<Cell>> = paper::CLAIMS
+            .iter()
+            .map(|c| {
+                let (ours, verdict) = report::claim_verdict(c, &points);
+                vec![
+                    Cell::text(labels[c.controller]),
+                    Cell::text(c.statement),
+                    Cell::text(ours),
+                    Cell::text(c.criterion),
+                    Cell::text(verdict),
+                ]
+            })
+            .collect();
+        let held = rows.iter().filter(|r| matches!(&r[4], Cell::Text(v) if v == "reproduced")).count();
+        page.table(
+            "frequency-verdicts",
+            "The paper's statements on the frequency responses beside ours (the criterion is this project's reading of \"about\" and \"near\")",
+            &["controller", "paper", "ours", "criterion", "verdict"],
+            &rows,
+        );
+        page.paragraph(&format!("Verdict: {held} of {} statements reproduced.", rows.len()));
     }
 
     let rejections: Vec<(&RunResult, [String; 4])> = results.iter().filter_map(|r| report::disturbance_cells(r).map(|c| (r, c))).collect();

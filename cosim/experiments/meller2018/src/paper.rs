@@ -16,6 +16,105 @@ pub const OBSERVATIONS: [&str; 3] = [
     "PI-P+FF: near 0 dB, slightly closer to 0 dB than PI+FF, RMS error below 1 deg for most frequencies",
 ];
 
+/// How one of the paper's statements on a frequency response is checked
+/// on ours. Phase lag is minus the phase, in degrees.
+#[derive(Clone, Copy, Debug)]
+pub enum Check {
+    /// The -3 dB crossing (magnitude interpolated linearly in frequency)
+    /// lies in [lo, hi] Hz.
+    Crossing { lo: f64, hi: f64 },
+    /// The magnitude at `hz` is `db` within `tol` dB.
+    MagnitudeAt { hz: f64, db: f64, tol: f64 },
+    /// The phase lag at `hz` is `deg` within `tol` degrees.
+    LagAt { hz: f64, deg: f64, tol: f64 },
+    /// The RMS error exceeds `deg` at some frequency up to `hz`.
+    RmsAboveBy { hz: f64, deg: f64 },
+    /// |magnitude| is at most `tol` dB at every frequency.
+    NearZeroDb { tol: f64 },
+    /// The phase lag is below `deg` at every frequency.
+    LagBelow { deg: f64 },
+    /// The RMS error is below `deg` at more than half of the frequencies.
+    RmsBelowMost { deg: f64 },
+    /// The mean |magnitude| is below that of controller `other` (0 PI,
+    /// 1 PI+FF, 2 PI-P+FF).
+    CloserToZeroDbThan { other: usize },
+}
+
+/// One statement of [M18 §5.1-5.2] about controller `controller` (0 PI, 1
+/// PI+FF, 2 PI-P+FF), with this project's reading of its "about" and
+/// "near" (`criterion`).
+#[derive(Clone, Copy, Debug)]
+pub struct Claim {
+    pub controller: usize,
+    pub statement: &'static str,
+    pub criterion: &'static str,
+    pub check: Check,
+}
+
+/// The statements of [`OBSERVATIONS`], one claim each.
+pub const CLAIMS: [Claim; 10] = [
+    Claim {
+        controller: 0,
+        statement: "-3 dB near 3/8 Hz",
+        criterion: "-3 dB crossing in 1/4 ... 1/2 Hz",
+        check: Check::Crossing { lo: 0.25, hi: 0.5 },
+    },
+    Claim {
+        controller: 0,
+        statement: "about -11 dB at 1 Hz",
+        criterion: "-11 +- 3 dB at 1 Hz",
+        check: Check::MagnitudeAt { hz: 1.0, db: -11.0, tol: 3.0 },
+    },
+    Claim {
+        controller: 0,
+        statement: "about 67 deg lag at 1/4 Hz",
+        criterion: "67 +- 15 deg lag at 1/4 Hz",
+        check: Check::LagAt { hz: 0.25, deg: 67.0, tol: 15.0 },
+    },
+    Claim {
+        controller: 0,
+        statement: "RMS error quickly over 4 deg",
+        criterion: "RMS error > 4 deg at some frequency up to 1 Hz",
+        check: Check::RmsAboveBy { hz: 1.0, deg: 4.0 },
+    },
+    Claim {
+        controller: 1,
+        statement: "near 0 dB",
+        criterion: "|magnitude| <= 3 dB at every frequency",
+        check: Check::NearZeroDb { tol: 3.0 },
+    },
+    Claim {
+        controller: 1,
+        statement: "phase lag almost eliminated",
+        criterion: "lag < 20 deg at every frequency",
+        check: Check::LagBelow { deg: 20.0 },
+    },
+    Claim {
+        controller: 1,
+        statement: "RMS error below 1 deg for most frequencies",
+        criterion: "RMS error < 1 deg at more than half of them",
+        check: Check::RmsBelowMost { deg: 1.0 },
+    },
+    Claim {
+        controller: 2,
+        statement: "near 0 dB",
+        criterion: "|magnitude| <= 3 dB at every frequency",
+        check: Check::NearZeroDb { tol: 3.0 },
+    },
+    Claim {
+        controller: 2,
+        statement: "slightly closer to 0 dB than PI+FF",
+        criterion: "mean |magnitude| below PI+FF's",
+        check: Check::CloserToZeroDbThan { other: 1 },
+    },
+    Claim {
+        controller: 2,
+        statement: "RMS error below 1 deg for most frequencies",
+        criterion: "RMS error < 1 deg at more than half of them",
+        check: Check::RmsBelowMost { deg: 1.0 },
+    },
+];
+
 /// Why the model's step response differs from Table 2 (docs/meller2018.md
 /// §7), in the report's words.
 pub const DEVIATIONS: [&str; 4] = [

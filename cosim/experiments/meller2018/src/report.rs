@@ -159,7 +159,7 @@ pub fn step_table(setup: &Setup, results: &[RunResult]) -> String {
     for (k, (label, col)) in TABLE2_ROWS.iter().enumerate() {
         let _ = write!(s, "{label:<28}");
         for (r, c) in steps.iter().zip(&cells) {
-            let v = if c[*col].is_empty() { "n/a" } else { c[*col].as_str() };
+            let v = if c[*col].is_empty() { cosim::table::NA } else { c[*col].as_str() };
             let _ = write!(s, "{:>10} {:>7.2}", v, paper::TABLE2[controller(setup, &r.controller).1][k]);
         }
         let _ = writeln!(s);
@@ -197,4 +197,83 @@ pub fn frequency_table(setup: &Setup, results: &[RunResult]) -> String {
         }
     }
     s
+}
+
+/// The frequency points of each controller (0 PI, 1 PI+FF, 2 PI-P+FF), in
+/// the order of frequency.
+pub fn frequency_points(setup: &Setup, results: &[RunResult]) -> [Vec<FrequencyPoint>; 3] {
+    let mut by: [Vec<FrequencyPoint>; 3] = Default::default();
+    for r in results {
+        if let Some(p) = r.frequency_point() {
+            by[controller(setup, &r.controller).1].push(p);
+        }
+    }
+    for points in &mut by {
+        points.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
+    }
+    by
+}
+
+/// Our value for a claim of the paper and whether it holds: (ours, verdict);
+/// "n/a" where the runs lack the frequencies the claim needs.
+pub fn claim_verdict(claim: &paper::Claim, points: &[Vec<FrequencyPoint>; 3]) -> (String, &'static str) {
+    use paper::Check;
+    let own = &points[claim.controller];
+    let at = |hz: f64| own.iter().find(|p| (p.frequency - hz).abs() < 1e-9);
+    let lag = |p: &FrequencyPoint| -p.phase_deg;
+    let verdict = |ok: bool| if ok { "reproduced" } else { "not reproduced" };
+    let na = ("n/a (not run)".to_owned(), "n/a");
+    if own.is_empty() {
+        return na;
+    }
+    match claim.check {
+        Check::Crossing { lo, hi } => {
+            let crossing = own.windows(2).find(|w| w[0].magnitude_db > -3.0 && w[1].magnitude_db <= -3.0).map(|w| {
+                let (a, b) = (&w[0], &w[1]);
+                a.frequency + (b.frequency - a.frequency) * (-3.0 - a.magnitude_db) / (b.magnitude_db - a.magnitude_db)
+            });
+            match crossing {
+                Some(f) => (format!("{} Hz", fixed(f, 3)), verdict((lo..=hi).contains(&f))),
+                None => ("no -3 dB crossing in the range run".to_owned(), "not reproduced"),
+            }
+        }
+        Check::MagnitudeAt { hz, db, tol } => match at(hz) {
+            Some(p) => (format!("{} dB", fixed(p.magnitude_db, 2)), verdict((p.magnitude_db - db).abs() <= tol)),
+            None => na,
+        },
+        Check::LagAt { hz, deg, tol } => match at(hz) {
+            Some(p) => (format!("{} deg", fixed(lag(p), 1)), verdict((lag(p) - deg).abs() <= tol)),
+            None => na,
+        },
+        Check::RmsAboveBy { hz, deg } => {
+            let upto: Vec<&FrequencyPoint> = own.iter().filter(|p| p.frequency <= hz + 1e-9).collect();
+            match upto.iter().find(|p| p.rms_error.to_degrees() > deg) {
+                Some(p) => (format!("{} deg at {} Hz", fixed(p.rms_error.to_degrees(), 2), sig(p.frequency, 4)), "reproduced"),
+                None => {
+                    let most = upto.iter().map(|p| p.rms_error.to_degrees()).fold(0.0, f64::max);
+                    (format!("at most {} deg", fixed(most, 2)), "not reproduced")
+                }
+            }
+        }
+        Check::NearZeroDb { tol } => {
+            let worst = own.iter().map(|p| p.magnitude_db.abs()).fold(0.0, f64::max);
+            (format!("|magnitude| at most {} dB", fixed(worst, 2)), verdict(worst <= tol))
+        }
+        Check::LagBelow { deg } => {
+            let worst = own.iter().map(lag).fold(f64::NEG_INFINITY, f64::max);
+            (format!("lag at most {} deg", fixed(worst, 1)), verdict(worst < deg))
+        }
+        Check::RmsBelowMost { deg } => {
+            let below = own.iter().filter(|p| p.rms_error.to_degrees() < deg).count();
+            (format!("below {deg} deg at {below} of {}", own.len()), verdict(2 * below > own.len()))
+        }
+        Check::CloserToZeroDbThan { other } => {
+            let mean = |ps: &[FrequencyPoint]| ps.iter().map(|p| p.magnitude_db.abs()).sum::<f64>() / ps.len() as f64;
+            if points[other].is_empty() {
+                return na;
+            }
+            let (a, b) = (mean(own), mean(&points[other]));
+            (format!("mean |magnitude| {} dB against {} dB", fixed(a, 3), fixed(b, 3)), verdict(a < b))
+        }
+    }
 }

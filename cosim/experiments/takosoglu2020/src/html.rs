@@ -25,11 +25,18 @@ pub fn write(study: &Study, out: &Path, wall: f64, loops: &cosim::hysteresis::Lo
          tangent at the inflection point; here also by least squares. The paper applies the Ziegler-Nichols rule for 0.15 < T0/T < 0.6.",
     );
     report::identification(study).put(&mut page);
+    page.note(&format!(
+        "The paper gives its gain as k = {} without a unit; ours is the angle per valve volt, so its k cell reads n/a rather than \
+         setting two incomparable numbers side by side. T, T0 and T0/T compare directly.",
+        paper::FOPDT.k
+    ));
+    page.paragraph(&report::identification_verdict(study));
     report::ziegler_nichols(study).put(&mut page);
 
     page.heading("The black-box loop");
     page.paragraph("The PID with the Ziegler-Nichols gains of the paper's model on that model (FirstOrderDeadTime): the loop of the paper's own tuning. The reference row was computed independently when the model was specified.");
     report::blackbox(study).put(&mut page);
+    page.paragraph(&report::blackbox_verdict(study));
 
     page.heading("The physical loop");
     page.paragraph("The controller on the pair (P-CAL) with the gains of the identification above: the 10 deg step and the ramp (0 to 20 deg in 10 s, then held 10 s); the error is the reference minus the angle the sensor reports.");

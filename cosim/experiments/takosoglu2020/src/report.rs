@@ -5,12 +5,13 @@ use crate::campaign::{SETS, Study, VARIANTS};
 use crate::loops::LoopRun;
 use crate::paper;
 use cosim::format::{fixed, sig};
+use cosim::table::NA;
 pub use cosim::table::Table;
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 fn opt(v: Option<f64>, decimals: usize) -> String {
-    v.map_or("n/a".into(), |x| fixed(x, decimals))
+    v.map_or(cosim::table::NA.into(), |x| fixed(x, decimals))
 }
 
 pub fn identification(study: &Study) -> Table {
@@ -38,7 +39,8 @@ pub fn identification(study: &Study) -> Table {
     t.rows.push(vec![
         "paper".into(),
         "tangent".into(),
-        format!("{} (no unit)", p.k),
+        // The paper states k = 0.021 with no unit: it cannot be set beside deg/V.
+        NA.into(),
         fixed(p.t, 2),
         fixed(p.t0, 2),
         fixed(p.t0 / p.t, 3),
@@ -76,8 +78,8 @@ pub fn regulator_tuning(study: &Study) -> Table {
             fixed(m.t0, 3),
             fixed(m.t0 / m.t, 3),
             if tangent { sig6(g.kp * 1e-5 / DEG) } else { String::new() },
-            if tangent { g.ti.map_or("n/a".into(), sig6) } else { String::new() },
-            if tangent { g.td.map_or("n/a".into(), sig6) } else { String::new() },
+            if tangent { g.ti.map_or(NA.into(), sig6) } else { String::new() },
+            if tangent { g.td.map_or(NA.into(), sig6) } else { String::new() },
             if tangent { opt(factor, 3) } else { String::new() },
         ]);
     }
@@ -97,8 +99,8 @@ pub fn ziegler_nichols(study: &Study) -> Table {
                 label.into(),
                 form.into(),
                 sig6(s.kp / DEG),
-                s.ti.map_or("n/a".into(), sig6),
-                s.td.map_or("n/a".into(), sig6),
+                s.ti.map_or(NA.into(), sig6),
+                s.td.map_or(NA.into(), sig6),
             ]);
         }
     }
@@ -146,7 +148,7 @@ pub fn blackbox(study: &Study) -> Table {
         fixed(b[3], 3),
         fixed(b[4], 3),
         fixed(b[5], 4),
-        String::new(),
+        NA.into(),
     ]);
     t
 }
@@ -160,15 +162,19 @@ pub fn index_cells(r: &LoopRun) -> Vec<String> {
     let band = 0.5 / DEG; // settled within 0.5 deg
     let i = r.indices(band);
     let (lo, hi) = r.u_range();
+    // The regulators command pressures, not the valve voltage u: its
+    // control effort and range do not apply. A ramp has no settling time.
+    let valve = r.variant != "regulators";
+    let na = || NA.to_owned();
     vec![
-        opt(i.settling, 3),
+        if r.experiment == "ramp" { na() } else { opt(i.settling, 3) },
         fixed(i.e_st * DEG, 3),
         fixed(i.iae * DEG, 3),
         fixed(i.ise * DEG * DEG, 3),
         fixed(i.itse * DEG * DEG, 3),
-        fixed(i.isc, 4),
+        if valve { fixed(i.isc, 4) } else { na() },
         fixed(r.hold_amplitude() * DEG, 3),
-        format!("{} - {}", fixed(lo, 2), fixed(hi, 2)),
+        if valve { format!("{} - {}", fixed(lo, 2), fixed(hi, 2)) } else { na() },
     ]
 }
 
@@ -311,4 +317,51 @@ pub fn file_name(r: &LoopRun) -> String {
 
 pub fn sig6(x: f64) -> String {
     sig(x, 6)
+}
+
+/// The identification against the paper's model, in one sentence: P-CAL's
+/// tangent T and T0 beside the paper's, within 10 %. P-CAL was calibrated
+/// on this step, so the sentence says that this checks the calibration.
+pub fn identification_verdict(study: &Study) -> String {
+    let Some(i) = SETS.iter().zip(&study.identification).find(|(s, _)| **s == "P-CAL").map(|(_, i)| i) else {
+        return "P-CAL was not identified.".into();
+    };
+    let (m, p) = (i.tangent.model, paper::FOPDT);
+    let off = |a: f64, b: f64| (a - b) / b * 100.0;
+    let (dt, dt0) = (off(m.t, p.t), off(m.t0, p.t0));
+    let ok = dt.abs() <= 10.0 && dt0.abs() <= 10.0;
+    format!(
+        "Verdict: {}. P-CAL's tangent model has T = {} s ({dt:+.1} %) and T0 = {} s ({dt0:+.1} %) against the paper's {} s and {} s \
+         (band: 10 %). P-CAL was calibrated on this very step, so this checks the calibration rather than the physics; \
+         P-NOM, the uncalibrated plant, gives T0/T = {} outside the rule's range.",
+        if ok { "reproduced" } else { "not reproduced" },
+        fixed(m.t, 3),
+        fixed(m.t0, 3),
+        p.t,
+        p.t0,
+        SETS.iter()
+            .zip(&study.identification)
+            .find(|(s, _)| **s == "P-NOM")
+            .map_or(NA.to_owned(), |(_, n)| fixed(n.tangent.model.t0 / n.tangent.model.t, 3))
+    )
+}
+
+/// The black-box loop against the reference computed when the model was
+/// specified: the largest relative difference of its six indices.
+pub fn blackbox_verdict(study: &Study) -> String {
+    let Some(r) = study.blackbox.iter().find(|r| r.variant != "pid_error") else {
+        return "The black-box loop was not run.".into();
+    };
+    let (Some(m), Some(decay)) = (r.step_metrics(), r.decay_ratio()) else {
+        return "Verdict: not reproduced: the black-box step has no overshoot or decay ratio.".into();
+    };
+    let i = r.indices(0.05);
+    let ours = [m.overshoot, decay, m.settling.unwrap_or(f64::NAN), i.iae, i.ise, i.itse];
+    let worst = ours.iter().zip(paper::BLACKBOX).map(|(a, b)| ((a - b) / b).abs() * 100.0).fold(0.0, f64::max);
+    let ok = worst <= 5.0;
+    format!(
+        "Verdict: {}: the six indices of the derivative-on-measurement loop lie within {} % of the reference row (band: 5 %).",
+        if ok { "reproduced" } else { "not reproduced" },
+        fixed(worst, 1)
+    )
 }
