@@ -28,7 +28,8 @@ def test_the_report_shows_every_plot_and_the_csv_tables(study, browser):
         if name == "indices":
             assert any(p == "n/a" for r in page for p in r), "the regulators' u range is n/a"
     fmus = table(browser, "#fmus")
-    assert {r[1] for r in fmus[1:]} == {"PneumaticPairController", "PneumaticMusclePair"}
+    assert {r[1] for r in fmus[1:]} == {"PneumaticPairController", "PneumaticMusclePair", "FirstOrderDeadTime"}
+    assert all(r[5] == f"{r[1]}.fmu" for r in fmus[1:]), "the file's name, no path of the machine"
     assert all(len(r[3]) == 38 and r[3].startswith("{") for r in fmus[1:])
     plant = {r[0]: r for r in table(browser, "#plant-parameters")[1:]}
     assert plant["g_v"][3] == "P-CAL" and float(plant["g_v"][1]) > 0

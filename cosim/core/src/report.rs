@@ -39,10 +39,15 @@ pub struct Page {
     sets: Vec<(String, String)>,
 }
 
+/// Cells up to this many characters do not wrap ("FMU default", a
+/// number with its unit); longer ones (descriptions, GUIDs) wrap so that
+/// every table fits the page.
+const SHORT: usize = 16;
+
 const STYLE: &str = "body{font-family:sans-serif;max-width:1000px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}\
 h1{font-size:1.6em}h2{font-size:1.25em;margin-top:2em;border-bottom:1px solid #ccc}\
 table{border-collapse:collapse;margin:1em 0}caption{text-align:left;font-weight:bold;padding:.3em 0}\
-th,td{border:1px solid #ccc;padding:.25em .6em}th{background:#f3f3f3}td.n{text-align:right;font-variant-numeric:tabular-nums}\
+th,td{border:1px solid #ccc;padding:.25em .6em}th{background:#f3f3f3}td.n{text-align:right;font-variant-numeric:tabular-nums}td.s{white-space:nowrap}div.t{overflow-x:auto}\
 figure{margin:1.5em 0}figure img{max-width:100%;height:auto;border:1px solid #eee}figcaption{color:#555}\
 pre{background:#f6f6f6;padding:.6em;overflow-x:auto}.note{color:#555}";
 
@@ -81,7 +86,8 @@ impl Page {
     /// A table with a caption, a header row and rows of cells; `id` lets a
     /// reader (or a test) find it.
     pub fn table(&mut self, id: &str, caption: &str, header: &[&str], rows: &[Vec<Cell>]) {
-        let _ = writeln!(self.body, "<table id=\"{}\"><caption>{}</caption>", escape(id), escape(caption));
+        // A table wider than the column scrolls inside it.
+        let _ = writeln!(self.body, "<div class=\"t\"><table id=\"{}\"><caption>{}</caption>", escape(id), escape(caption));
         self.body.push_str("<tr>");
         for h in header {
             let _ = write!(self.body, "<th>{}</th>", escape(h));
@@ -91,13 +97,17 @@ impl Page {
             self.body.push_str("<tr>");
             for c in r {
                 let _ = match c {
+                    // A short text (a name, "FMU default", a GUID) keeps
+                    // to one line; a description wraps.
+                    Cell::Text(t) if t.chars().count() <= SHORT => write!(self.body, "<td class=\"s\">{}</td>", escape(t)),
                     Cell::Text(t) => write!(self.body, "<td>{}</td>", escape(t)),
+                    Cell::Number(t) if t.chars().count() <= SHORT => write!(self.body, "<td class=\"n s\">{}</td>", escape(t)),
                     Cell::Number(t) => write!(self.body, "<td class=\"n\">{}</td>", escape(t)),
                 };
             }
             self.body.push_str("</tr>\n");
         }
-        self.body.push_str("</table>\n");
+        self.body.push_str("</table></div>\n");
     }
 
     /// An SVG image inline (as a data URI, so that it scales like an image).
@@ -183,22 +193,35 @@ pub const FMU_HEADER: [&str; 6] = ["component", "modelIdentifier", "version", "G
 
 /// The packaged FMUs a setup loaded, one row per component.
 pub fn fmu_rows(setup: &crate::Setup) -> Vec<Vec<Cell>> {
-    setup
-        .spec
-        .components
-        .iter()
-        .zip(&setup.fmus)
-        .map(|(c, f)| {
-            vec![
-                Cell::text(&c.name),
+    fmu_rows_of(&[setup])
+}
+
+/// [`fmu_rows`] of several systems of one study, each FMU once; a
+/// component of a later system is named with its system. The file is the
+/// archive's name in the `--dist` folder (a report names no path of the
+/// machine that made it).
+pub fn fmu_rows_of(setups: &[&crate::Setup]) -> Vec<Vec<Cell>> {
+    let mut rows: Vec<Vec<Cell>> = Vec::new();
+    let mut seen: Vec<String> = Vec::new();
+    for (k, setup) in setups.iter().enumerate() {
+        for (c, f) in setup.spec.components.iter().zip(&setup.fmus) {
+            if seen.iter().any(|s| s == f.model_identifier()) {
+                continue;
+            }
+            seen.push(f.model_identifier().to_owned());
+            let component = if k == 0 { c.name.clone() } else { format!("{} ({})", c.name, setup.spec.name) };
+            let file = f.path.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned());
+            rows.push(vec![
+                Cell::text(component),
                 Cell::text(f.model_identifier()),
                 Cell::text(f.md.version.clone().unwrap_or_default()),
                 Cell::text(&f.md.guid),
                 Cell::text(f.md.generation_date_and_time.clone().unwrap_or_default()),
-                Cell::text(f.path.display().to_string()),
-            ]
-        })
-        .collect()
+                Cell::text(file),
+            ]);
+        }
+    }
+    rows
 }
 
 /// The command line of this process, for the report's "made by" line.
@@ -218,7 +241,11 @@ mod tests {
         let html = p.finish();
         assert!(html.starts_with("<!DOCTYPE html>"));
         assert!(html.contains("A &lt;b&gt; report") && html.contains("a &amp; b"));
-        assert!(html.contains("<td class=\"n\">0.850</td>"));
+        assert!(html.contains("<td class=\"n s\">0.850</td>") && html.contains("<td class=\"s\">a &amp; b</td>"));
+        let long = "a description long enough to wrap";
+        p = Page::new("t");
+        p.table("t", "wraps", &["d"], &[vec![Cell::text(long)]]);
+        assert!(p.finish().contains(&format!("<td>{long}</td>")), "long text wraps");
         assert!(html.contains("src=\"data:image/svg+xml;base64,"));
         assert!(!html.contains("http"), "no external resource");
         assert!(!html.contains("<script"));

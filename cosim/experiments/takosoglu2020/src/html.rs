@@ -8,7 +8,7 @@ use crate::Error;
 use crate::campaign::Study;
 use crate::paper;
 use crate::report;
-use cosim::report::{FMU_HEADER, PARAMETER_HEADER, Page, command_line, fmu_rows, parameter_rows};
+use cosim::report::{FMU_HEADER, PARAMETER_HEADER, Page, command_line, fmu_rows_of, parameter_rows};
 use std::path::Path;
 
 pub fn write(study: &Study, out: &Path, wall: f64, loops: &cosim::hysteresis::Loops) -> Result<std::path::PathBuf, Error> {
@@ -88,7 +88,8 @@ pub fn write(study: &Study, out: &Path, wall: f64, loops: &cosim::hysteresis::Lo
     );
 
     page.heading("FMUs");
-    page.table("fmus", "The packaged FMUs of the physical loop", &FMU_HEADER, &fmu_rows(setup));
+    let blackbox = crate::blackbox_setup(&setup.dist)?;
+    page.table("fmus", "The packaged FMUs of the physical and the black-box loop", &FMU_HEADER, &fmu_rows_of(&[setup, &blackbox]));
     let path = out.join("report.html");
     std::fs::write(&path, page.finish()).map_err(|e| Error::io(&path, e))?;
     Ok(path)
