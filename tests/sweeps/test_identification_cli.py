@@ -100,6 +100,12 @@ def test_cosim_fit_recovers_a_known_bulk_modulus_of_the_ssp_system(tmp_path):
     assert ci > 0
     trace = rows(out / "fit_trace.csv")
     assert len(trace) == 7001 and "plant.theta simulated [rad]" in trace[0]
+    assert "warning" not in done.stderr, done.stderr
+    # The true 40 bar lies outside the range: the fit stops on a bound and says so.
+    done = cosim("fit", "--ssp", ssp, "--csv", run, "--param", "plant.beta_e=100bar..1000bar@150bar",
+                 "--match", "plant.theta", "--out", tmp_path / "bound")
+    assert "cosim: warning: fit: plant.beta_e ended on its bound 10000000 Pa: the record does not determine it inside 10000000..100000000" \
+        in done.stderr, done.stderr
     # Bad input: named before any run.
     assert one_line_error("fit", "--ssp", ssp, "--csv", run, "--param", "plant.beta_e=1e9..1e6", "--match", "plant.theta") == \
         "cosim: --param plant.beta_e=1e9..1e6: LOW must be below HIGH"

@@ -173,6 +173,17 @@ pub fn fit(a: FitArgs) -> Result<(), Error> {
         let unit = unit_of(&p.path);
         let bound = if s.at_bound[k] { " (at its bound)" } else { "" };
         println!("  {} = {} +- {} {unit} (95 %){bound}", p.path, sig(s.x[k], 6), sig(s.ci95[k], 3));
+        if s.at_bound[k] {
+            // A value on its bound is where the search was stopped, not an
+            // estimate: its interval means nothing.
+            eprintln!(
+                "cosim: warning: fit: {} ended on its bound {} {unit}: the record does not determine it inside {}..{}; widen the range or fix it",
+                p.path,
+                sig(s.x[k], 6),
+                sig(p.lower, 6),
+                sig(p.upper, 6)
+            );
+        }
         table.push_str(&format!(
             "{},{},{},{unit},{},{},{}\n",
             p.path,

@@ -342,8 +342,20 @@ fn identify(a: IdentifyArgs) -> Result<(), Error> {
                 "the plant FMU with load = 1 (valve ports A and B connected), +-10 V at 0.25 Hz, 3.45 ... 17.24 bar".to_owned(),
             ),
         };
-        let from_time = if a.csv.is_some() { f64::NEG_INFINITY } else { id::NO_LOAD_FROM };
-        let points = tests.iter().map(|t| id::flow_gain(t, from_time)).collect::<Result<Vec<_>, _>>()?;
+        // A recording skips each test's first period (the valve's start-up);
+        // the virtual tests start at rest and skip the first half.
+        let mut points = Vec::new();
+        for t in &tests {
+            let from_time = if a.csv.is_some() { id::recorded_start(t)? } else { id::NO_LOAD_FROM };
+            let g = id::flow_gain(t, from_time)?;
+            if let Some(w) = id::crossing_warning(t, &g, from_time) {
+                eprintln!("cosim: warning: c_v: {w}");
+            }
+            points.push(g);
+        }
+        if a.csv.is_some() {
+            println!("  (each recorded test from one period of its command after its first sample: the valve's start-up left out)");
+        }
         let fit = id::fit_cv(points)?;
         let k = hydraulics::servovalve::C_V_DISPLAY.1;
         println!(

@@ -24,6 +24,7 @@
 
 use crate::Error;
 use cosim::fit::{self, Options, Solution};
+use cosim::format::{fixed, sig};
 use cosim::recorded::Recorded;
 use cosim::system::{System, Value};
 use cosim::{Order, Setup};
@@ -178,11 +179,36 @@ pub fn fit_alpha0(geometry: &MuscleArmGeometry, data: &VolumeData) -> Result<Alp
         return Err(Error::Invalid(format!("{} angle-volume pairs cannot determine alpha0 (at least 3)", data.theta.len())));
     }
     let first = data.theta[0];
+    let mean = data.volume.iter().sum::<f64>() / data.volume.len() as f64;
+    let ss_tot: f64 = data.volume.iter().map(|v| ((v - mean) * 1e6).powi(2)).sum();
+    if ss_tot == 0.0 {
+        return Err(Error::Invalid(format!(
+            "the delivered volume does not change ({} ml in every row): alpha0 cannot be identified",
+            sig(mean * 1e6, 4)
+        )));
+    }
     // Residuals in ml, so that the sums are of order one.
     let residual = |x: &[f64]| -> Result<Vec<f64>, cosim::Error> {
         Ok(data.theta.iter().zip(&data.volume).map(|(&t, &v)| (delivered_volume(geometry, x[0], t, first) - v) * 1e6).collect())
     };
     let s = fit::levenberg_marquardt(residual, &[40.0 * DEG], &[0.5 * DEG], &[mckibben::ALPHA_NEUTRAL - 1e-6], &Options::default())?;
+    if s.at_bound[0] {
+        // 54.7 deg (the neutral angle, where the muscle gives no volume
+        // change) or 0.5 deg: the data do not determine alpha0.
+        return Err(Error::Invalid(format!(
+            "the fit of alpha0 ended on its bound ({} deg): the angle-volume pairs do not determine it (too few, or no volume change)",
+            fixed(s.x[0] / DEG, 2)
+        )));
+    }
+    // The fit must explain the volume's variation, or its interval means
+    // nothing (volumes that are noise alone fit near the neutral angle).
+    let explained = 1.0 - s.sum_of_squares / ss_tot;
+    if explained < 0.9 {
+        return Err(Error::Invalid(format!(
+            "Eq. 8 explains only {} % of the delivered volume's variation (the fit needs 90 %): alpha0 cannot be identified from these pairs",
+            fixed(100.0 * explained, 1)
+        )));
+    }
     let rms = (s.sum_of_squares / s.residuals.len() as f64).sqrt() * 1e-6;
     Ok(Alpha0Fit { alpha0: s.x[0], ci95: s.ci95[0], rms, solution: s })
 }
@@ -272,6 +298,71 @@ fn crossings(command: &[f64], flow: &[f64], level: f64) -> Vec<f64> {
     out
 }
 
+/// The period of a test's command: the mean spacing of its upward
+/// crossings of its mean; `None` with fewer than two.
+pub fn command_period(test: &NoLoadTest) -> Option<f64> {
+    let u = &test.command;
+    let mean = u.iter().sum::<f64>() / u.len().max(1) as f64;
+    let ups: Vec<f64> = (1..u.len())
+        .filter(|&k| u[k - 1] < mean && u[k] >= mean)
+        .map(|k| {
+            let w = (mean - u[k - 1]) / (u[k] - u[k - 1]);
+            test.time[k - 1] + w * (test.time[k] - test.time[k - 1])
+        })
+        .collect();
+    (ups.len() >= 2).then(|| (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64)
+}
+
+/// Where the analysis of a recorded test starts: one command period after
+/// its first sample, so that the valve's start-up transient (the spool
+/// and the flow settling from rest) stays out of the gain. Refused unless a
+/// whole period is left after it.
+pub fn recorded_start(test: &NoLoadTest) -> Result<f64, Error> {
+    let bar = test.p_s / 1e5;
+    let period = command_period(test).ok_or_else(|| {
+        Error::Invalid(format!("the test at {bar:.2} bar: its command u_v has fewer than two periods; c_v needs at least two (the first is skipped as start-up)"))
+    })?;
+    let (t0, t1) = (test.time[0], test.time[test.time.len() - 1]);
+    let periods = (t1 - t0) / period;
+    if periods < 2.0 - 1e-6 {
+        return Err(Error::Invalid(format!(
+            "the test at {bar:.2} bar lasts {} periods of its command ({} s each); c_v needs at least 2 (the first is skipped as start-up)",
+            fixed(periods, 2),
+            fixed(period, 3)
+        )));
+    }
+    Ok(t0 + period)
+}
+
+/// Why a gain may be unreliable, if it may: the averaging of the crossings
+/// cancels the valve's lag only if, in every period analysed, the flow
+/// crosses +40 % and −40 % of its saturation flow exactly once each way.
+/// Noise (several crossings per edge) or a record too coarse to resolve an
+/// edge breaks that.
+pub fn crossing_warning(test: &NoLoadTest, g: &GainPoint, from: f64) -> Option<String> {
+    let period = command_period(test)?;
+    let t1 = test.time[test.time.len() - 1];
+    let periods = ((t1 - from.max(test.time[0])) / period + 1e-6).floor() as usize;
+    let expected = 2 * periods;
+    let (up, down) = g.crossings;
+    let spacing = (t1 - test.time[0]) / (test.time.len() - 1).max(1) as f64;
+    let per_period = period / spacing;
+    let bar = test.p_s / 1e5;
+    if up != expected || down != expected {
+        Some(format!(
+            "the test at {bar:.2} bar crosses +40 % of q_sat {up} times and -40 % {down} times in {periods} periods (expected {expected} \
+             each): the averaging of the edges assumes one crossing per edge, so its gain may be biased (noise? filter q_v first)"
+        ))
+    } else if per_period < 200.0 {
+        Some(format!(
+            "the test at {bar:.2} bar has {} samples per period of its command; the crossings need at least 200 to resolve the edges",
+            fixed(per_period, 0)
+        ))
+    } else {
+        None
+    }
+}
+
 /// The gain of one test, from the samples at t ≥ `from`.
 pub fn flow_gain(test: &NoLoadTest, from: f64) -> Result<GainPoint, Error> {
     let s = test.time.partition_point(|&t| t < from);
@@ -326,5 +417,11 @@ pub fn fit_cv(points: Vec<GainPoint>) -> Result<CvFit, Error> {
     // Start from the datasheet's 1.07 L/min/(V sqrt(bar)).
     let c0 = 1.07 / hydraulics::servovalve::C_V_DISPLAY.1;
     let s = fit::levenberg_marquardt(residual, &[c0], &[1e-12], &[1e-3], &Options::default())?;
+    if s.at_bound[0] {
+        return Err(Error::Invalid(format!(
+            "the fit of c_v ended on its bound ({} m3/(s.V.Pa0.5)): the flow gains do not determine it",
+            sig(s.x[0], 4)
+        )));
+    }
     Ok(CvFit { c_v: s.x[0], ci95: s.ci95[0], points, solution: s })
 }
