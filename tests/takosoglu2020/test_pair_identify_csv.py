@@ -77,3 +77,17 @@ def test_a_bench_behind_the_proxy_identifies_like_the_plant_itself():
     assert hil.returncode == 0, hil.stderr
     assert fits_of(hil.stdout) == fits_of(direct.stdout)
     assert len(fits_of(hil.stdout)) == 2
+
+
+def test_a_least_squares_fit_on_its_bound_is_named():
+    """P-NOM has almost no dead time: its least-squares T0 stops on the
+    bound 0, which the command says on one warning line; P-CAL's does not."""
+    from packages import DIST
+    nom = subprocess.run([str(COSIM), "takosoglu", "identify", "--dist", str(DIST), "--set", "P-NOM"],
+                         capture_output=True, text=True, timeout=60)
+    assert nom.returncode == 0, nom.stderr
+    warnings = [l for l in nom.stderr.splitlines() if l.startswith("cosim: warning: ")]
+    assert len(warnings) == 1 and "the least-squares FOPDT ended on the bound of T0 = 0 s" in warnings[0], nom.stderr
+    cal = subprocess.run([str(COSIM), "takosoglu", "identify", "--dist", str(DIST), "--set", "P-CAL"],
+                         capture_output=True, text=True, timeout=60)
+    assert cal.returncode == 0 and "warning" not in cal.stderr, cal.stderr

@@ -204,6 +204,29 @@ pub struct LeastSquares {
     /// Root-mean-square residual over the samples from the step on.
     pub rms: f64,
     pub iterations: u32,
+    /// Whether k, T and T0 ended on a bound of the search (T0 = 0: the
+    /// record shows no dead time the model can use).
+    pub on_bound: [bool; 3],
+}
+
+impl LeastSquares {
+    /// One line naming the parameters that ended on a bound, if any: there
+    /// the value is where the search stopped, not an estimate.
+    pub fn bound_warning(&self) -> Option<String> {
+        let m = self.model;
+        let named: Vec<String> = [("k", m.k, ""), ("T", m.t, " s"), ("T0", m.t0, " s")]
+            .iter()
+            .zip(self.on_bound)
+            .filter(|(_, on)| *on)
+            .map(|((n, x, unit), _)| format!("{n} = {}{unit}", crate::format::sig(*x, 4)))
+            .collect();
+        (!named.is_empty()).then(|| {
+            format!(
+                "the least-squares FOPDT ended on the bound of {}: the record does not determine it (T0 = 0: no dead time the model can fit)",
+                named.join(", ")
+            )
+        })
+    }
 }
 
 /// The FOPDT whose step response (from the pre-step mean y0) fits the
@@ -237,7 +260,13 @@ pub fn least_squares(t: &[f64], u: &[f64], y: &[f64], step: Step, start: Fopdt) 
     let x0 = [start.k, start.t.max(f64::MIN_POSITIVE).ln().clamp(lower[1], upper[1]), start.t0.clamp(0.0, t_span)];
     let s = crate::fit::levenberg_marquardt(residual, &x0, &lower, &upper, &crate::fit::Options::default())
         .map_err(|_| IdentifyError::NoResponse)?;
-    Ok(LeastSquares { model: model(&s.x), rms: (s.sum_of_squares / samples.len() as f64).sqrt(), iterations: s.iterations as u32 })
+    let on_bound = [s.at_bound[0], s.at_bound[1], s.at_bound[2]];
+    Ok(LeastSquares {
+        model: model(&s.x),
+        rms: (s.sum_of_squares / samples.len() as f64).sqrt(),
+        iterations: s.iterations as u32,
+        on_bound,
+    })
 }
 
 /// The controller a tuning rule is asked for.

@@ -5,7 +5,7 @@
 //! FMU states that round-trip (get, serialize, deserialize, set) to the
 //! same values and the same next step.
 
-use crate::subject::Subject;
+use crate::subject::{Subject, accessor};
 use crate::table::{Machine, Table, after};
 use crate::values;
 use crate::watch::Watch;
@@ -379,7 +379,7 @@ impl Case<'_> {
     fn pick(&mut self, kind: Type, for_set: bool) -> Picked {
         let s = self.s;
         let of_kind: Vec<usize> =
-            (0..s.vars.len()).filter(|&k| s.vars[k].kind == kind && !(for_set && s.is_pinned(s.vars[k].vr))).collect();
+            (0..s.vars.len()).filter(|&k| accessor(s.vars[k].kind) == kind && !(for_set && s.is_pinned(s.vars[k].vr))).collect();
         let settable: Vec<usize> =
             of_kind.iter().copied().filter(|&k| matches!(s.vars[k].causality.as_str(), "parameter" | "input")).collect();
         let unknown = s.vars.iter().map(|v| v.vr).max().map_or(0, |m| m + 1);
@@ -410,7 +410,7 @@ impl Case<'_> {
         for (vr, k) in p.vrs.iter().zip(&p.vars) {
             match k {
                 None => self.w.find("argument", format!("{name} accepted the unknown value reference {vr}")),
-                Some(k) if self.s.vars[*k].kind != kind => {
+                Some(k) if accessor(self.s.vars[*k].kind) != kind => {
                     let v = &self.s.vars[*k];
                     self.w.find("argument", format!("{name} accepted `{}` of type {:?}", v.name, v.kind));
                 }

@@ -195,7 +195,15 @@ impl Subject {
         Ok(inst)
     }
 
+    /// The variables read and written with the accessor of `kind`
+    /// (an Enumeration's is fmi2Get/SetInteger).
     pub fn of_kind(&self, kind: Type) -> impl Iterator<Item = &Var> {
-        self.vars.iter().filter(move |v| v.kind == kind)
+        self.vars.iter().filter(move |v| accessor(v.kind) == kind)
     }
+}
+
+/// The type whose fmi2Get/SetXXX reads and writes a variable of `kind`:
+/// an Enumeration is an Integer to the API (FMI 2.0 §2.2.7).
+pub fn accessor(kind: Type) -> Type {
+    if kind == Type::Enumeration { Type::Integer } else { kind }
 }

@@ -127,6 +127,9 @@ fn identify(a: IdentifyArgs) -> Result<(), Error> {
             if inside { "inside" } else { "outside" }
         );
     }
+    if let Some(w) = i.least_squares.bound_warning() {
+        eprintln!("cosim: warning: {}: {w}", i.record.source);
+    }
     let p = crate::paper::FOPDT;
     println!("  {:<32} k {:>9} (no unit) T {:>7.4} s  T0 {:>7.4} s  T0/T {:>6.3}", "the paper", p.k, p.t, p.t0, p.t0 / p.t);
     println!("Ziegler-Nichols gains from the tangent model:");

@@ -31,6 +31,11 @@ pub fn write(study: &Study, out: &Path, wall: f64, loops: &cosim::hysteresis::Lo
         paper::FOPDT.k
     ));
     page.paragraph(&report::identification_verdict(study));
+    for (set, i) in crate::campaign::SETS.iter().zip(&study.identification) {
+        if let Some(w) = i.least_squares.bound_warning() {
+            page.note(&format!("{set}: {w}."));
+        }
+    }
     report::ziegler_nichols(study).put(&mut page);
 
     page.heading("The black-box loop");
