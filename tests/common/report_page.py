@@ -122,6 +122,11 @@ def open_offline(driver, report):
             full = f"{name}: {description}"
             assert any(full.startswith(e) and len(e) > len(name) + 20 for e in explained), \
                 f"{report} names {name} but does not explain it: {explained}"
+    # The papers are named, never called "the seed" (the project's own word
+    # among its sources; a random seed is another word).
+    lower = text.lower()
+    for phrase in ("the seed's", "of the seed", "the seed argues", "seed paper", "the seeds", "in the seed"):
+        assert phrase not in lower, f"{report} calls a paper a seed: `{phrase}`"
     check_plots(driver, report)
 
 
