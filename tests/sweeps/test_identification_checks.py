@@ -104,3 +104,35 @@ def test_an_alpha0_the_data_do_not_determine_is_refused(tmp_path):
     noise.write_text("theta [deg],volume [ml]\n" + "".join(f"{a},{rng.normal(0, 0.1):.4f}\n" for a in range(-40, 21, 2)))
     line = one_line_error("meller", "identify", "alpha0", "--csv", noise, "--out", tmp_path / "id")
     assert line.startswith("cosim: Eq. 8 explains only ") and "alpha0 cannot be identified from these pairs" in line, line
+
+
+def test_a_rig_s_own_geometry_is_given_with_units(tmp_path):
+    """alpha0 from the table of a rig unlike the paper's (4 muscles of 5 mm
+    radius, 200 mm long, on a 30 mm arm, neutral at -30 deg), made from
+    Eq. 8 with alpha0 = 31 deg: --geometry recovers it; the set's geometry
+    does not; a wrong name or value is refused in one line."""
+    n, r0, l0, R, th0, a0 = 4, 5e-3, 0.2, 0.03, math.radians(-30), math.radians(31)
+
+    def volume(theta):
+        l = l0 - R * (math.sin(theta) - math.sin(th0))
+        return n * math.pi * r0 ** 2 * (l / math.sin(a0) ** 2 - l ** 3 / (l0 ** 2 * math.tan(a0) ** 2))
+
+    table = tmp_path / "rig.csv"
+    table.write_text("theta [deg],volume [ml]\n" + "".join(
+        f"{a},{(volume(math.radians(a)) - volume(math.radians(-40))) * 1e6:.6f}\n" for a in range(-40, 21, 2)))
+    rig = ["--geometry", "N=4", "--geometry", "r0=5mm", "--geometry", "l0=200mm", "--geometry", "R=30mm",
+           "--geometry", "theta0=-30deg"]
+    done = cosim("meller", "identify", "alpha0", "--csv", table, *rig, "--out", tmp_path / "id")
+    assert "your rig's geometry, SI: N 4, l0 0.2, r0 0.005, R 0.03, theta0 -0.523599" in done.stdout, done.stdout
+    assert abs(float(rows(tmp_path / "id" / "identification.csv")[0]["identified [unit]"]) - 31.0) < 1e-3
+    other = cosim("meller", "identify", "alpha0", "--csv", table, "--out", tmp_path / "set", check=False)
+    if other.returncode == 0:
+        assert abs(float(rows(tmp_path / "set" / "identification.csv")[0]["identified [unit]"]) - 31.0) > 1.0
+    assert one_line_error("meller", "identify", "alpha0", "--csv", table, "--geometry", "alpha0=30deg") == \
+        "cosim: --geometry alpha0=30deg: `alpha0` is not a geometry parameter (one of N, l0, r0, R, theta0)"
+    assert one_line_error("meller", "identify", "alpha0", "--csv", table, "--geometry", "theta=-30deg").endswith(
+        "did you mean `theta0`?")
+    assert one_line_error("meller", "identify", "alpha0", "--csv", table, "--geometry", "r0=-1mm").startswith(
+        "cosim: --geometry r0=-1mm: `r0` = -0.001 (SI) must be")
+    assert one_line_error("meller", "identify", "cv", "--geometry", "N=4") == \
+        "cosim: --geometry describes your rig: give it with `identify alpha0 --csv FILE`"

@@ -4,6 +4,8 @@ use crate::Error;
 use crate::suite::{self, Test};
 use crate::{plots, report, tuning};
 use clap::{Args, Subcommand};
+use cosim::format::sig;
+use parameters::Declared;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -73,6 +75,10 @@ struct IdentifyArgs {
     /// Plant parameter set whose FMU values are compared (and, for alpha0 from a CSV, whose N, r0, l0, R, theta0 are used)
     #[arg(long, default_value = "M-CAL")]
     set: String,
+    /// Your rig's geometry for alpha0 from a CSV, over the set's: NAME=VALUE[unit] for N, r0, l0, R, theta0 (repeat;
+    /// SI or a display unit of the plant FMU, e.g. r0=6.35mm, theta0=-40deg)
+    #[arg(long = "geometry", value_name = "NAME=VALUE")]
+    geometry: Vec<String>,
     #[arg(long, default_value = "out/meller2018/identification")]
     out: PathBuf,
 }
@@ -305,7 +311,21 @@ fn identify(a: IdentifyArgs) -> Result<(), Error> {
         }
     }
     let setup = crate::setup(&a.dist, &a.set)?;
-    let plant = id::plant_parameters(&setup)?;
+    let mut plant = id::plant_parameters(&setup)?;
+    if !a.geometry.is_empty() && (a.what != "alpha0" || a.csv.is_none()) {
+        return Err(Error::Invalid("--geometry describes your rig: give it with `identify alpha0 --csv FILE`".into()));
+    }
+    for g in &a.geometry {
+        id::set_geometry(&mut plant.geometry, &setup.fmu("plant")?.md, g)?;
+    }
+    if !a.geometry.is_empty() {
+        let shown: Vec<String> = mckibben::MuscleArmGeometry::PARAMETERS
+            .iter()
+            .filter(|p| p.meta.name != "alpha0")
+            .map(|p| format!("{} {}", p.meta.name, sig((p.get)(&plant.geometry), 6)))
+            .collect();
+        println!("  (your rig's geometry, SI: {})", shown.join(", "));
+    }
     let mut r = Results { fmu_alpha0: plant.geometry.alpha0, fmu_cv: plant.valve.c_v, set: a.set.clone(), ..Results::default() };
     // Read the user's data first: a bad file is refused before any work.
     let alpha0_csv = if a.what == "alpha0" { a.csv.as_deref().map(id::alpha0_from_csv).transpose()? } else { None };

@@ -30,6 +30,7 @@ use cosim::system::{System, Value};
 use cosim::{Order, Setup};
 use fmi2_schema::ssv::ParameterValue;
 use mckibben::MuscleArmGeometry;
+use parameters::Declared;
 use signals::Sine;
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -77,6 +78,32 @@ pub fn plant_parameters(setup: &Setup) -> Result<hydraulics::PlantParameters, Er
     // tuning leaves out Coulomb friction; identification needs only the
     // geometry and the valve, which it takes as they are.
     Ok(p)
+}
+
+/// Sets one geometry parameter from `NAME=VALUE[unit]`: N, r0, l0, R or
+/// theta0 (alpha0 is what is identified), its unit one of the plant
+/// FMU's for that variable, its range the declared one.
+pub fn set_geometry(geometry: &mut MuscleArmGeometry, md: &fmi2_schema::ModelDescription, arg: &str) -> Result<(), Error> {
+    let what = || format!("--geometry {arg}");
+    let (name, value) = arg.split_once('=').ok_or_else(|| Error::Invalid(format!("{}: expected NAME=VALUE[unit]", what())))?;
+    let name = name.trim();
+    let names: Vec<&str> = MuscleArmGeometry::PARAMETERS.iter().map(|p| p.meta.name).filter(|n| *n != "alpha0").collect();
+    let p = MuscleArmGeometry::PARAMETERS.iter().find(|p| p.meta.name == name && name != "alpha0").ok_or_else(|| {
+        Error::Invalid(format!(
+            "{}: `{name}` is not a geometry parameter (one of {}){}",
+            what(),
+            names.join(", "),
+            system_spec::names::suggestion(name, names.iter().copied())
+        ))
+    })?;
+    let (x, unit) = cosim::system::number_with_unit(value).map_err(|e| Error::Invalid(format!("{}: {e}", what())))?;
+    let var = md.variable(name).ok_or_else(|| Error::Invalid(format!("{}: the plant FMU has no `{name}`", what())))?;
+    let si = md.to_si(var, x, &unit).map_err(|e| Error::Invalid(format!("{}: {e}", what())))?;
+    if let Some(limit) = p.meta.violation(si) {
+        return Err(Error::Invalid(format!("{}: `{name}` = {} (SI) {limit}", what(), sig(si, 6))));
+    }
+    (p.set)(geometry, si);
+    Ok(())
 }
 
 /// Angle against delivered volume, SI.
