@@ -61,9 +61,37 @@ def test_pid_beats_p_on_the_ramp_and_every_command_stays_in_0_to_10_v(study):
 def test_the_printed_verdict_on_the_regulators_quotes_the_table(study):
     out, stdout, _ = study
     rows = {(r["controller"], r["test"]): r for r in table(out, "indices.csv")}
+    true = {(r["controller"], r["test"]): r for r in table(out, "true_indices.csv")}
     reg, pid = rows[("2 regulators", "ramp")], rows[("PID", "ramp")]
-    assert f"IAE of {reg['IAE [deg s]']} deg s against {pid['IAE [deg s]']} deg s" in stdout
+    treg, tpid = true[("2 regulators", "ramp")], true[("PID", "ramp")]
+    assert f"judged on the true angle, the two pressure regulators give an IAE of {treg['IAE true [deg s]']} deg s " \
+           f"against {tpid['IAE true [deg s]']} deg s" in stdout, stdout
+    assert f"on the measured angle {reg['IAE [deg s]']} against {pid['IAE [deg s]']} deg s" in stdout
     assert f"hold amplitude of {reg['hold amplitude [deg]']} against {pid['hold amplitude [deg]']} deg" in stdout
+    verdict = "holds" if float(treg["IAE true [deg s]"]) < float(tpid["IAE true [deg s]"]) else "does not hold"
+    assert f"improve the accuracy {verdict} in the model" in stdout
+
+
+def test_the_true_angle_indices_are_recomputed_from_the_runs(study):
+    """The true-angle IAE, ISE and ITSE of every physical run, recomputed in
+    numpy from its CSV (phi_ref - phi from the reference's change on),
+    against true_indices.csv; and the measured columns against indices.csv."""
+    out, _, _ = study
+    measured = {(r["controller"], r["test"]): r for r in table(out, "indices.csv")}
+    files = {"P": "p", "PI": "pi", "PID": "pid", "2 regulators": "regulators"}
+    rows = table(out, "true_indices.csv")
+    assert len(rows) == 8
+    for r in rows:
+        run = table(out, f"p_cal_{files[r['controller']]}_{r['test']}.csv")
+        t = np.array([float(x["time [s]"]) for x in run])
+        ref, phi = (np.array([float(x[c]) for x in run]) for c in ("phi_ref [rad]", "phi [rad]"))
+        t0 = 1.0 if r["test"] == "step" else 0.0
+        ours = indices(t, ref, phi, t0)
+        for k in ("IAE", "ISE", "ITSE"):
+            unit = {"IAE": "deg s", "ISE": "deg2 s", "ITSE": "deg2 s2"}[k]
+            # The CSVs keep every 10th sample: the trapezoids differ a little.
+            assert float(r[f"{k} true [{unit}]"]) == pytest.approx(ours[f"{k} [{unit}]"], rel=0.02, abs=2e-3), (r, k)
+            assert r[f"{k} measured [{unit}]"] == measured[(r["controller"], r["test"])][f"{k} [{unit}]"]
 
 
 def test_the_regulators_run_at_the_factor_that_ends_their_cycles(study):

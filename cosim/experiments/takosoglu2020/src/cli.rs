@@ -159,6 +159,7 @@ fn study(a: StudyArgs) -> Result<(), Error> {
         report::regulator_tuning(&study),
         report::blackbox(&study),
         report::indices(&study),
+        report::true_indices(&study),
         report::step_response(&study),
         report::limit_cycles(&study),
     ];

@@ -66,7 +66,13 @@ pub fn blackbox(setup: &Setup, variant: &str, gains: &[(String, f64)]) -> Result
 impl LoopRun {
     /// The tracking error the controller sees: reference minus measured.
     pub fn error(&self) -> Vec<f64> {
-        self.trace.column("phi_ref").iter().zip(self.trace.column("phi_m")).map(|(r, y)| r - y).collect()
+        self.error_of("phi_m")
+    }
+
+    /// The reference minus the logged angle `column` (`phi_m` measured,
+    /// `phi` the true angle).
+    fn error_of(&self, column: &str) -> Vec<f64> {
+        self.trace.column("phi_ref").iter().zip(self.trace.column(column)).map(|(r, y)| r - y).collect()
     }
 
     /// The start of the reference's change (step time or ramp start).
@@ -81,6 +87,14 @@ impl LoopRun {
     /// valve at rest (5 V) for the MPYE.
     pub fn indices(&self, band: f64) -> Indices {
         metrics::indices(&self.trace.time, &self.error(), self.trace.column("u"), 5.0, self.t0(), band, 1.0)
+    }
+
+    /// The same indices of the true angle `phi` (the physical loops log it;
+    /// the black-box loop has none): what the arm really did, whatever the
+    /// sensor showed the controller.
+    pub fn true_indices(&self, band: f64) -> Option<Indices> {
+        self.trace.get("phi")?;
+        Some(metrics::indices(&self.trace.time, &self.error_of("phi"), self.trace.column("u"), 5.0, self.t0(), band, 1.0))
     }
 
     /// Step metrics of the measured angle (steps only).

@@ -191,6 +191,47 @@ pub const INDEX_HEADER: [(&str, &str); 10] = [
     ("u range", "V"),
 ];
 
+/// The indices of the runs on the true angle and on the measured one, side
+/// by side: the conclusions are drawn on the true angle.
+pub fn true_indices(study: &Study) -> Table {
+    let mut t = Table::new(
+        "true-indices",
+        "The same runs judged on the true angle phi beside the measured phi_m the controller sees (P-CAL; the sensor's lag separates them)",
+        &[
+            ("controller", ""),
+            ("test", ""),
+            ("t_R true (0.5 deg)", "s"),
+            ("e_st true", "deg"),
+            ("IAE true", "deg s"),
+            ("IAE measured", "deg s"),
+            ("ISE true", "deg2 s"),
+            ("ISE measured", "deg2 s"),
+            ("ITSE true", "deg2 s2"),
+            ("ITSE measured", "deg2 s2"),
+        ],
+    );
+    let band = 0.5 / DEG;
+    for experiment in ["ramp", "step"] {
+        for variant in VARIANTS.iter().map(|(v, _)| *v).chain(["regulators"]) {
+            let Some(r) = study.physical_run(variant, experiment) else { continue };
+            let (Some(tr), m) = (r.true_indices(band), r.indices(band)) else { continue };
+            t.rows.push(vec![
+                label(study, variant),
+                experiment.to_owned(),
+                if experiment == "ramp" { NA.to_owned() } else { opt(tr.settling, 3) },
+                fixed(tr.e_st * DEG, 3),
+                fixed(tr.iae * DEG, 3),
+                fixed(m.iae * DEG, 3),
+                fixed(tr.ise * DEG * DEG, 3),
+                fixed(m.ise * DEG * DEG, 3),
+                fixed(tr.itse * DEG * DEG, 3),
+                fixed(m.itse * DEG * DEG, 3),
+            ]);
+        }
+    }
+    t
+}
+
 pub fn indices(study: &Study) -> Table {
     let mut t = Table::new(
         "indices",
@@ -280,7 +321,13 @@ pub fn regulators_verdict(study: &Study) -> String {
     let (Some(pid), Some(reg)) = (study.physical_run("pid", "ramp"), study.physical_run("regulators", "ramp")) else {
         return "The ramp was not run for both PID and the two regulators.".into();
     };
-    let (a, b) = (pid.indices(0.5 / DEG), reg.indices(0.5 / DEG));
+    // Judged on the true angle; the measured angle, which the lagging
+    // sensor smooths, is quoted beside it.
+    let (am, bm) = (pid.indices(0.5 / DEG), reg.indices(0.5 / DEG));
+    let (a, b) = match (pid.true_indices(0.5 / DEG), reg.true_indices(0.5 / DEG)) {
+        (Some(a), Some(b)) => (a, b),
+        _ => (am, bm),
+    };
     let ratio = b.iae / a.iae;
     let holds = ratio < 1.0;
     let percent = format!("{:.0} %", ratio * 100.0);
@@ -293,12 +340,14 @@ pub fn regulators_verdict(study: &Study) -> String {
         None => "the Ziegler-Nichols PID of their own step, which cycles at every gain tried".to_owned(),
     };
     format!(
-        "Tuned like the valve ({tuning}), on the ramp the two pressure regulators give an IAE of {} deg s against {} deg s for the \
-         single MPYE valve's PID ({} of it), and a hold amplitude of {} against {} deg: the paper's expectation that two proportional \
-         pressure valves improve the accuracy {} in the model.",
+        "Tuned like the valve ({tuning}), on the ramp and judged on the true angle, the two pressure regulators give an IAE of {} deg s \
+         against {} deg s for the single MPYE valve's PID ({} of it; on the measured angle {} against {} deg s), and a hold amplitude \
+         of {} against {} deg: the paper's expectation that two proportional pressure valves improve the accuracy {} in the model.",
         fixed(b.iae * DEG, 3),
         fixed(a.iae * DEG, 3),
         percent,
+        fixed(bm.iae * DEG, 3),
+        fixed(am.iae * DEG, 3),
         fixed(reg.hold_amplitude() * DEG, 3),
         fixed(pid.hold_amplitude() * DEG, 3),
         if holds { "holds" } else { "does not hold" }
