@@ -72,6 +72,23 @@ def test_the_printed_verdict_on_the_regulators_quotes_the_table(study):
     assert f"improve the accuracy {verdict} in the model" in stdout
 
 
+def test_the_true_overshoot_is_recomputed_from_the_runs(study):
+    """The step's overshoot on the true angle phi and on the measured phi_m,
+    recomputed from each run's CSV: (peak - 10 deg) / 10 deg after the step."""
+    out, _, _ = study
+    files = {"P": "p", "PI": "pi", "PID": "pid", "2 regulators": "regulators"}
+    rows = table(out, "step_response.csv")
+    assert len(rows) == 4
+    for r in rows:
+        run = table(out, f"p_cal_{files[r['controller']]}_step.csv")
+        after = [x for x in run if float(x["time [s]"]) >= 1.0]
+        for column, key in (("phi [rad]", "overshoot true [%]"), ("phi_m [rad]", "overshoot [%]")):
+            peak = max(float(x[column]) for x in after) / DEG
+            # The CSVs keep every 10th sample: the peak may fall between.
+            assert float(r[key]) == pytest.approx((peak - 10) / 10 * 100, abs=1.0), (r["controller"], key)
+        assert float(r["overshoot true [%]"]) > float(r["overshoot [%]"]), "the arm overshoots more than the sensor shows"
+
+
 def test_the_true_angle_indices_are_recomputed_from_the_runs(study):
     """The true-angle IAE, ISE and ITSE of every physical run, recomputed in
     numpy from its CSV (phi_ref - phi from the reference's change on),

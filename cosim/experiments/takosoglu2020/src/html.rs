@@ -47,6 +47,10 @@ pub fn write(study: &Study, out: &Path, wall: f64, loops: &cosim::hysteresis::Lo
     page.paragraph("The controller on the pair (P-CAL) with the gains of the identification above: the 10 deg step and the ramp (0 to 20 deg in 10 s, then held 10 s); the error is the reference minus the angle the sensor reports.");
     report::indices(study).put(&mut page);
     report::true_indices(study).put(&mut page);
+    page.note(
+        "ISC and the u range are n/a for the two regulators: they command the muscles' pressures, not the valve voltage u, so an \
+         integral of (u - 5 V)^2 has nothing to measure there.",
+    );
     report::step_response(study).put(&mut page);
     page.paragraph(paper::TABLE4_WHY);
     page.heading("Limit cycles and detuning");

@@ -99,16 +99,29 @@ impl LoopRun {
 
     /// Step metrics of the measured angle (steps only).
     pub fn step_metrics(&self) -> Option<StepMetrics> {
+        self.step_metrics_of("phi_m")
+    }
+
+    /// Step metrics of the logged angle `column` (`phi_m`, or `phi` where
+    /// the run logs the true angle).
+    pub fn step_metrics_of(&self, column: &str) -> Option<StepMetrics> {
+        let y = self.trace.get(column)?;
         match self.shape {
-            Shape::Step { from, to, t0 } => Some(metrics::step_metrics(&self.trace.time, self.trace.column("phi_m"), from, to, t0, 0.05)),
+            Shape::Step { from, to, t0 } => Some(metrics::step_metrics(&self.trace.time, y, from, to, t0, 0.05)),
             _ => None,
         }
     }
 
     /// The decay ratio of a step response.
     pub fn decay_ratio(&self) -> Option<f64> {
+        self.decay_ratio_of("phi_m")
+    }
+
+    /// The decay ratio of the logged angle `column`.
+    pub fn decay_ratio_of(&self, column: &str) -> Option<f64> {
+        let y = self.trace.get(column)?;
         match self.shape {
-            Shape::Step { to, t0, .. } => metrics::decay_ratio(&self.trace.time, self.trace.column("phi_m"), t0, to),
+            Shape::Step { to, t0, .. } => metrics::decay_ratio(&self.trace.time, y, t0, to),
             _ => None,
         }
     }

@@ -255,20 +255,37 @@ pub fn indices(study: &Study) -> Table {
 pub fn step_response(study: &Study) -> Table {
     let mut t = Table::new(
         "step-response",
-        "The 10 deg step on the pair (P-CAL): overshoot, 5 % settling and decay ratio of the measured angle",
-        &[("controller", ""), ("overshoot", "%"), ("rise 10-90 %", "s"), ("settling 5 %", "s"), ("decay ratio", "1"), ("final", "deg")],
+        "The 10 deg step on the pair (P-CAL): overshoot, rise, 5 % settling and decay ratio of the measured angle phi_m and of the true angle phi",
+        &[
+            ("controller", ""),
+            ("overshoot", "%"),
+            ("overshoot true", "%"),
+            ("rise 10-90 %", "s"),
+            ("rise 10-90 % true", "s"),
+            ("settling 5 %", "s"),
+            ("settling 5 % true", "s"),
+            ("decay ratio", "1"),
+            ("decay ratio true", "1"),
+            ("final", "deg"),
+            ("final true", "deg"),
+        ],
     );
     for variant in VARIANTS.iter().map(|(v, _)| *v).chain(["regulators"]) {
         if let Some(r) = study.physical_run(variant, "step") {
-            let m = r.step_metrics();
-            let last = r.trace.column("phi_m").last().copied().unwrap_or(f64::NAN);
+            let (m, tr) = (r.step_metrics(), r.step_metrics_of("phi"));
+            let last = |c: &str| r.trace.get(c).and_then(|y| y.last().copied()).map_or(NA.to_owned(), |x| fixed(x * DEG, 3));
             t.rows.push(vec![
                 label(study, variant),
                 opt(m.map(|m| m.overshoot), 1),
+                opt(tr.map(|m| m.overshoot), 1),
                 opt(m.and_then(|m| m.rise_10_90), 3),
+                opt(tr.and_then(|m| m.rise_10_90), 3),
                 opt(m.and_then(|m| m.settling), 3),
+                opt(tr.and_then(|m| m.settling), 3),
                 opt(r.decay_ratio(), 3),
-                fixed(last * DEG, 3),
+                opt(r.decay_ratio_of("phi"), 3),
+                last("phi_m"),
+                last("phi"),
             ]);
         }
     }
