@@ -5,6 +5,8 @@ renders with a non-zero size, and its tables hold the numbers of the
 metrics CSV files."""
 import csv
 
+import pytest
+
 import golden
 import hysteresis_loop
 
@@ -95,3 +97,31 @@ def test_the_frequency_verdicts_follow_from_the_csv(rust_suite, browser):
     assert shown[0] == ["controller", "paper", "ours", "criterion", "verdict"]
     assert [r[4] for r in shown[1:]] == ["reproduced" if e else "not reproduced" for e in expected]
     assert [r[0] for r in shown[1:]] == ["PI"] * 4 + ["PI+FF"] * 3 + ["PI-P+FF"] * 3
+
+
+def test_table2_shows_the_10_90_rise_and_how_far_the_first_swing_gets(rust_suite, browser):
+    """The two rows the paper lacks: the 10-90 % rise time, equal to
+    step_metrics.csv, and the first swing's peak recomputed from each run's
+    trace; where it stays below 100 % while a 0-100 % rise time exists, the
+    table says that rise was reached only on a later swing."""
+    step, _, _, out = rust_suite
+    open_offline(browser, out / "report.html")
+    t2 = table(browser, "#table2")
+    rise, swing = t2[-2], t2[-1]
+    assert rise[0].startswith("rise time 10-90 %") and swing[0].startswith("first swing peak")
+    for i, key in enumerate(("pi", "piff", "pipff")):
+        assert rise[1 + 3 * i] == step[key]["rise_10_90"]
+        with open(out / f"{key}_step.csv") as f:
+            rows = list(csv.DictReader(f))
+        t = [float(r["time [s]"]) for r in rows]
+        y = [float(r["theta [rad]"]) for r in rows]
+        lo, hi = y[0], -5 * 3.141592653589793 / 180
+        frac = [(v - lo) / (hi - lo) for v in y]
+        peak = next(100 * frac[k] for k in range(1, len(y) - 1)
+                    if t[k] >= 5.0 and frac[k] > 0.5 and y[k] >= y[k - 1] and y[k] > y[k + 1])
+        # The trace CSVs keep every 10th sample: the peak may fall between.
+        assert float(swing[1 + 3 * i]) == pytest.approx(peak, abs=0.5), key
+        later = float(swing[1 + 3 * i]) < 100 and step[key]["rise_0_100"] != ""
+        assert swing[3 + 3 * i] == ("0-100 % only on a later swing" if later else "n/a"), key
+        if later:
+            assert t2[1][3 + 3 * i].endswith("not comparable: a later swing"), key

@@ -69,16 +69,39 @@ pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<s
         let cells: Vec<[String; 6]> = steps.iter().map(|r| step_cells(r)).collect();
         let mut rows = Vec::new();
         let (mut held, mut all) = (0, 0);
+        // A 0-100 % rise reached only on a later swing (the first stops
+        // short of 100 %) is no match for the paper's, whatever the number.
+        let later: Vec<bool> =
+            steps.iter().zip(&cells).map(|(r, c)| r.first_swing_peak().is_some_and(|p| p < 100.0) && !c[0].is_empty()).collect();
         for (k, (label, col)) in TABLE2_ROWS.iter().enumerate() {
             let mut row = vec![Cell::text(*label)];
-            for (r, c) in steps.iter().zip(&cells) {
+            for ((r, c), &later) in steps.iter().zip(&cells).zip(&later) {
                 let p = paper::TABLE2[controller(setup, &r.controller).1][k];
-                let (difference, ok) = percent(&c[*col], p);
+                let (mut difference, mut ok) = percent(&c[*col], p);
+                if k == 0 && later {
+                    (difference, ok) = (format!("{}, not comparable: a later swing", difference.split(',').next().unwrap_or("")), false);
+                }
                 (held, all) = (held + usize::from(ok), all + 1);
                 row.extend([Cell::number(c[*col].clone()), Cell::number(format!("{p:.2}")), Cell::number(difference)]);
             }
             rows.push(row);
         }
+        // Two rows the paper does not have: the 10-90 % rise time, and how
+        // far the first swing gets (a 0-100 % rise reached only on a later
+        // swing cannot pass for a match).
+        let na = || Cell::text(cosim::table::NA);
+        let mut rise = vec![Cell::text("rise time 10-90 % [s] (ours only)")];
+        let mut swing = vec![Cell::text("first swing peak [% of the step] (ours only)")];
+        for ((r, c), &later) in steps.iter().zip(&cells).zip(&later) {
+            rise.extend([Cell::number(c[1].clone()), na(), na()]);
+            let peak = r.first_swing_peak();
+            swing.extend([
+                Cell::number(peak.map_or(cosim::table::NA.to_owned(), |p| format!("{p:.1}"))),
+                na(),
+                if later { Cell::text("0-100 % only on a later swing") } else { na() },
+            ]);
+        }
+        rows.extend([rise, swing]);
         page.table("table2", "Eq. 9 step, -15 to -5 deg, times from t0 = 5 s (5 % band)", &header, &rows);
         page.paragraph(&format!(
             "Verdict: {held} of {all} values of Table 2 reproduced within {TABLE2_BAND} % (this project's band); the deviations and why are below."

@@ -84,6 +84,20 @@ impl RunResult {
         };
         metrics::step_metrics(&self.trace.time, self.trace.column("theta"), from, to, t0, 0.05)
     }
+    /// How far the first swing of the step response gets, in % of the
+    /// step: the first local maximum of the true angle after t0 past half
+    /// the step. Below 100 % the 0-100 % rise time is reached on a later
+    /// swing, and a match of that rise time with the paper's says little.
+    pub fn first_swing_peak(&self) -> Option<f64> {
+        let Shape::SmoothStep { from, to, t0, .. } = self.shape else {
+            return None;
+        };
+        let (t, y) = (&self.trace.time, self.trace.column("theta"));
+        let s = t.partition_point(|&x| x < t0);
+        let frac = |v: f64| (v - from) / (to - from);
+        (s.max(1)..y.len().saturating_sub(1)).find(|&k| frac(y[k]) > 0.5 && y[k] >= y[k - 1] && y[k] > y[k + 1]).map(|k| 100.0 * frac(y[k]))
+    }
+
     pub fn frequency_point(&self) -> Option<FrequencyPoint> {
         match self.test {
             Test::Sine(f) => Some(metrics::frequency_point(
