@@ -5,7 +5,7 @@
 //! points (Bode plots at measured frequencies).
 //!
 //! Nothing hides: the k-th series of a panel is drawn with its own
-//! [`Look`] (a dash pattern, and past the fourth series a marker), whatever
+//! [`Look`] (a dash pattern and width, and a marker shape), whatever
 //! colour the caller gave it, so two curves that coincide stay visible (a
 //! dashed one over a solid one) and no two legend entries look alike. The
 //! axes hold every point with room to spare, and the text is at least
@@ -96,9 +96,9 @@ const SHAPES: [Marker; 6] = [Marker::Circle, Marker::Square, Marker::Triangle, M
 
 /// The look of the `k`-th series of a panel drawn in `style`: unique for
 /// the first twelve series. The lines (counted from the first series with
-/// a line) cycle solid and three dash patterns;
-/// markers at every point (Bode data) cycle the shapes every four series,
-/// and a plain trace gets sparse markers from its fifth series on. The
+/// a line) cycle solid and three dash patterns; with markers at every
+/// point (Bode data) each of the first six series has its own shape, and a
+/// plain trace gets sparse markers from its fifth series on. The
 /// points-only series come first, one shape each, without a line.
 pub fn look(k: usize, style: Style) -> Look {
     if k < style.points_only {
@@ -120,13 +120,13 @@ pub fn look(k: usize, style: Style) -> Look {
     Look { line, marker }
 }
 
-// Font sizes as plotters takes them: its SVG backend writes 1/1.24 of
-// them as pixels, so ticks come out at 12.9 px, labels at 13.7 px.
 /// The stroke width of the `k`-th series' line.
 fn width(k: usize, style: Style) -> u32 {
     WIDTHS[k.saturating_sub(style.points_only) % WIDTHS.len()]
 }
 
+// Font sizes as plotters takes them: its SVG backend writes 1/1.24 of
+// them as pixels, so ticks come out at 12.9 px, labels at 13.7 px.
 const TICK_FONT: u32 = 16;
 const LABEL_FONT: u32 = 17;
 const TITLE_FONT: u32 = 19;
@@ -192,6 +192,24 @@ fn log_ticks(series: &[Series], x0: f64, x1: f64) -> Vec<f64> {
 /// The grey of the legend's frame: a test finds each legend by it.
 pub const LEGEND_FRAME: RGBColor = RGBColor(201, 201, 201);
 
+/// The line `line` through `points` (in `area`'s coordinates): the plot's
+/// series and the legend's samples are drawn by this one function, so a
+/// sample shows exactly the dashes of its series.
+fn draw_line<DB, CT>(area: &DrawingArea<DB, CT>, points: &[CT::From], line: Line, style: ShapeStyle) -> Result<(), Error>
+where
+    DB: DrawingBackend,
+    CT: plotters::coord::CoordTranslate,
+    CT::From: Clone,
+{
+    match line {
+        Line::None => Ok(()),
+        Line::Solid => area.draw(&PathElement::new(points.to_vec(), style)).map_err(err),
+        Line::Dashed(dash, gap) => {
+            area.draw(&plotters::element::DashedPathElement::new(points.iter().cloned(), dash, gap, style)).map_err(err)
+        }
+    }
+}
+
 /// The marker of `look` at `p` (in `area`'s coordinates), its size in
 /// pixels whatever the axes.
 fn draw_marker<DB, CT>(area: &DrawingArea<DB, CT>, p: CT::From, look: Look, c: RGBColor) -> Result<(), Error>
@@ -235,18 +253,7 @@ fn legend(area: &Area<'_>, series: &[Series], style: Style) -> Result<(), Error>
     for (k, (label, c, _)) in series.iter().enumerate() {
         let y = 44 + 20 * k as i32;
         let look = look(k, style);
-        match look.line {
-            Line::None => {}
-            Line::Solid => area.draw(&PathElement::new(vec![(6, y), (38, y)], c.stroke_width(width(k, style)))).map_err(err)?,
-            Line::Dashed(dash, gap) => {
-                let mut x = 6;
-                while x < 38 {
-                    let end = (x + dash as i32).min(38);
-                    area.draw(&PathElement::new(vec![(x, y), (end, y)], c.stroke_width(width(k, style)))).map_err(err)?;
-                    x = end + gap as i32;
-                }
-            }
-        }
+        draw_line(area, &[(6, y), (38, y)], look.line, c.stroke_width(width(k, style)))?;
         draw_marker(area, (22, y), look, *c)?;
         area.draw(&Text::new(label.clone(), (44, y - 8), ("sans-serif", LABEL_FONT).into_font().color(&BLACK))).map_err(err)?;
     }
@@ -308,17 +315,7 @@ where
         let look = look(k, style);
         let finite: Vec<(f64, f64)> =
             data.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite() && (!style.log_x || p.0 > 0.0)).collect();
-        match look.line {
-            Line::None => {}
-            Line::Solid => {
-                chart.draw_series(LineSeries::new(finite.iter().copied(), c.stroke_width(width(k, style)))).map_err(err)?;
-            }
-            Line::Dashed(dash, gap) => {
-                chart
-                    .draw_series(DashedLineSeries::new(finite.iter().copied(), dash, gap, c.stroke_width(width(k, style))))
-                    .map_err(err)?;
-            }
-        }
+        draw_line(chart.plotting_area(), &finite, look.line, c.stroke_width(width(k, style)))?;
         // Markers at every point of measured data; on a trace, about a
         // dozen along it.
         let every = if style.markers || k < style.points_only { 1 } else { (finite.len() / 12).max(1) };
