@@ -5,7 +5,6 @@ use crate::suite::{self, Test};
 use crate::{plots, report, tuning};
 use clap::{Args, Subcommand};
 use cosim::format::sig;
-use parameters::Declared;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -319,11 +318,7 @@ fn identify(a: IdentifyArgs) -> Result<(), Error> {
         id::set_geometry(&mut plant.geometry, &setup.fmu("plant")?.md, g)?;
     }
     if !a.geometry.is_empty() {
-        let shown: Vec<String> = mckibben::MuscleArmGeometry::PARAMETERS
-            .iter()
-            .filter(|p| p.meta.name != "alpha0")
-            .map(|p| format!("{} {}", p.meta.name, sig((p.get)(&plant.geometry), 6)))
-            .collect();
+        let shown: Vec<String> = id::rig_geometry().map(|p| format!("{} {}", p.meta.name, sig((p.get)(&plant.geometry), 6))).collect();
         println!("  (your rig's geometry, SI: {})", shown.join(", "));
     }
     let mut r = Results { fmu_alpha0: plant.geometry.alpha0, fmu_cv: plant.valve.c_v, set: a.set.clone(), ..Results::default() };
@@ -366,9 +361,10 @@ fn identify(a: IdentifyArgs) -> Result<(), Error> {
         // the virtual tests start at rest and skip the first half.
         let mut points = Vec::new();
         for t in &tests {
-            let from_time = if a.csv.is_some() { id::recorded_start(t)? } else { id::NO_LOAD_FROM };
+            let (from_time, period) =
+                if a.csv.is_some() { id::recorded_start(t)? } else { (id::NO_LOAD_FROM, 1.0 / id::NO_LOAD_FREQUENCY) };
             let g = id::flow_gain(t, from_time)?;
-            if let Some(w) = id::crossing_warning(t, &g, from_time) {
+            if let Some(w) = id::crossing_warning(t, &g, from_time, period) {
                 eprintln!("cosim: warning: c_v: {w}");
             }
             points.push(g);

@@ -30,17 +30,10 @@ pub struct Context<'a> {
 /// project's reading, for a rig whose metrics the paper gives to two digits.
 const TABLE2_BAND: f64 = 25.0;
 
-/// Our value against the paper's: the difference and the verdict; n/a
-/// where ours is missing (a step that never settles).
-fn percent(ours: &str, paper: f64) -> (String, bool) {
-    match ours.parse::<f64>() {
-        Ok(x) => {
-            let d = (x - paper) / paper * 100.0;
-            let ok = d.abs() <= TABLE2_BAND;
-            (format!("{d:+.0} %, {}", if ok { "reproduced" } else { "not reproduced" }), ok)
-        }
-        Err(_) => (cosim::table::NA.to_owned(), false),
-    }
+/// Our value against the paper's, in %; `None` where ours is missing (a
+/// step that never settles).
+fn difference(ours: &str, paper: f64) -> Option<f64> {
+    ours.parse::<f64>().ok().map(|x| (x - paper) / paper * 100.0)
 }
 
 /// Every parameter of a component with its value in display units: the
@@ -77,12 +70,16 @@ pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<s
             let mut row = vec![Cell::text(*label)];
             for ((r, c), &later) in steps.iter().zip(&cells).zip(&later) {
                 let p = paper::TABLE2[controller(setup, &r.controller).1][k];
-                let (mut difference, mut ok) = percent(&c[*col], p);
-                if k == 0 && later {
-                    (difference, ok) = (format!("{}, not comparable: a later swing", difference.split(',').next().unwrap_or("")), false);
-                }
+                let d = difference(&c[*col], p);
+                let comparable = !(k == 0 && later);
+                let ok = comparable && d.is_some_and(|d| d.abs() <= TABLE2_BAND);
+                let verdict = match d {
+                    None => cosim::table::NA.to_owned(),
+                    Some(d) if !comparable => format!("{d:+.0} %, not comparable: a later swing"),
+                    Some(d) => format!("{d:+.0} %, {}", if ok { "reproduced" } else { "not reproduced" }),
+                };
                 (held, all) = (held + usize::from(ok), all + 1);
-                row.extend([Cell::number(c[*col].clone()), Cell::number(format!("{p:.2}")), Cell::number(difference)]);
+                row.extend([Cell::number(c[*col].clone()), Cell::number(format!("{p:.2}")), Cell::number(verdict)]);
             }
             rows.push(row);
         }
@@ -148,13 +145,18 @@ pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<s
 
     if any_sine {
         let points = report::frequency_points(setup, results);
-        let labels = ["PI", "PI+FF", "PI-P+FF"];
+        // The declaration's label of the controller a claim is about.
+        let label = |i: usize| {
+            setup.spec.variants.iter().map(|v| controller(setup, &v.key)).find(|(_, j)| *j == i).map_or(String::new(), |(l, _)| l)
+        };
+        let verdicts: Vec<(String, &str)> = paper::CLAIMS.iter().map(|c| report::claim_verdict(c, &points)).collect();
+        let held = verdicts.iter().filter(|(_, v)| *v == "reproduced").count();
         let rows: Vec<Vec<Cell>> = paper::CLAIMS
             .iter()
-            .map(|c| {
-                let (ours, verdict) = report::claim_verdict(c, &points);
+            .zip(verdicts)
+            .map(|(c, (ours, verdict))| {
                 vec![
-                    Cell::text(labels[c.controller]),
+                    Cell::text(label(c.controller)),
                     Cell::text(c.statement),
                     Cell::text(ours),
                     Cell::text(c.criterion),
@@ -162,7 +164,6 @@ pub fn write(setup: &Setup, results: &[RunResult], cx: &Context<'_>) -> Result<s
                 ]
             })
             .collect();
-        let held = rows.iter().filter(|r| matches!(&r[4], Cell::Text(v) if v == "reproduced")).count();
         page.table(
             "frequency-verdicts",
             "The paper's statements on the frequency responses beside ours (the criterion is this project's reading of \"about\" and \"near\")",

@@ -80,15 +80,21 @@ pub fn plant_parameters(setup: &Setup) -> Result<hydraulics::PlantParameters, Er
     Ok(p)
 }
 
-/// Sets one geometry parameter from `NAME=VALUE[unit]`: N, r0, l0, R or
-/// theta0 (alpha0 is what is identified), its unit one of the plant
-/// FMU's for that variable, its range the declared one.
+/// The geometry a rig gives for the identification of alpha0: every
+/// parameter of the arm's geometry but alpha0 itself.
+pub fn rig_geometry() -> impl Iterator<Item = &'static parameters::Parameter<MuscleArmGeometry>> {
+    MuscleArmGeometry::PARAMETERS.iter().filter(|p| p.meta.name != "alpha0")
+}
+
+/// Sets one geometry parameter from `NAME=VALUE[unit]`: one of
+/// [`rig_geometry`], its unit one of the plant FMU's for that variable, its
+/// range the declared one.
 pub fn set_geometry(geometry: &mut MuscleArmGeometry, md: &fmi2_schema::ModelDescription, arg: &str) -> Result<(), Error> {
     let what = || format!("--geometry {arg}");
     let (name, value) = arg.split_once('=').ok_or_else(|| Error::Invalid(format!("{}: expected NAME=VALUE[unit]", what())))?;
     let name = name.trim();
-    let names: Vec<&str> = MuscleArmGeometry::PARAMETERS.iter().map(|p| p.meta.name).filter(|n| *n != "alpha0").collect();
-    let p = MuscleArmGeometry::PARAMETERS.iter().find(|p| p.meta.name == name && name != "alpha0").ok_or_else(|| {
+    let names: Vec<&str> = rig_geometry().map(|p| p.meta.name).collect();
+    let p = rig_geometry().find(|p| p.meta.name == name).ok_or_else(|| {
         Error::Invalid(format!(
             "{}: `{name}` is not a geometry parameter (one of {}){}",
             what(),
@@ -340,11 +346,11 @@ pub fn command_period(test: &NoLoadTest) -> Option<f64> {
     (ups.len() >= 2).then(|| (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64)
 }
 
-/// Where the analysis of a recorded test starts: one command period after
-/// its first sample, so that the valve's start-up transient (the spool
-/// and the flow settling from rest) stays out of the gain. Refused unless a
-/// whole period is left after it.
-pub fn recorded_start(test: &NoLoadTest) -> Result<f64, Error> {
+/// Where the analysis of a recorded test starts, and its command's
+/// period: one period after its first sample, so that the valve's start-up
+/// transient (the spool and the flow settling from rest) stays out of the
+/// gain. Refused unless a whole period is left after it.
+pub fn recorded_start(test: &NoLoadTest) -> Result<(f64, f64), Error> {
     let bar = test.p_s / 1e5;
     let period = command_period(test).ok_or_else(|| {
         Error::Invalid(format!("the test at {bar:.2} bar: its command u_v has fewer than two periods; c_v needs at least two (the first is skipped as start-up)"))
@@ -358,16 +364,15 @@ pub fn recorded_start(test: &NoLoadTest) -> Result<f64, Error> {
             fixed(period, 3)
         )));
     }
-    Ok(t0 + period)
+    Ok((t0 + period, period))
 }
 
 /// Why a gain may be unreliable, if it may: the averaging of the crossings
 /// cancels the valve's lag only if, in every period analysed, the flow
 /// crosses +40 % and −40 % of its saturation flow exactly once each way.
 /// Noise (several crossings per edge) or a record too coarse to resolve an
-/// edge breaks that.
-pub fn crossing_warning(test: &NoLoadTest, g: &GainPoint, from: f64) -> Option<String> {
-    let period = command_period(test)?;
+/// edge breaks that. `period` is the command's.
+pub fn crossing_warning(test: &NoLoadTest, g: &GainPoint, from: f64, period: f64) -> Option<String> {
     let t1 = test.time[test.time.len() - 1];
     let periods = ((t1 - from.max(test.time[0])) / period + 1e-6).floor() as usize;
     let expected = 2 * periods;
