@@ -220,11 +220,10 @@ impl LeastSquares {
             .filter(|(_, on)| *on)
             .map(|((n, x, unit), _)| format!("{n} = {}{unit}", crate::format::sig(*x, 4)))
             .collect();
+        // T0 on its lower bound 0 has a meaning of its own.
+        let dead_time = if self.on_bound[2] && m.t0 == 0.0 { " (T0 = 0: no dead time the model can fit)" } else { "" };
         (!named.is_empty()).then(|| {
-            format!(
-                "the least-squares FOPDT ended on the bound of {}: the record does not determine it (T0 = 0: no dead time the model can fit)",
-                named.join(", ")
-            )
+            format!("the least-squares FOPDT ended on the bound of {}: the record does not determine it{dead_time}", named.join(", "))
         })
     }
 }

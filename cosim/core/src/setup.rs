@@ -138,7 +138,7 @@ impl Setup {
             return Ok(None);
         };
         let item = match value {
-            system_spec::Value::Text(t) => md.item_value(v, t).and_then(|code| md.item_of(v, code)),
+            system_spec::Value::Text(t) => md.items(v).and_then(|items| items.iter().find(|i| i.name == *t)),
             system_spec::Value::Number(x) => md.item_of(v, *x as i32).filter(|_| x.fract() == 0.0),
             system_spec::Value::Boolean(_) => None,
         };

@@ -213,6 +213,10 @@ impl Study {
     pub fn physical_run(&self, variant: &str, experiment: &str) -> Option<&LoopRun> {
         self.physical.iter().find(|r| r.variant == variant && r.experiment == experiment)
     }
+    /// The identification of parameter set `set` (one of [`SETS`]).
+    pub fn identification_of(&self, set: &str) -> Option<&Identification> {
+        SETS.iter().zip(&self.identification).find(|(s, _)| **s == set).map(|(_, i)| i)
+    }
     /// The factor on the regulators' kp_p their loops run with: the lower
     /// of those found on the step and on the ramp (None: one of them ended
     /// no cycle).

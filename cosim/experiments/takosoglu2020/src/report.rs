@@ -5,13 +5,14 @@ use crate::campaign::{SETS, Study, VARIANTS};
 use crate::loops::LoopRun;
 use crate::paper;
 use cosim::format::{fixed, sig};
+use cosim::metrics::Indices;
 use cosim::table::NA;
 pub use cosim::table::Table;
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 fn opt(v: Option<f64>, decimals: usize) -> String {
-    v.map_or(cosim::table::NA.into(), |x| fixed(x, decimals))
+    v.map_or(NA.into(), |x| fixed(x, decimals))
 }
 
 pub fn identification(study: &Study) -> Table {
@@ -157,17 +158,30 @@ fn label(study: &Study, variant: &str) -> String {
     study.spec().variant(variant).map_or(variant.to_owned(), |v| v.label.clone())
 }
 
+/// The physical loops' runs of `experiments`, in the tables' order: P, PI,
+/// PID on the valve, then the two regulators.
+fn physical_runs<'a>(study: &'a Study, experiments: &'a [&'a str]) -> impl Iterator<Item = (&'static str, &'a LoopRun)> + 'a {
+    experiments.iter().flat_map(move |e| {
+        VARIANTS.iter().map(|(v, _)| *v).chain(["regulators"]).filter_map(move |v| study.physical_run(v, e).map(|r| (v, r)))
+    })
+}
+
+/// t_R of a run's indices: n/a on a ramp, which has no settling time.
+fn settling_cell(r: &LoopRun, i: &Indices) -> String {
+    if r.experiment == "ramp" { NA.to_owned() } else { opt(i.settling, 3) }
+}
+
 /// The paper's indices (Table 3's definitions) of a run, in degrees.
 pub fn index_cells(r: &LoopRun) -> Vec<String> {
     let band = 0.5 / DEG; // settled within 0.5 deg
     let i = r.indices(band);
     let (lo, hi) = r.u_range();
     // The regulators command pressures, not the valve voltage u: its
-    // control effort and range do not apply. A ramp has no settling time.
+    // control effort and range do not apply.
     let valve = r.variant != "regulators";
     let na = || NA.to_owned();
     vec![
-        if r.experiment == "ramp" { na() } else { opt(i.settling, 3) },
+        settling_cell(r, &i),
         fixed(i.e_st * DEG, 3),
         fixed(i.iae * DEG, 3),
         fixed(i.ise * DEG * DEG, 3),
@@ -211,23 +225,20 @@ pub fn true_indices(study: &Study) -> Table {
         ],
     );
     let band = 0.5 / DEG;
-    for experiment in ["ramp", "step"] {
-        for variant in VARIANTS.iter().map(|(v, _)| *v).chain(["regulators"]) {
-            let Some(r) = study.physical_run(variant, experiment) else { continue };
-            let (Some(tr), m) = (r.true_indices(band), r.indices(band)) else { continue };
-            t.rows.push(vec![
-                label(study, variant),
-                experiment.to_owned(),
-                if experiment == "ramp" { NA.to_owned() } else { opt(tr.settling, 3) },
-                fixed(tr.e_st * DEG, 3),
-                fixed(tr.iae * DEG, 3),
-                fixed(m.iae * DEG, 3),
-                fixed(tr.ise * DEG * DEG, 3),
-                fixed(m.ise * DEG * DEG, 3),
-                fixed(tr.itse * DEG * DEG, 3),
-                fixed(m.itse * DEG * DEG, 3),
-            ]);
-        }
+    for (variant, r) in physical_runs(study, &["ramp", "step"]) {
+        let (Some(tr), m) = (r.true_indices(band), r.indices(band)) else { continue };
+        t.rows.push(vec![
+            label(study, variant),
+            r.experiment.clone(),
+            settling_cell(r, &tr),
+            fixed(tr.e_st * DEG, 3),
+            fixed(tr.iae * DEG, 3),
+            fixed(m.iae * DEG, 3),
+            fixed(tr.ise * DEG * DEG, 3),
+            fixed(m.ise * DEG * DEG, 3),
+            fixed(tr.itse * DEG * DEG, 3),
+            fixed(m.itse * DEG * DEG, 3),
+        ]);
     }
     t
 }
@@ -238,14 +249,10 @@ pub fn indices(study: &Study) -> Table {
         "The paper's indices on the pair (P-CAL, Ziegler-Nichols gains; the two regulators tuned on their own step)",
         &INDEX_HEADER,
     );
-    for experiment in ["ramp", "step"] {
-        for variant in VARIANTS.iter().map(|(v, _)| *v).chain(["regulators"]) {
-            if let Some(r) = study.physical_run(variant, experiment) {
-                let mut row = vec![label(study, variant), experiment.to_owned()];
-                row.extend(index_cells(r));
-                t.rows.push(row);
-            }
-        }
+    for (variant, r) in physical_runs(study, &["ramp", "step"]) {
+        let mut row = vec![label(study, variant), r.experiment.clone()];
+        row.extend(index_cells(r));
+        t.rows.push(row);
     }
     t
 }
@@ -270,24 +277,22 @@ pub fn step_response(study: &Study) -> Table {
             ("final true", "deg"),
         ],
     );
-    for variant in VARIANTS.iter().map(|(v, _)| *v).chain(["regulators"]) {
-        if let Some(r) = study.physical_run(variant, "step") {
-            let (m, tr) = (r.step_metrics(), r.step_metrics_of("phi"));
-            let last = |c: &str| r.trace.get(c).and_then(|y| y.last().copied()).map_or(NA.to_owned(), |x| fixed(x * DEG, 3));
-            t.rows.push(vec![
-                label(study, variant),
-                opt(m.map(|m| m.overshoot), 1),
-                opt(tr.map(|m| m.overshoot), 1),
-                opt(m.and_then(|m| m.rise_10_90), 3),
-                opt(tr.and_then(|m| m.rise_10_90), 3),
-                opt(m.and_then(|m| m.settling), 3),
-                opt(tr.and_then(|m| m.settling), 3),
-                opt(r.decay_ratio(), 3),
-                opt(r.decay_ratio_of("phi"), 3),
-                last("phi_m"),
-                last("phi"),
-            ]);
-        }
+    for (variant, r) in physical_runs(study, &["step"]) {
+        let (m, tr) = (r.step_metrics(), r.step_metrics_of("phi"));
+        let last = |c: &str| r.trace.get(c).and_then(|y| y.last().copied()).map_or(NA.to_owned(), |x| fixed(x * DEG, 3));
+        t.rows.push(vec![
+            label(study, variant),
+            opt(m.map(|m| m.overshoot), 1),
+            opt(tr.map(|m| m.overshoot), 1),
+            opt(m.and_then(|m| m.rise_10_90), 3),
+            opt(tr.and_then(|m| m.rise_10_90), 3),
+            opt(m.and_then(|m| m.settling), 3),
+            opt(tr.and_then(|m| m.settling), 3),
+            opt(r.decay_ratio(), 3),
+            opt(r.decay_ratio_of("phi"), 3),
+            last("phi_m"),
+            last("phi"),
+        ]);
     }
     t
 }
@@ -389,7 +394,7 @@ pub fn sig6(x: f64) -> String {
 /// tangent T and T0 beside the paper's, within 10 %. P-CAL was calibrated
 /// on this step, so the sentence says that this checks the calibration.
 pub fn identification_verdict(study: &Study) -> String {
-    let Some(i) = SETS.iter().zip(&study.identification).find(|(s, _)| **s == "P-CAL").map(|(_, i)| i) else {
+    let Some(i) = study.identification_of("P-CAL") else {
         return "P-CAL was not identified.".into();
     };
     let (m, p) = (i.tangent.model, paper::FOPDT);
@@ -405,10 +410,7 @@ pub fn identification_verdict(study: &Study) -> String {
         fixed(m.t0, 3),
         p.t,
         p.t0,
-        SETS.iter()
-            .zip(&study.identification)
-            .find(|(s, _)| **s == "P-NOM")
-            .map_or(NA.to_owned(), |(_, n)| fixed(n.tangent.model.t0 / n.tangent.model.t, 3))
+        study.identification_of("P-NOM").map_or(NA.to_owned(), |n| fixed(n.ratio(), 3))
     )
 }
 
